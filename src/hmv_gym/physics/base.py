@@ -1,0 +1,127 @@
+"""Shared machinery of the parameter dataclasses: validation and kernel tuples.
+
+Every subsystem keeps its parameters in a frozen dataclass (SI units, the unit
+in the field name). The compiled kernel cannot take dataclasses, so each class
+also has a *kernel type*: a ``NamedTuple`` with the same numeric fields plus
+derived quantities, generated from the dataclass so the two never drift apart.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import typing
+from collections import namedtuple
+from collections.abc import Callable, Mapping
+from typing import Any
+
+Kernel = Any
+"""Type of a kernel tuple: a generated NamedTuple, so its fields are not known statically."""
+
+
+def _value(obj: object, name: str) -> float:
+    value = getattr(obj, name)
+    where = f"{type(obj).__name__}.{name}"
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{where} = {value!r}: expected a real number")
+    if not math.isfinite(value):
+        raise ValueError(f"{where} = {value!r}: expected a finite number")
+    return float(value)
+
+
+def positive(obj: object, *names: str) -> None:
+    """Require each named field to be a finite number > 0."""
+    for name in names:
+        if _value(obj, name) <= 0.0:
+            raise ValueError(f"{type(obj).__name__}.{name} = {getattr(obj, name)!r}: expected > 0")
+
+
+def non_negative(obj: object, *names: str) -> None:
+    """Require each named field to be a finite number >= 0."""
+    for name in names:
+        if _value(obj, name) < 0.0:
+            raise ValueError(f"{type(obj).__name__}.{name} = {getattr(obj, name)!r}: expected >= 0")
+
+
+def in_range(obj: object, name: str, low: float, high: float, *, open_low: bool = False) -> None:
+    """Require ``low <= field <= high`` (``low < field`` with ``open_low``)."""
+    v = _value(obj, name)
+    bad = (v <= low if open_low else v < low) or v > high
+    if bad:
+        bracket = "(" if open_low else "["
+        raise ValueError(f"{type(obj).__name__}.{name} = {getattr(obj, name)!r}: expected in {bracket}{low}, {high}]")
+
+
+def finite(obj: object, *names: str) -> None:
+    """Require each named field to be a finite real number."""
+    for name in names:
+        _value(obj, name)
+
+
+def require(obj: object, ok: bool, name: str, expected: str) -> None:
+    """Raise a ValueError naming ``name`` and its value unless ``ok``."""
+    if not ok:
+        raise ValueError(f"{type(obj).__name__}.{name} = {getattr(obj, name)!r}: expected {expected}")
+
+
+def numeric_fields(cls: type) -> list[str]:
+    """Names of the dataclass fields of ``cls`` that are float or bool."""
+    hints = typing.get_type_hints(cls)
+    return [f.name for f in dataclasses.fields(cls) if hints[f.name] in (float, bool)]
+
+
+def kernel_type(cls: type, module: str, name: str, derived: tuple[str, ...] = ()) -> type:
+    """Make the NamedTuple type the kernel reads ``cls`` through.
+
+    The type is created once at import of ``module`` and must be bound there
+    under ``name`` so that it pickles (numba's on-disk cache needs that).
+    """
+    tuple_type = namedtuple(name, numeric_fields(cls) + list(derived))  # type: ignore[misc]
+    tuple_type.__module__ = module
+    return tuple_type
+
+
+def to_kernel(obj: Any, tuple_type: type, derived: Mapping[str, float] | None = None) -> Any:
+    """Fill ``tuple_type`` from the dataclass ``obj`` and the derived values."""
+    values: dict[str, Any] = {}
+    for name in tuple_type._fields:  # type: ignore[attr-defined]
+        if derived is not None and name in derived:
+            values[name] = float(derived[name])
+        else:
+            raw = getattr(obj, name)
+            values[name] = bool(raw) if isinstance(raw, bool) else float(raw)
+    return tuple_type(**values)
+
+
+def from_mapping(cls: Callable[..., Any], data: Mapping[str, Any], where: str) -> Any:
+    """Build dataclass ``cls`` from a mapping; an unknown key is an error naming it.
+
+    Integers are accepted for float fields; strings, lists and booleans are
+    not (a YAML ``1e5`` without a dot parses as a string, say so).
+    """
+    assert dataclasses.is_dataclass(cls)
+    hints = typing.get_type_hints(cls)
+    known = {f.name for f in dataclasses.fields(cls)}
+    kwargs: dict[str, Any] = {}
+    for key, value in data.items():
+        if key not in known:
+            raise ValueError(f"{where}: unknown key {key!r}; expected one of {sorted(known)}")
+        hint = hints[key]
+        if hint is float:
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(
+                    f"{where}.{key} = {value!r}: expected a number"
+                    + (" (YAML reads 1e5 as a string: write 1.0e5)" if isinstance(value, str) else "")
+                )
+            value = float(value)
+        elif hint is bool:
+            if not isinstance(value, bool):
+                raise ValueError(f"{where}.{key} = {value!r}: expected true or false")
+        elif hint is int:
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise ValueError(f"{where}.{key} = {value!r}: expected an integer")
+        elif hint in (str, str | None):
+            if value is not None and not isinstance(value, str):
+                raise ValueError(f"{where}.{key} = {value!r}: expected a string")
+        kwargs[key] = value
+    return cls(**kwargs)

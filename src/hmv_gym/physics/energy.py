@@ -1,0 +1,97 @@
+"""The energy book (MODEL.md §8): where every joule of engine work went, per env per step.
+
+Multiplying each equation of the implicit substep by its own new unknown and
+adding them up gives, exactly (the coupling terms are skew and cancel, the
+freewheel and make-up valves are complementary)::
+
+    engine work + freewheel work = kinetic change + hydraulic storage change
+                                   + numerical damping + sum of losses + road work
+
+Backward Euler dissipates ``J dw**2 / 2`` per inertia and ``C dp**2 / 2`` per
+compliance each substep; that is booked as ``numerical_j``. With it booked the
+residual is round-off. Fuel energy is booked beside it (``fuel_j``) so that
+the engine's own loss, ``fuel_j - engine_work_j``, completes the picture.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+# (field, meaning); every field is J per step, per env, unless its name says otherwise.
+BOOK_FIELDS: tuple[tuple[str, str], ...] = (
+    ("fuel_kg", "fuel burnt (kg)"),
+    ("fuel_j", "fuel chemical energy at the lower heating value"),
+    ("engine_work_j", "engine brake work on shaft 1 (negative while motoring)"),
+    ("relief_j", "relief valve 16 throttling loss"),
+    ("valve17_j", "valve 17 throttling loss"),
+    ("channel_j", "annular channel 22 flow loss"),
+    ("leakage_j", "pump and motor leakage loss"),
+    ("makeup_j", "make-up check valve throttling (cavitation) loss"),
+    ("machine_friction_j", "hydro-mechanical and viscous losses of pump and motor"),
+    ("carrier_drag_j", "drag of carrier 12 in the oil-filled case"),
+    ("final_drive_j", "final drive loss"),
+    ("rolling_j", "rolling resistance (coast-down A and B)"),
+    ("aero_j", "aerodynamic drag (coast-down C)"),
+    ("grade_j", "work against grade (potential energy, either sign)"),
+    ("brake_j", "friction brake work"),
+    ("kinetic_j", "change of kinetic energy of every inertia"),
+    ("hydraulic_j", "change of energy stored in the node compliances"),
+    ("numerical_j", "backward-Euler numerical damping"),
+    ("freewheel_j", "work of freewheel 11 (zero by complementarity)"),
+    ("residual_j", "engine work + freewheel work - everything else (round-off)"),
+    ("heat_to_ambient_j", "heat from the oil to the air via exchanger 23 and the case"),
+    ("oil_heat_j", "change of the oil's internal energy"),
+)
+
+BOOK_DTYPE = np.dtype([(name, np.float64) for name, _ in BOOK_FIELDS])
+
+# The terms on the right-hand side of the balance, in display order.
+SINK_TERMS: tuple[str, ...] = (
+    "relief_j",
+    "valve17_j",
+    "channel_j",
+    "leakage_j",
+    "makeup_j",
+    "machine_friction_j",
+    "carrier_drag_j",
+    "final_drive_j",
+    "rolling_j",
+    "aero_j",
+    "grade_j",
+    "brake_j",
+    "kinetic_j",
+    "hydraulic_j",
+    "numerical_j",
+)
+
+# Losses dissipated in the variator's oil (they heat it).
+OIL_LOSS_TERMS: tuple[str, ...] = (
+    "relief_j",
+    "valve17_j",
+    "channel_j",
+    "leakage_j",
+    "makeup_j",
+    "machine_friction_j",
+    "carrier_drag_j",
+)
+
+
+def residual(book: np.ndarray) -> np.ndarray:
+    """Recompute the residual from the terms (J); equals ``book['residual_j']`` up to round-off."""
+    sinks = sum(book[name] for name in SINK_TERMS)
+    return book["engine_work_j"] + book["freewheel_j"] - sinks
+
+
+def totals(books: np.ndarray) -> dict[str, float]:
+    """Sum a sequence of book records (any shape) field by field."""
+    return {name: float(np.sum(books[name])) for name, _ in BOOK_FIELDS}
+
+
+def shares(total: dict[str, float]) -> dict[str, float]:
+    """Each sink term and the engine's own loss as a fraction of the fuel energy."""
+    fuel = total["fuel_j"]
+    if fuel <= 0.0:
+        return {}
+    out = {"engine_loss_j": (fuel - total["engine_work_j"]) / fuel}
+    out.update({name: total[name] / fuel for name in SINK_TERMS})
+    return out

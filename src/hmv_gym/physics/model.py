@@ -1,0 +1,147 @@
+"""``Powertrain``: the batched physics core that the envs, the baselines and the docs drive.
+
+It owns the parameter set, the engine map and the per-env state arrays, and
+steps all envs with one call of the compiled kernel
+(:func:`hmv_gym.physics.powertrain.step_kernel`). Inputs are arrays of shape
+``(n_envs,)``; every output is a structured array of the same shape.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hmv_gym.physics.energy import BOOK_DTYPE
+from hmv_gym.physics.engine import EngineMap, engine_kernel, load_engine_map, zero_torque_load
+from hmv_gym.physics.hydraulics import hydraulic_kernel
+from hmv_gym.physics.params import PowertrainParams, load_params
+from hmv_gym.physics.powertrain import OUT_DTYPE, STATE_DTYPE, step_kernel
+from hmv_gym.physics.thermal import thermal_kernel
+from hmv_gym.physics.variator import variator_kernel
+from hmv_gym.physics.vehicle import vehicle_kernel
+
+
+def _inputs(name: str, value: np.ndarray | float, n: int, low: float, high: float) -> np.ndarray:
+    arr = np.asarray(value, dtype=np.float64)
+    if arr.ndim == 0:
+        arr = np.full(n, float(arr))
+    if arr.shape != (n,):
+        raise ValueError(f"Powertrain.step: {name} has shape {arr.shape}, expected ({n},) or a scalar")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"Powertrain.step: {name} = {arr!r} contains NaN or inf, expected finite values")
+    return np.clip(arr, low, high)
+
+
+class Powertrain:
+    """Engine, variator and vehicle for ``n_envs`` independent envs.
+
+    ``state``, ``book`` and ``out`` are structured arrays (see
+    :data:`~hmv_gym.physics.powertrain.STATE_DTYPE`,
+    :data:`~hmv_gym.physics.energy.BOOK_DTYPE`,
+    :data:`~hmv_gym.physics.powertrain.OUT_DTYPE`). ``book`` and ``out`` are
+    overwritten by every :meth:`step`; copy them to keep them.
+    """
+
+    def __init__(
+        self,
+        params: PowertrainParams | dict | str | None = None,
+        n_envs: int = 1,
+        engine_map: EngineMap | None = None,
+    ) -> None:
+        """Build the core; ``params`` as accepted by :func:`~hmv_gym.physics.params.load_params`."""
+        if isinstance(n_envs, bool) or not isinstance(n_envs, (int, np.integer)) or n_envs < 1:
+            raise ValueError(f"Powertrain: n_envs = {n_envs!r}, expected an integer >= 1")
+        self.params = load_params(params)
+        self.n_envs = int(n_envs)
+        p = self.params
+        self.engine_map = engine_map or load_engine_map(p.engine.fuel_map_csv, p.engine.curves_csv)
+        m = self.engine_map
+        self._maps = (
+            m.curve_speed_rad_s, m.wot_torque_nm, m.motoring_torque_nm,
+            m.map_speed_rad_s, m.map_torque_nm, m.fuel_kg_s,
+        )  # fmt: skip
+        self._kernels = (
+            engine_kernel(p.engine),
+            variator_kernel(p.variator),
+            hydraulic_kernel(p.hydraulics),
+            thermal_kernel(p.thermal),
+            vehicle_kernel(p.vehicle),
+        )
+        self.state = np.zeros(self.n_envs, dtype=STATE_DTYPE)
+        self.book = np.zeros(self.n_envs, dtype=BOOK_DTYPE)
+        self.out = np.zeros(self.n_envs, dtype=OUT_DTYPE)
+        self._book_flat = self.book.view(np.float64)
+        self.reset()
+
+    def reset(self, mask: np.ndarray | None = None, speed_m_s: np.ndarray | float = 0.0) -> None:
+        """Put the envs in ``mask`` (all by default) at idle, valve 17 open, car at ``speed_m_s``.
+
+        A moving start (a cycle that starts with the car moving) sets the
+        output speed and puts the engine where the held carrier puts it, or at
+        idle if that is higher, with valve 17 shut.
+        """
+        p = self.params
+        idx = np.arange(self.n_envs) if mask is None else np.flatnonzero(mask)
+        v0 = np.broadcast_to(np.asarray(speed_m_s, dtype=np.float64), (self.n_envs,))[idx]
+        if np.any(~np.isfinite(v0)) or np.any(v0 < 0.0):
+            raise ValueError(f"Powertrain.reset: speed_m_s = {speed_m_s!r}, expected finite values >= 0")
+        w8 = v0 / p.vehicle.speed_per_output_rad_s
+        w1 = np.maximum(p.engine.idle_speed_rad_s, p.variator.k * w8)
+        m = self.engine_map
+        s = self.state
+        s["w1"][idx] = w1
+        s["wc"][idx] = 0.0
+        s["w8"][idx] = w8
+        s["p1"][idx] = 0.0
+        s["p2"][idx] = 0.0
+        s["q12"][idx] = 0.0
+        s["t8"][idx] = 0.0
+        s["load"][idx] = [
+            zero_torque_load(m.curve_speed_rad_s, m.wot_torque_nm, m.motoring_torque_nm, float(w)) for w in w1
+        ]
+        s["valve"][idx] = np.where(v0 > 0.0, 0.0, 1.0)
+        s["oil_temp_k"][idx] = p.thermal.initial_temp_k
+        s["stalled"][idx] = False
+        s["fw_locked"][idx] = True
+        s["relief_on"][idx] = False
+        s["mu1_on"][idx] = False
+        s["mu2_on"][idx] = False
+        self.out[idx] = np.zeros((), dtype=OUT_DTYPE)
+
+    def step(
+        self,
+        throttle: np.ndarray | float,
+        valve: np.ndarray | float,
+        brake_n: np.ndarray | float = 0.0,
+        grade: np.ndarray | float = 0.0,
+        dt: float = 0.1,
+        *,
+        check: bool = True,
+    ) -> np.ndarray:
+        """Advance every env by ``dt`` seconds; returns the energy book of the step.
+
+        ``throttle`` and ``valve`` (valve 17 command, 1 = open) are clipped to
+        [0, 1], ``brake_n`` to [0, max_brake_force_n]. With ``check=False`` the
+        inputs must already be float64 arrays of shape ``(n_envs,)`` in range
+        (the envs validate once and skip the second check).
+        """
+        if check:
+            n = self.n_envs
+            throttle = _inputs("throttle", throttle, n, 0.0, 1.0)
+            valve = _inputs("valve", valve, n, 0.0, 1.0)
+            brake_n = _inputs("brake_n", brake_n, n, 0.0, self.params.vehicle.max_brake_force_n)
+            grade = _inputs("grade", grade, n, -1.0, 1.0)
+            if not (isinstance(dt, (int, float)) and 1.0e-4 <= dt <= 10.0):
+                raise ValueError(f"Powertrain.step: dt = {dt!r}, expected seconds in [1e-4, 10]")
+        n_sub = max(1, int(round(dt / self.params.solver.substep_s)))
+        self._book_flat[:] = 0.0
+        ek, vk, hk, tk, wk = self._kernels
+        step_kernel(
+            self.state, throttle, valve, brake_n, grade, float(dt), n_sub, ek, vk, hk, tk, wk,
+            self.params.solver.max_active_set_passes, *self._maps, self.book, self.out,
+        )  # fmt: skip
+        return self.book
+
+    @property
+    def speed_m_s(self) -> np.ndarray:
+        """Vehicle speed (m/s) of every env."""
+        return self.state["w8"] * self.params.vehicle.speed_per_output_rad_s

@@ -1,0 +1,111 @@
+"""Small compiled numerical helpers shared by the subsystem modules.
+
+All functions here are scalar and ``numba.njit``-compiled; the coupled step in
+:mod:`hmv_gym.physics.powertrain` calls them once per env and substep.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+jit = numba.njit(cache=True, nogil=True)
+
+
+@jit
+def secant_tanh(x: float, scale: float) -> float:
+    """tanh(x / scale) / x, continued to 1 / scale at x = 0 (always > 0).
+
+    A smoothed sign law ``F = F0 * tanh(x / scale)`` is written in the implicit
+    step as the lagged coefficient ``F0 * secant_tanh(x_last, scale)`` times
+    the new ``x``: the force then always opposes the new motion, so the loss
+    ``coefficient * x**2`` it books is never negative.
+    """
+    z = x / scale
+    if abs(z) < 1.0e-4:
+        return (1.0 - z * z / 3.0) / scale
+    return math.tanh(z) / x
+
+
+@jit
+def interp1(axis: np.ndarray, values: np.ndarray, x: float) -> float:
+    """Piecewise-linear interpolation on an increasing axis, clamped at the ends."""
+    n = axis.shape[0]
+    if x <= axis[0]:
+        return values[0]
+    if x >= axis[n - 1]:
+        return values[n - 1]
+    j = int(np.searchsorted(axis, x)) - 1
+    t = (x - axis[j]) / (axis[j + 1] - axis[j])
+    return values[j] + t * (values[j + 1] - values[j])
+
+
+@jit
+def _bracket(axis: np.ndarray, x: float) -> tuple[int, float]:
+    n = axis.shape[0]
+    if x <= axis[0]:
+        return 0, 0.0
+    if x >= axis[n - 1]:
+        return n - 2, 1.0
+    j = int(np.searchsorted(axis, x)) - 1
+    return j, (x - axis[j]) / (axis[j + 1] - axis[j])
+
+
+@jit
+def interp2(x_axis: np.ndarray, y_axis: np.ndarray, grid: np.ndarray, x: float, y: float) -> float:
+    """Bilinear interpolation of ``grid[x, y]``, clamped at the edges of the axes."""
+    i, tx = _bracket(x_axis, x)
+    j, ty = _bracket(y_axis, y)
+    g00 = grid[i, j]
+    g01 = grid[i, j + 1]
+    g10 = grid[i + 1, j]
+    g11 = grid[i + 1, j + 1]
+    return (1.0 - tx) * ((1.0 - ty) * g00 + ty * g01) + tx * ((1.0 - ty) * g10 + ty * g11)
+
+
+@jit
+def solve_dense(a: np.ndarray, b: np.ndarray, x: np.ndarray) -> None:
+    """Solve ``a @ x = b`` by Gaussian elimination with partial pivoting.
+
+    ``a`` and ``b`` are overwritten. The systems here are 5 x 5 and well
+    conditioned once scaled (see ``powertrain``), so this beats a LAPACK call
+    on overhead by far.
+    """
+    n = b.shape[0]
+    for k in range(n):
+        p = k
+        big = abs(a[k, k])
+        for r in range(k + 1, n):
+            if abs(a[r, k]) > big:
+                big = abs(a[r, k])
+                p = r
+        if p != k:
+            for c in range(n):
+                tmp = a[k, c]
+                a[k, c] = a[p, c]
+                a[p, c] = tmp
+            tmp = b[k]
+            b[k] = b[p]
+            b[p] = tmp
+        piv = a[k, k]
+        for r in range(k + 1, n):
+            f = a[r, k] / piv
+            if f != 0.0:
+                for c in range(k, n):
+                    a[r, c] -= f * a[k, c]
+                b[r] -= f * b[k]
+    for k in range(n - 1, -1, -1):
+        s = b[k]
+        for c in range(k + 1, n):
+            s -= a[k, c] * x[c]
+        x[k] = s / a[k, k]
+
+
+@jit
+def lag_factor(h: float, tau: float) -> float:
+    """Exact discrete gain of a first-order lag over a step ``h``: 1 - exp(-h / tau)."""
+    if tau <= 0.0:
+        return 1.0
+    return 1.0 - math.exp(-h / tau)

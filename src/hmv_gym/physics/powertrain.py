@@ -1,0 +1,290 @@
+"""The coupled powertrain step: engine, variator, hydraulics, oil and vehicle (MODEL.md §7).
+
+State per env: ``x = [w1, wc, w8, p1, p2]`` and the slow states (engine load,
+valve 17 position, oil temperature). One control step ``dt`` is cut into
+substeps ``h``; each substep is linearly implicit backward Euler:
+
+* explicit (from the start of the substep): the engine's fired torque, the
+  valve and load lags, the grade force, the oil temperature;
+* implicit and linear: inertias, compliances, every conductance and friction
+  coefficient, each lagged from the start of the substep (channel 22 from the
+  last flow, valve 17 from the last pressure drop, Coulomb laws as secants),
+  so every loss is ``coefficient * (new unknown)**2 >= 0``;
+* complementarity, by an active set inside the substep: freewheel 11
+  (``wc >= 0``, ``tau_fw >= 0``, ``wc tau_fw = 0``), relief valve 16
+  (on above ``p_max``), make-up valves (``p >= p_min``, ``q >= 0``). A fixed
+  unknown's column is replaced by its multiplier's: solve, flip what is
+  inconsistent, solve again (warm-started from the last substep).
+
+The five equations, the rows of the linear system (pressures scaled by
+``P_SCALE`` so that the matrix is well conditioned)::
+
+    J1 dw1/dt = T_drive - c_e w1 - a p1 - c_p (w1 - wc)                    engine + input
+    Jc dwc/dt = a p1 + c_p (w1 - wc) - Dm p2 + c_m (w8 - wc) - c_c wc + tau  carrier 12
+    J8 dw8/dt = Dm p2 - c_m (w8 - wc) - c_o w8 - T_grade                    sun 8 + vehicle
+    C1 dp1/dt = a (w1 - wc) - G12 (p1 - p2) - (G17 + kLp) p1 - Q16 + q1     node 1
+    C2 dp2/dt = G12 (p1 - p2) - Dm (w8 - wc) - kLm p2 + q2                  node 2
+
+One compiled kernel loops over the envs; the single env is ``n_envs = 1``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hmv_gym.physics import engine, hydraulics, thermal, variator, vehicle
+from hmv_gym.physics.numerics import jit, lag_factor, solve_dense
+from hmv_gym.units import GASOLINE_LHV_J_KG
+
+P_SCALE = 1.0e6  # Pa per unit of the scaled pressure unknowns
+
+STATE_DTYPE = np.dtype(
+    [
+        ("w1", np.float64),  # engine speed, rad/s
+        ("wc", np.float64),  # carrier 12 speed, rad/s
+        ("w8", np.float64),  # sun 8 (output shaft II) speed, rad/s
+        ("p1", np.float64),  # node 1 (pump delivery) gauge pressure, Pa
+        ("p2", np.float64),  # node 2 (motor inlet) gauge pressure, Pa
+        ("q12", np.float64),  # last flow node 1 -> 2, m³/s (lags the channel conductance)
+        ("t8", np.float64),  # last motor torque, N·m (lags the final-drive loss)
+        ("load", np.float64),  # engine load lam in [0, 1]
+        ("valve", np.float64),  # valve 17 opening in [0, 1]
+        ("oil_temp_k", np.float64),
+        ("stalled", np.bool_),
+        ("fw_locked", np.bool_),  # active set: freewheel holding the carrier
+        ("relief_on", np.bool_),  # active set: relief valve 16 open
+        ("mu1_on", np.bool_),  # active set: make-up valve of node 1 open
+        ("mu2_on", np.bool_),  # active set: make-up valve of node 2 open
+    ]
+)
+
+OUT_DTYPE = np.dtype(
+    [
+        ("engine_torque_nm", np.float64),  # brake torque, last substep
+        ("t1_nm", np.float64),  # torque shaft 1 supplies to the unit
+        ("t8_nm", np.float64),  # torque sun 8 delivers
+        ("tau_fw_nm", np.float64),  # freewheel reaction on the carrier
+        ("q12_m3_s", np.float64),
+        ("q16_m3_s", np.float64),  # relief flow
+        ("q17_m3_s", np.float64),  # valve 17 flow
+        ("fuel_rate_kg_s", np.float64),
+        ("fuel_cut", np.bool_),
+        ("balance_max_nm", np.float64),  # max |carrier equation residual| over the step's substeps
+        ("passes_max", np.int64),  # most active-set passes a substep needed
+        ("unconverged", np.int64),  # substeps whose active set did not settle
+        ("stall_event", np.bool_),  # the engine stalled during this step
+    ]
+)
+
+
+@jit
+def _substep(
+    s, thr, vcmd, brake_n, grade, h, ek, vk, hk, tk, wk, max_passes, cw, cwot, cmot, mw, mt, mf, b, o, am, rhs, x
+):  # noqa: E501
+    a = vk.a_m3_rad
+    dm = vk.dm_m3_rad
+    ps = P_SCALE
+    s2 = ps * ps
+    w1o, wco, w8o, p1o, p2o = s.w1, s.wc, s.w8, s.p1, s.p2
+
+    # --- explicit parts and lagged coefficients --------------------------------------
+    load, t_drive, c_e, cut = engine.drive_torque(ek, cw, cwot, cmot, w1o, s.load, thr, s.stalled, h)
+    s.load = load
+    s.valve += (vcmd - s.valve) * lag_factor(h, hk.valve17_lag_s)
+    visc = thermal.viscosity_factor(tk, s.oil_temp_k)
+    c_p = variator.pump_loss_coeff(vk, p1o, w1o - wco, visc)
+    c_m = variator.motor_loss_coeff(vk, p2o, w8o - wco, visc)
+    c_c = variator.carrier_drag_coeff(vk, wco, visc)
+    g12 = hydraulics.channel_conductance(hk, s.q12, visc)
+    rigid = hk.rigid > 0.0
+    if hk.valve17_in_series:
+        g17 = hydraulics.valve17_conductance_q(hk, s.valve, s.q12)
+        g_ch = g17 if rigid else hydraulics.series(g12, g17)
+        g_by = 0.0
+        rigid = False
+    else:
+        g_ch = g12
+        g_by = hydraulics.valve17_conductance_dp(hk, s.valve, p1o)
+    k_lp = hk.pump_leak_m3_s_pa / visc
+    k_lm = hk.motor_leak_m3_s_pa / visc
+    ri = wk.r_over_i
+    f_roll, f_aero, f_brake = vehicle.road_coeffs(wk, w8o * ri, brake_n)
+    c_fd = vehicle.final_drive_coeff(wk, s.t8, w8o)
+    c_o = c_fd + ri * ri * (f_roll + f_aero + f_brake)
+    t_grade = vehicle.grade_force(wk, grade) * ri
+    j1 = ek.inertia_kg_m2
+    jc = vk.carrier_inertia_kg_m2
+    j8 = vk.output_inertia_kg_m2 + vehicle.reflected_inertia(wk)
+    c1 = hk.c1_m3_pa
+    c2 = hk.c2_m3_pa
+    pmax = hk.relief_pressure_pa
+    pmin = hk.makeup_pressure_pa
+    k16 = hk.relief_gain_m3_s_pa
+
+    # --- active-set solve --------------------------------------------------------------
+    fw, rl, m1, m2 = s.fw_locked, s.relief_on, s.mu1_on, s.mu2_on
+    w1 = wc = w8 = p1 = p2 = tau = q1 = q2 = 0.0
+    passes = 0
+    for _ in range(max_passes):
+        passes += 1
+        am[:, :] = 0.0
+        am[0, 0] = j1 / h + c_e + c_p
+        am[0, 1] = -c_p
+        am[0, 3] = a * ps
+        am[1, 0] = -c_p
+        am[1, 1] = jc / h + c_p + c_m + c_c
+        am[1, 2] = -c_m
+        am[1, 3] = -a * ps
+        am[1, 4] = dm * ps
+        am[2, 1] = -c_m
+        am[2, 2] = j8 / h + c_m + c_o
+        am[2, 4] = -dm * ps
+        am[3, 0] = -a * ps
+        am[3, 1] = a * ps
+        am[3, 3] = (c1 / h + g_ch + g_by + k_lp + (k16 if rl else 0.0)) * s2
+        am[3, 4] = -g_ch * s2
+        am[4, 1] = -dm * ps
+        am[4, 2] = dm * ps
+        am[4, 3] = -g_ch * s2
+        am[4, 4] = (c2 / h + g_ch + k_lm) * s2
+        rhs[0] = j1 * w1o / h + t_drive
+        rhs[1] = jc * wco / h
+        rhs[2] = j8 * w8o / h - t_grade
+        rhs[3] = (c1 * p1o / h + (k16 * pmax if rl else 0.0)) * ps
+        rhs[4] = c2 * p2o / h * ps
+        if rigid:  # one node: add the node equations, then require p2 = p1
+            am[3, :] += am[4, :]
+            rhs[3] += rhs[4]
+            am[4, :] = 0.0
+            am[4, 3] = -1.0
+            am[4, 4] = 1.0
+            rhs[4] = 0.0
+            m2 = False
+        if fw:  # wc = 0 is known; its column carries tau instead
+            am[:, 1] = 0.0
+            am[1, 1] = -1.0
+        if m1:  # p1 = p_min is known; its column carries q1
+            rhs[:] -= am[:, 3] * (pmin / ps)
+            am[:, 3] = 0.0
+            am[3, 3] = -ps
+        if m2:
+            rhs[:] -= am[:, 4] * (pmin / ps)
+            am[:, 4] = 0.0
+            am[4, 4] = -ps
+        solve_dense(am, rhs, x)
+        w1 = x[0]
+        w8 = x[2]
+        wc, tau = (0.0, x[1]) if fw else (x[1], 0.0)
+        p1, q1 = (pmin, x[3]) if m1 else (x[3] * ps, 0.0)
+        p2, q2 = (pmin, x[4]) if m2 else (x[4] * ps, 0.0)
+        nfw = (tau >= 0.0) if fw else (wc < 0.0)
+        nm1 = (q1 >= 0.0) if m1 else (p1 < pmin)
+        nm2 = False if rigid else ((q2 >= 0.0) if m2 else (p2 < pmin))
+        nrl = False if m1 else ((p1 >= pmax) if rl else (p1 > pmax))
+        if nfw == fw and nm1 == m1 and nm2 == m2 and nrl == rl:
+            break
+        if passes == max_passes:  # keep the set the solution was computed with
+            o.unconverged += 1
+            break
+        fw, rl, m1, m2 = nfw, nrl, nm1, nm2
+    s.fw_locked, s.relief_on, s.mu1_on, s.mu2_on = fw, rl, m1, m2
+    o.passes_max = max(o.passes_max, passes)
+
+    # --- energy book (J over the substep) ------------------------------------------------
+    t_e = t_drive - c_e * w1
+    dp = p1 - p2
+    q12 = g_ch * dp
+    if hk.valve17_in_series:
+        ch = g_ch * dp * dp * (0.0 if hk.rigid > 0.0 else g_ch / g12) * h
+        v17 = g_ch * dp * dp * h - ch
+        q17 = q12
+    else:
+        ch = g_ch * dp * dp * h
+        v17 = g_by * p1 * p1 * h
+        q17 = g_by * p1
+    q16 = k16 * (p1 - pmax) if rl else 0.0
+    relief = q16 * p1 * h
+    leak = (k_lp * p1 * p1 + k_lm * p2 * p2) * h
+    makeup = -(q1 * p1 + q2 * p2) * h
+    machine = (c_p * (w1 - wc) ** 2 + c_m * (w8 - wc) ** 2) * h
+    carrier = c_c * wc * wc * h
+    b.engine_work_j += t_e * w1 * h
+    b.relief_j += relief
+    b.valve17_j += v17
+    b.channel_j += ch
+    b.leakage_j += leak
+    b.makeup_j += makeup
+    b.machine_friction_j += machine
+    b.carrier_drag_j += carrier
+    b.final_drive_j += c_fd * w8 * w8 * h
+    b.rolling_j += ri * ri * f_roll * w8 * w8 * h
+    b.aero_j += ri * ri * f_aero * w8 * w8 * h
+    b.brake_j += ri * ri * f_brake * w8 * w8 * h
+    b.grade_j += t_grade * w8 * h
+    b.kinetic_j += 0.5 * (j1 * (w1 * w1 - w1o * w1o) + jc * (wc * wc - wco * wco) + j8 * (w8 * w8 - w8o * w8o))
+    b.hydraulic_j += 0.5 * (c1 * (p1 * p1 - p1o * p1o) + c2 * (p2 * p2 - p2o * p2o))
+    b.numerical_j += 0.5 * (
+        j1 * (w1 - w1o) ** 2 + jc * (wc - wco) ** 2 + j8 * (w8 - w8o) ** 2 + c1 * (p1 - p1o) ** 2 + c2 * (p2 - p2o) ** 2
+    )
+    b.freewheel_j += tau * wc * h
+
+    # --- whole-unit torque balance: the carrier equation, checked on the reported torques
+    t1 = a * p1 + c_p * (w1 - wc)
+    t8 = dm * p2 - c_m * (w8 - wc)
+    o.balance_max_nm = max(o.balance_max_nm, abs(jc * (wc - wco) / h - (t1 - t8 - c_c * wc + tau)))
+
+    # --- slow states ---------------------------------------------------------------------
+    heat_in = relief + v17 + ch + leak + makeup + machine + carrier
+    t_old = s.oil_temp_k
+    s.oil_temp_k, heat_out = thermal.oil_step(tk, t_old, heat_in, h)
+    b.heat_to_ambient_j += heat_out
+    b.oil_heat_j += tk.heat_capacity_j_k * (s.oil_temp_k - t_old)
+    rate = engine.fuel_rate(mw, mt, mf, w1, t_e, cut)
+    b.fuel_kg += rate * h
+    b.fuel_j += rate * h * GASOLINE_LHV_J_KG
+    if not s.stalled and w1 < ek.stall_speed_rad_s:
+        s.stalled = True
+        o.stall_event = True
+
+    s.w1, s.wc, s.w8, s.p1, s.p2 = w1, wc, w8, p1, p2
+    s.q12 = q12
+    s.t8 = t8
+    o.engine_torque_nm = t_e
+    o.t1_nm = t1
+    o.t8_nm = t8
+    o.tau_fw_nm = tau
+    o.q12_m3_s = q12
+    o.q16_m3_s = q16
+    o.q17_m3_s = q17
+    o.fuel_rate_kg_s = rate
+    o.fuel_cut = cut
+
+
+@jit
+def step_kernel(
+    state, throttle, valve_cmd, brake_n, grade, dt, n_sub, ek, vk, hk, tk, wk, max_passes,
+    cw, cwot, cmot, mw, mt, mf, book, out,
+):  # fmt: skip
+    """Advance every env by ``dt`` in ``n_sub`` substeps, adding into ``book`` (zeroed by the caller)."""
+    h = dt / n_sub
+    am = np.empty((5, 5))
+    rhs = np.empty(5)
+    x = np.empty(5)
+    for i in range(state.shape[0]):
+        s = state[i]
+        b = book[i]
+        o = out[i]
+        o.balance_max_nm = 0.0
+        o.passes_max = 0
+        o.unconverged = 0
+        o.stall_event = False
+        for _ in range(n_sub):
+            _substep(
+                s, throttle[i], valve_cmd[i], brake_n[i], grade[i], h, ek, vk, hk, tk, wk, max_passes,
+                cw, cwot, cmot, mw, mt, mf, b, o, am, rhs, x,
+            )  # fmt: skip
+        b.residual_j = b.engine_work_j + b.freewheel_j - (
+            b.relief_j + b.valve17_j + b.channel_j + b.leakage_j + b.makeup_j + b.machine_friction_j
+            + b.carrier_drag_j + b.final_drive_j + b.rolling_j + b.aero_j + b.grade_j + b.brake_j
+            + b.kinetic_j + b.hydraulic_j + b.numerical_j
+        )  # fmt: skip

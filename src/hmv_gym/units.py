@@ -1,0 +1,54 @@
+"""Unit conversions and physical constants, defined once.
+
+Everything inside hmv_gym is SI (rad/s, N·m, Pa, m³, kg, s, W, J). The helpers
+below are for the edges only: files, plots and tables.
+"""
+
+from __future__ import annotations
+
+import math
+
+# --- physical constants -------------------------------------------------------
+GRAVITY_M_S2 = 9.80665
+ZERO_CELSIUS_K = 273.15
+
+# Gasoline (MODEL.md §4).
+GASOLINE_DENSITY_KG_L = 0.745
+GASOLINE_LHV_J_KG = 43.0e6
+# Carbon mass fraction ~0.866 (CH1.86): 0.866 * 44.01 / 12.011 kg CO2 per kg fuel.
+GASOLINE_CO2_KG_PER_KG = 0.866 * 44.01 / 12.011
+
+# --- conversions ----------------------------------------------------------------
+RPM_TO_RAD_S = 2.0 * math.pi / 60.0
+RAD_S_TO_RPM = 1.0 / RPM_TO_RAD_S
+KMH_TO_M_S = 1.0 / 3.6
+M_S_TO_KMH = 3.6
+MPH_TO_M_S = 0.44704
+BAR_TO_PA = 1.0e5
+MPA_TO_PA = 1.0e6
+CC_TO_M3 = 1.0e-6
+G_S_TO_KG_S = 1.0e-3
+
+
+def rpm(value: float) -> float:
+    """Convert a speed in rpm to rad/s."""
+    return value * RPM_TO_RAD_S
+
+
+def celsius(value: float) -> float:
+    """Convert a temperature in °C to K."""
+    return value + ZERO_CELSIUS_K
+
+
+def fuel_l_per_100km(fuel_kg: float, distance_m: float) -> float:
+    """Volumetric fuel consumption in L/100 km (nan for zero distance)."""
+    if distance_m <= 0.0:
+        return math.nan
+    return fuel_kg / GASOLINE_DENSITY_KG_L / (distance_m / 1.0e5)
+
+
+def co2_g_per_km(fuel_kg: float, distance_m: float) -> float:
+    """Tailpipe CO2 in g/km from the fuel's carbon content (nan for zero distance)."""
+    if distance_m <= 0.0:
+        return math.nan
+    return fuel_kg * GASOLINE_CO2_KG_PER_KG * 1.0e3 / (distance_m / 1.0e3)
