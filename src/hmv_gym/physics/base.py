@@ -96,8 +96,7 @@ def to_kernel(obj: Any, tuple_type: type, derived: Mapping[str, float] | None = 
 def from_mapping(cls: Callable[..., Any], data: Mapping[str, Any], where: str) -> Any:
     """Build dataclass ``cls`` from a mapping; an unknown key is an error naming it.
 
-    Integers are accepted for float fields; strings, lists and booleans are
-    not (a YAML ``1e5`` without a dot parses as a string, say so).
+    Integers are accepted for float fields; strings, lists and booleans are not.
     """
     assert dataclasses.is_dataclass(cls)
     hints = typing.get_type_hints(cls)
@@ -109,10 +108,7 @@ def from_mapping(cls: Callable[..., Any], data: Mapping[str, Any], where: str) -
         hint = hints[key]
         if hint is float:
             if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise ValueError(
-                    f"{where}.{key} = {value!r}: expected a number"
-                    + (" (YAML reads 1e5 as a string: write 1.0e5)" if isinstance(value, str) else "")
-                )
+                raise ValueError(f"{where}.{key} = {value!r}: expected a number")
             value = float(value)
         elif hint is bool:
             if not isinstance(value, bool):

@@ -22,6 +22,7 @@ from hmv_gym.physics.hydraulics import HydraulicParams
 from hmv_gym.physics.thermal import ThermalParams
 from hmv_gym.physics.variator import VariatorParams
 from hmv_gym.physics.vehicle import VehicleParams
+from hmv_gym.yamlio import load_yaml
 
 
 @dataclass(frozen=True)
@@ -90,12 +91,7 @@ def load_params(
     if isinstance(config, (str, os.PathLike)):
         path = Path(config)
         where = str(path)
-        if not path.is_file():
-            raise ValueError(f"config file {where!r}: no such file")
-        try:
-            data = yaml.safe_load(path.read_text(encoding="utf-8"))
-        except yaml.YAMLError as exc:
-            raise ValueError(f"config file {where!r}: not valid YAML ({exc})") from None
+        data = load_yaml(path)
         base_dir = path.parent
         if data is None:
             data = {}

@@ -1,0 +1,37 @@
+"""YAML reading with YAML 1.2 floats.
+
+PyYAML implements YAML 1.1, where ``1e5`` and ``2.0e7`` (no dot, or no sign in
+the exponent) are strings. Configs are written by people, so this loader adds
+the YAML 1.2 float rule on top of ``yaml.SafeLoader``; nothing else changes
+(no tags, no Python objects).
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class _Loader(yaml.SafeLoader):
+    pass
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)(?:[eE][-+]?[0-9]+)?$"),
+    list("-+0123456789."),
+)
+
+
+def load_yaml(path: str | Path) -> Any:
+    """Parse a YAML file; raises ``ValueError`` naming the file when it is not valid YAML."""
+    p = Path(path)
+    if not p.is_file():
+        raise ValueError(f"config file {str(p)!r}: no such file")
+    try:
+        return yaml.load(p.read_text(encoding="utf-8-sig"), Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.YAMLError as exc:
+        raise ValueError(f"config file {str(p)!r}: not valid YAML ({exc})") from None
