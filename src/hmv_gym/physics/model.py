@@ -69,7 +69,7 @@ class Powertrain:
         self.state = np.zeros(self.n_envs, dtype=STATE_DTYPE)
         self.book = np.zeros(self.n_envs, dtype=BOOK_DTYPE)
         self.out = np.zeros(self.n_envs, dtype=OUT_DTYPE)
-        self._book_flat = self.book.view(np.float64)
+        self._book_flat = self.book.view(np.float64).reshape(self.n_envs, -1)
         self.reset()
 
     def reset(self, mask: np.ndarray | None = None, speed_m_s: np.ndarray | float = 0.0) -> None:
@@ -132,14 +132,15 @@ class Powertrain:
             grade = _inputs("grade", grade, n, -1.0, 1.0)
             if not (isinstance(dt, (int, float)) and 1.0e-4 <= dt <= 10.0):
                 raise ValueError(f"Powertrain.step: dt = {dt!r}, expected seconds in [1e-4, 10]")
-        n_sub = max(1, int(round(dt / self.params.solver.substep_s)))
-        self._book_flat[:] = 0.0
-        ek, vk, hk, tk, wk = self._kernels
         step_kernel(
-            self.state, throttle, valve, brake_n, grade, float(dt), n_sub, ek, vk, hk, tk, wk,
-            self.params.solver.max_active_set_passes, *self._maps, self.book, self.out,
+            self.state, self.book, self._book_flat, self.out, throttle, valve, brake_n, grade,
+            float(dt), self.substeps(dt), self._kernels, self.params.solver.max_active_set_passes, self._maps,
         )  # fmt: skip
         return self.book
+
+    def substeps(self, dt: float) -> int:
+        """Number of implicit substeps a control step ``dt`` is cut into."""
+        return max(1, int(round(dt / self.params.solver.substep_s)))
 
     @property
     def speed_m_s(self) -> np.ndarray:

@@ -78,9 +78,10 @@ OUT_DTYPE = np.dtype(
 
 
 @jit
-def _substep(
-    s, thr, vcmd, brake_n, grade, h, ek, vk, hk, tk, wk, max_passes, cw, cwot, cmot, mw, mt, mf, b, o, am, rhs, x
-):  # noqa: E501
+def _substep(s, thr, vcmd, brake_n, grade, h, kt, max_passes, maps, b, o, am, rhs, x):
+    """One implicit substep of one env: ``s`` state, ``b`` book and ``o`` outputs (records)."""
+    ek, vk, hk, tk, wk = kt
+    cw, cwot, cmot, mw, mt, mf = maps
     a = vk.a_m3_rad
     dm = vk.dm_m3_rad
     ps = P_SCALE
@@ -261,30 +262,31 @@ def _substep(
 
 
 @jit
-def step_kernel(
-    state, throttle, valve_cmd, brake_n, grade, dt, n_sub, ek, vk, hk, tk, wk, max_passes,
-    cw, cwot, cmot, mw, mt, mf, book, out,
-):  # fmt: skip
-    """Advance every env by ``dt`` in ``n_sub`` substeps, adding into ``book`` (zeroed by the caller)."""
+def step_env(s, b, b_flat, o, thr, vcmd, brake_n, grade, dt, n_sub, kt, max_passes, maps, am, rhs, x):
+    """Advance one env by ``dt`` in ``n_sub`` substeps; ``b`` is rewritten with the step's book."""
+    b_flat[:] = 0.0
+    o.balance_max_nm = 0.0
+    o.passes_max = 0
+    o.unconverged = 0
+    o.stall_event = False
     h = dt / n_sub
+    for _ in range(n_sub):
+        _substep(s, thr, vcmd, brake_n, grade, h, kt, max_passes, maps, b, o, am, rhs, x)
+    b.residual_j = b.engine_work_j + b.freewheel_j - (
+        b.relief_j + b.valve17_j + b.channel_j + b.leakage_j + b.makeup_j + b.machine_friction_j
+        + b.carrier_drag_j + b.final_drive_j + b.rolling_j + b.aero_j + b.grade_j + b.brake_j
+        + b.kinetic_j + b.hydraulic_j + b.numerical_j
+    )  # fmt: skip
+
+
+@jit
+def step_kernel(state, book, book_flat, out, throttle, valve_cmd, brake_n, grade, dt, n_sub, kt, max_passes, maps):
+    """Advance every env by ``dt``: the batched physics core (inputs are arrays of shape (n_envs,))."""
     am = np.empty((5, 5))
     rhs = np.empty(5)
     x = np.empty(5)
     for i in range(state.shape[0]):
-        s = state[i]
-        b = book[i]
-        o = out[i]
-        o.balance_max_nm = 0.0
-        o.passes_max = 0
-        o.unconverged = 0
-        o.stall_event = False
-        for _ in range(n_sub):
-            _substep(
-                s, throttle[i], valve_cmd[i], brake_n[i], grade[i], h, ek, vk, hk, tk, wk, max_passes,
-                cw, cwot, cmot, mw, mt, mf, b, o, am, rhs, x,
-            )  # fmt: skip
-        b.residual_j = b.engine_work_j + b.freewheel_j - (
-            b.relief_j + b.valve17_j + b.channel_j + b.leakage_j + b.makeup_j + b.machine_friction_j
-            + b.carrier_drag_j + b.final_drive_j + b.rolling_j + b.aero_j + b.grade_j + b.brake_j
-            + b.kinetic_j + b.hydraulic_j + b.numerical_j
+        step_env(
+            state[i], book[i], book_flat[i], out[i], throttle[i], valve_cmd[i], brake_n[i], grade[i],
+            dt, n_sub, kt, max_passes, maps, am, rhs, x,
         )  # fmt: skip
