@@ -1,0 +1,192 @@
+"""``DriveBatch``: episodes of ``n_envs`` cars on drive cycles, stepped by one compiled call.
+
+Both environments are thin shells around this class: the single env is a
+``DriveBatch`` of one, the vector env one of N. It owns the physics core, the
+cycle table (all cycles concatenated, an offset and length per cycle), the
+per-env episode records and the output buffers the kernel writes.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from hmv_gym import cycles as cycles_mod
+from hmv_gym.cycles import Cycle
+from hmv_gym.envs.kernel import EPISODE_DTYPE, episode_kernel, episode_step_kernel, start_kernel, trace_at
+from hmv_gym.envs.spec import OBS_DIM, OBS_HIGH, OBS_LOW, REWARD_PARTS, EpisodeParams
+from hmv_gym.metrics import j2951_from_record
+from hmv_gym.physics import base
+from hmv_gym.physics.energy import BOOK_DTYPE, BOOK_FIELDS, shares
+from hmv_gym.physics.model import Powertrain
+from hmv_gym.physics.params import PowertrainParams, load_params
+from hmv_gym.units import ZERO_CELSIUS_K, co2_g_per_km, fuel_l_per_100km
+
+BOOK_NAMES = tuple(name for name, _ in BOOK_FIELDS)
+
+CycleLike = str | Cycle
+
+
+def episode_params(value: EpisodeParams | Mapping[str, Any] | None) -> EpisodeParams:
+    """Build :class:`EpisodeParams` from a mapping (unknown keys are an error) or pass it through."""
+    if value is None:
+        return EpisodeParams()
+    if isinstance(value, EpisodeParams):
+        return value
+    if not isinstance(value, Mapping):
+        raise ValueError(f"episode_params = {value!r}: expected a mapping of {sorted(EpisodeParams.__annotations__)}")
+    return base.from_mapping(EpisodeParams, value, "episode_params")
+
+
+class DriveBatch:
+    """``n_envs`` episodes; env ``i`` drives ``cycles[i % len(cycles)]``."""
+
+    def __init__(
+        self,
+        n_envs: int,
+        cycles: CycleLike | Sequence[CycleLike] = "wltc_3b",
+        dt: float = 0.1,
+        config: Any = None,
+        episode: EpisodeParams | Mapping[str, Any] | None = None,
+    ) -> None:
+        """Build the batch; ``config`` as accepted by :func:`~hmv_gym.physics.params.load_params`."""
+        if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not (0.01 <= dt <= 1.0) or not math.isfinite(dt):
+            raise ValueError(f"dt = {dt!r}: expected a control step in seconds within [0.01, 1.0]")
+        self.dt = float(dt)
+        self.params: PowertrainParams = load_params(config)
+        self.episode_params = episode_params(episode)
+        self.pt = Powertrain(self.params, n_envs)
+        self.n_envs = self.pt.n_envs
+        self.n_sub = self.pt.substeps(self.dt)
+        self._k_ep = episode_kernel(self.episode_params, self.params)
+        self.episodes = np.zeros(self.n_envs, dtype=EPISODE_DTYPE)
+        self.totals = np.zeros(self.n_envs, dtype=BOOK_DTYPE)
+        self._totals_flat = self.totals.view(np.float64).reshape(self.n_envs, -1)
+        self.obs = np.zeros((self.n_envs, OBS_DIM), dtype=np.float32)
+        self.reward = np.zeros(self.n_envs)
+        self.parts = np.zeros((self.n_envs, len(REWARD_PARTS)))
+        self.terminated = np.zeros(self.n_envs, dtype=np.bool_)
+        self.brake_n = np.zeros(self.n_envs)
+        self.set_cycles(cycles)
+
+    # --- cycles ---------------------------------------------------------------------------
+    def set_cycles(self, cycles: CycleLike | Sequence[CycleLike]) -> None:
+        """Replace the cycle table; takes effect for each env at its next reset."""
+        items = [cycles] if isinstance(cycles, (str, Cycle)) or not isinstance(cycles, Sequence) else list(cycles)
+        if not items:
+            raise ValueError("cycle: expected a cycle or a non-empty list of cycles")
+        self.cycles = [cycles_mod.load(c) for c in items]
+        self.env_cycle = np.arange(self.n_envs) % len(self.cycles)
+        self._cyc_t = np.concatenate([c.time_s for c in self.cycles])
+        self._cyc_v = np.concatenate([c.speed_mps for c in self.cycles])
+        self._cyc_g = np.concatenate([c.grade for c in self.cycles])
+        self._cyc_len = np.array([c.time_s.size for c in self.cycles], dtype=np.int64)
+        self._cyc_off = np.concatenate([[0], np.cumsum(self._cyc_len)[:-1]]).astype(np.int64)
+        self._cyc_dur = np.array([c.duration_s for c in self.cycles])
+
+    def cycle_of(self, i: int) -> Cycle:
+        """The cycle env ``i`` is driving."""
+        return self.cycles[int(self.episodes["cycle"][i])]
+
+    # --- episodes -------------------------------------------------------------------------
+    def reset(self, mask: np.ndarray | None = None) -> None:
+        """Start new episodes for the envs in ``mask`` (all by default): at rest, or moving with the trace."""
+        mask = np.ones(self.n_envs, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
+        idx = np.flatnonzero(mask)
+        self.episodes[idx] = np.zeros((), dtype=EPISODE_DTYPE)
+        self.episodes["cycle"][idx] = self.env_cycle[idx]
+        v0 = np.array([self.cycles[c].speed_mps[0] for c in self.env_cycle])
+        self.pt.reset(mask, speed_m_s=v0)
+        self._totals_flat[idx] = 0.0
+        self.terminated[idx] = False
+        start_kernel(
+            mask, self.episodes, self.pt.state, self._cyc_t, self._cyc_v, self._cyc_g, self._cyc_off,
+            self._cyc_len, self._cyc_dur, self.dt, self._k_ep, OBS_LOW, OBS_HIGH, self.obs,
+        )  # fmt: skip
+
+    def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:
+        """One control step of the active envs; inputs are float64 arrays in [0, 1], shape (n_envs,)."""
+        pt = self.pt
+        episode_step_kernel(
+            active, throttle, valve, self.episodes, pt.state, pt.book, pt._book_flat, pt.out, self._totals_flat,
+            self._cyc_t, self._cyc_v, self._cyc_g, self._cyc_off, self._cyc_len, self._cyc_dur,
+            self.dt, self.n_sub, pt._kernels, self.params.solver.max_active_set_passes, pt._maps, self._k_ep,
+            OBS_LOW, OBS_HIGH, self.obs, self.reward, self.parts, self.terminated, self.brake_n,
+        )  # fmt: skip
+
+    # --- reporting ------------------------------------------------------------------------
+    def ref_speed(self, i: int) -> float:
+        """Trace speed (m/s) of env ``i`` now."""
+        c = int(self.episodes["cycle"][i])
+        return float(
+            trace_at(
+                self._cyc_t, self._cyc_v, int(self._cyc_off[c]), int(self._cyc_len[c]), float(self.episodes["t_s"][i])
+            )
+        )
+
+    def step_info(self, i: int) -> dict[str, Any]:
+        """The per-step ``info`` of env ``i`` (SI units; see the env docstring)."""
+        s = self.pt.state[i]
+        book = self.pt.book[i]
+        return {
+            "fuel_g": float(book["fuel_kg"]) * 1.0e3,
+            "energy": dict(zip(BOOK_NAMES, book.tolist(), strict=True)),
+            "speed_mps": float(s["w8"]) * self.params.vehicle.speed_per_output_rad_s,
+            "ref_speed_mps": self.ref_speed(i),
+            "engine_speed_rad_s": float(s["w1"]),
+            "carrier_speed_rad_s": float(s["wc"]),
+            "output_speed_rad_s": float(s["w8"]),
+            "p1_pa": float(s["p1"]),
+            "p2_pa": float(s["p2"]),
+            "oil_temp_c": float(s["oil_temp_k"]) - ZERO_CELSIUS_K,
+            "throttle": float(self.episodes["last_throttle"][i]),
+            "valve": float(s["valve"]),
+            "brake_n": float(self.brake_n[i]),
+            "engine_torque_nm": float(self.pt.out["engine_torque_nm"][i]),
+            "stalled": bool(s["stalled"]),
+            "reward_parts": dict(zip(REWARD_PARTS, self.parts[i].tolist(), strict=True)),
+        }
+
+    def summary(self, i: int) -> dict[str, Any]:
+        """The episode summary of env ``i`` (complete once its episode has ended)."""
+        ep = self.episodes[i]
+        total = dict(zip(BOOK_NAMES, self.totals[i].tolist(), strict=True))
+        cyc = self.cycle_of(i)
+        fuel = float(ep["fuel_kg"])
+        dist = float(ep["distance_m"])
+        return {
+            "cycle": cyc.name,
+            "duration_s": float(ep["t_s"]),
+            "completed": bool(ep["t_s"] >= cyc.duration_s - 1.0e-9),
+            "fuel_g": fuel * 1.0e3,
+            "distance_km": dist / 1.0e3,
+            "target_distance_km": cyc.distance_m / 1.0e3,
+            "fuel_l_per_100km": fuel_l_per_100km(fuel, dist),
+            "co2_g_per_km": co2_g_per_km(fuel, dist),
+            "time_outside_band_s": float(ep["outside_counted_s"]),
+            "time_outside_band_total_s": float(ep["outside_s"]),
+            "j2951": j2951_from_record(ep),
+            "relief_j": total["relief_j"],
+            "valve17_j": total["valve17_j"],
+            "max_oil_temp_c": float(ep["max_oil_k"]) - ZERO_CELSIUS_K,
+            "max_engine_rpm": float(ep["max_engine_rad_s"]) * 30.0 / math.pi,
+            "stalled": bool(ep["stalled"]),
+            "overheated": bool(ep["overheated"]),
+            "energy": total,
+            "energy_shares": shares(total),
+            "steps": int(ep["steps"]),
+        }
+
+    def describe(self) -> dict[str, Any]:
+        """The configuration of the batch, for run folders and leaderboards."""
+        return {
+            "dt": self.dt,
+            "substeps": self.n_sub,
+            "cycles": [c.name for c in self.cycles],
+            "params": self.params.to_dict(),
+            "episode_params": dataclasses.asdict(self.episode_params),
+        }

@@ -1,0 +1,261 @@
+"""``HMVariator-v0``: a car with the hydro-mechanical differential variator on a drive cycle."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from hmv_gym.envs.batch import CycleLike, DriveBatch
+from hmv_gym.envs.spec import OBS_HIGH, OBS_LOW, EpisodeParams
+
+ENV_ID = "HMVariator-v0"
+
+
+def action_error(action: Any, problem: str) -> ValueError:
+    """The one error every bad action gets: the action, the problem and the expected space."""
+    text = repr(action)
+    if len(text) > 120:
+        text = text[:117] + "..."
+    return ValueError(
+        f"{ENV_ID}: action {text} {problem}; expected finite numbers in Box(-1.0, 1.0, (2,), float32) "
+        "[throttle, valve 17 command]"
+    )
+
+
+def parse_action(action: Any) -> tuple[float, float, int]:
+    """Validate one action; returns ``(throttle, valve)`` in [0, 1] and how many entries were clipped."""
+    if type(action) is np.ndarray and action.shape == (2,) and action.dtype.kind == "f":
+        a0 = float(action[0])
+        a1 = float(action[1])
+    else:
+        if isinstance(action, (str, bytes)):
+            raise action_error(action, "is a string")
+        arr = np.asarray(action)
+        if arr.dtype.kind not in "fiu":
+            raise action_error(action, f"has dtype {arr.dtype}")
+        if arr.shape != (2,):
+            raise action_error(action, f"has shape {arr.shape}")
+        a0 = float(arr[0])
+        a1 = float(arr[1])
+    if not (math.isfinite(a0) and math.isfinite(a1)):
+        raise action_error(action, "contains NaN or inf")
+    clipped = 0
+    if not -1.0 <= a0 <= 1.0:
+        a0 = min(max(a0, -1.0), 1.0)
+        clipped += 1
+    if not -1.0 <= a1 <= 1.0:
+        a1 = min(max(a1, -1.0), 1.0)
+        clipped += 1
+    return 0.5 * (a0 + 1.0), 0.5 * (a1 + 1.0), clipped
+
+
+class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
+    """Drive a car with a hydro-mechanical differential variator along a drive cycle, on little fuel.
+
+    ## Description
+
+    A 1500 kg car with a 2.0 L gasoline engine and the self-actuated variator
+    of Salakhov et al. (planetary stage, gear pump and gear motor on one
+    carrier on a freewheel, relief valve 16, shutoff valve 17) follows a
+    regulatory speed trace. The agent sets the throttle and valve 17; the
+    variator's ratio follows from its own torque balance (under drive torque
+    it holds the fixed ratio K, see docs/physics.md), the friction brakes are
+    automatic. The physics is `hmv_gym.physics`, SI units throughout.
+
+    ## Action Space
+
+    `Box(-1, 1, (2,), float32)`, each entry mapped linearly onto [0, 1]:
+
+    | Num | Action | -1 | +1 |
+    |-----|--------|----|----|
+    | 0 | throttle | closed | wide open |
+    | 1 | valve 17 command | shut (drive) | fully open (loop interrupted, neutral) |
+
+    Finite values outside the box are clipped and counted in
+    `info["clipped_actions"]`. NaN, inf, a wrong shape, a non-numeric dtype
+    or a string raise `ValueError` naming the action and the space, and leave
+    the env's state untouched. The valve follows its command through a 30 ms
+    actuator lag, the engine's load through an 80 ms lag.
+
+    ## Observation Space
+
+    `Box(low, high, (17,), float32)`, each value divided by its scale and clipped:
+
+    | Num | Observation | Unit | Scale | Min | Max |
+    |-----|-------------|------|-------|-----|-----|
+    | 0 | vehicle speed | m/s | / 40 | 0 | 2 |
+    | 1 | trace speed now | m/s | / 40 | 0 | 2 |
+    | 2-6 | trace speed in +1, +2, +3, +5, +10 s | m/s | / 40 | 0 | 2 |
+    | 7 | engine speed | rad/s | / max engine speed (680.7) | -0.5 | 1.5 |
+    | 8 | carrier speed | rad/s | / max engine speed | -0.5 | 1.5 |
+    | 9 | output (sun 8) speed | rad/s | x K / max engine speed | -0.5 | 1.5 |
+    | 10 | p1, pump delivery pressure | Pa | / relief pressure | -0.1 | 1.5 |
+    | 11 | p2, motor inlet pressure | Pa | / relief pressure | -0.1 | 1.5 |
+    | 12 | oil temperature | K | (T - ambient) / (limit - ambient) | -1 | 2 |
+    | 13 | valve 17 opening | - | 1 = open | 0 | 1 |
+    | 14 | last throttle | - | | 0 | 1 |
+    | 15 | road grade | - | / 0.35 | -1 | 1 |
+    | 16 | fraction of the cycle done | - | time / duration | 0 | 1 |
+
+    ## Rewards
+
+    `reward = fuel + band + stall + oil + overspeed`, each part in
+    `info["reward_parts"]`, weights in `EpisodeParams` (`episode_params=`):
+
+    * fuel: `-1` per gram of fuel burnt in the step;
+    * band: `-5` per km/h outside the trace band per second, and `-1` per
+      second outside at all. The band is the regulations' (UN GTR 15,
+      40 CFR 86.115): the trace's lowest and highest speed within +-1 s,
+      widened by +-2 km/h;
+    * stall: `-200` once, when the engine stalls;
+    * oil: `-10` per kelvin above the oil limit (120 °C) per second;
+    * overspeed: `-10` per second with the engine above 6500 rpm.
+
+    Inside the band and within the limits only the fuel term acts, so of two
+    policies that both keep to the band the one that burns less fuel earns
+    the higher return.
+
+    ## Starting State
+
+    Engine idling at 800 rpm, car at rest, valve 17 open, oil at 60 °C.
+    A cycle that starts moving starts with the car at the trace's speed,
+    the engine where the held carrier puts it and valve 17 shut. The env is
+    deterministic: the seed only seeds `self.np_random` for wrappers.
+
+    ## Episode End
+
+    1. Termination: the cycle's last point is reached. The task is the finite
+       cycle, and time is in the observation (entry 16), so the end is a true
+       terminal state and a value function must not bootstrap past it.
+    2. Termination: the engine stalls (`terminate_on_stall`, default true).
+       A stalled engine cannot restart by itself; the state is absorbing.
+    3. Termination: the oil exceeds its limit (`terminate_on_overheat`,
+       default true).
+    4. Truncation: only when a `TimeLimit` wrapper is added by the user
+       (`max_episode_steps`); the env itself never truncates.
+
+    On the last step `info["episode_summary"]` holds the fuel (g, L/100 km,
+    CO2 g/km), distance, time outside the band (not counting time behind the
+    trace at full throttle, as the regulations allow), the SAE J2951 metrics,
+    relief and valve-17 energy, maximum oil temperature and the whole energy
+    book.
+
+    Friction brakes: when the car is faster than the next trace point, the
+    brake closes the gap in 0.5 s and adds the trace's deceleration beyond
+    coasting; while the trace stands still a 3000 N hold brake keeps the car.
+
+    ## Arguments
+
+    * `cycle`: a name from `hmv_gym.cycles.available()`, a CSV path or a
+      `Cycle` (default `"wltc_3b"`);
+    * `dt`: control step in seconds (default 0.1);
+    * `config`: a YAML path or a nested dict overriding the physical
+      parameters (`configs/default.yaml` lists them);
+    * `episode_params`: reward weights, brake and episode-end rules
+      (`hmv_gym.envs.EpisodeParams` or a dict);
+    * `render_mode`: `"rgb_array"` (a dashboard image) or `"human"` (shows
+      it with matplotlib, or saves `hmvariator.png` on a headless machine).
+
+    ## Version History
+
+    * v0: initial version.
+    """
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 10}
+
+    def __init__(
+        self,
+        cycle: CycleLike = "wltc_3b",
+        dt: float = 0.1,
+        config: Any = None,
+        render_mode: str | None = None,
+        episode_params: EpisodeParams | dict[str, Any] | None = None,
+    ) -> None:
+        """Build the env (see the class docstring for the arguments)."""
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode = {render_mode!r}: expected one of {self.metadata['render_modes']} or None")
+        self.render_mode = render_mode
+        self.batch = DriveBatch(1, cycle, dt=dt, config=config, episode=episode_params)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+        self.observation_space = gym.spaces.Box(OBS_LOW, OBS_HIGH, dtype=np.float32)
+        self._thr = np.zeros(1)
+        self._valve = np.ones(1)
+        self._active = np.ones(1, dtype=np.bool_)
+        self._clipped = 0
+        self._needs_reset = True
+        self._history: list[tuple[float, ...]] = []
+
+    @property
+    def cycle(self):  # type: ignore[no-untyped-def]
+        """The cycle of the current episode."""
+        return self.batch.cycle_of(0)
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):  # type: ignore[override]
+        """Start an episode at the beginning of the cycle; ``options={"cycle": ...}`` switches cycle."""
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
+            raise ValueError(f"{ENV_ID}: reset seed = {seed!r}, expected None or an integer >= 0")
+        if options is not None:
+            if not isinstance(options, dict) or set(options) - {"cycle"}:
+                raise ValueError(f"{ENV_ID}: reset options = {options!r}, expected None or {{'cycle': name or path}}")
+            if "cycle" in options:
+                self.batch.set_cycles(options["cycle"])
+        super().reset(seed=seed)
+        self.batch.reset()
+        self._clipped = 0
+        self._needs_reset = False
+        self._history.clear()
+        if self.render_mode is not None:
+            self._record()
+        return self.batch.obs[0].copy(), {"cycle": self.cycle.name}
+
+    def step(self, action: Any):  # type: ignore[override]
+        """Advance 0.1 s (``dt``); see the class docstring."""
+        throttle, valve, clipped = parse_action(action)
+        if self._needs_reset:
+            raise RuntimeError(f"{ENV_ID}: step() called before reset() or after the episode ended; call reset()")
+        self._clipped += clipped
+        self._thr[0] = throttle
+        self._valve[0] = valve
+        b = self.batch
+        b.step(self._thr, self._valve, self._active)
+        terminated = bool(b.terminated[0])
+        info = b.step_info(0)
+        info["valve_command"] = valve
+        info["clipped_actions"] = self._clipped
+        if terminated:
+            info["episode_summary"] = b.summary(0)
+            self._needs_reset = True
+        if self.render_mode is not None:
+            self._record()
+            if self.render_mode == "human":
+                self.render()
+        return b.obs[0].copy(), float(b.reward[0]), terminated, False, info
+
+    def _record(self) -> None:
+        b = self.batch
+        s = b.pt.state[0]
+        self._history.append(
+            (
+                float(b.episodes["t_s"][0]), float(s["w8"]) * b.params.vehicle.speed_per_output_rad_s, b.ref_speed(0),
+                float(s["w1"]), float(b.pt.out["engine_torque_nm"][0]), float(s["wc"]), float(s["p1"]),
+                float(s["p2"]), float(s["oil_temp_k"]), float(b.episodes["last_throttle"][0]), float(s["valve"]),
+            )
+        )  # fmt: skip
+
+    def render(self):  # type: ignore[no-untyped-def]
+        """The dashboard: speed and trace, engine operating points on the BSFC map, carrier, pressures, oil."""
+        if self.render_mode is None:
+            gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' to gym.make")
+            return None
+        from hmv_gym.envs.render import dashboard
+
+        image = dashboard(np.array(self._history), self.batch.pt.engine_map, self.batch.params, self.cycle)
+        if self.render_mode == "human":
+            from hmv_gym.envs.render import show
+
+            show(image)
+            return None
+        return image

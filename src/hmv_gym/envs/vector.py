@@ -1,0 +1,139 @@
+"""The native vector env: N cars on one batched physics core, next-step autoreset."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+
+from hmv_gym.envs.batch import CycleLike, DriveBatch
+from hmv_gym.envs.hmvariator import ENV_ID, HMVariatorEnv
+from hmv_gym.envs.spec import OBS_HIGH, OBS_LOW, EpisodeParams
+
+
+class HMVariatorVectorEnv(VectorEnv):
+    """``num_envs`` copies of HMVariator-v0 stepped together by one compiled call.
+
+    Same physics, observation, reward and episode rules as
+    :class:`~hmv_gym.envs.hmvariator.HMVariatorEnv` (whose docstring is the
+    spec); env ``i`` drives ``cycle[i % len(cycle)]`` when ``cycle`` is a list.
+    Autoreset mode is next-step: the step after an env's episode ended
+    resets it, ignores its action and returns its first observation with
+    reward 0. ``infos`` holds per-env arrays (``fuel_g``, ``speed_mps``,
+    ``ref_speed_mps``, ``residual_j``, ``clipped_actions``) and, for the envs
+    whose episode ended, ``episode_summary`` (an object array; mask
+    ``_episode_summary``).
+    """
+
+    metadata = {"render_modes": [], "autoreset_mode": AutoresetMode.NEXT_STEP}
+
+    def __init__(
+        self,
+        num_envs: int = 1,
+        cycle: CycleLike | Sequence[CycleLike] = "wltc_3b",
+        dt: float = 0.1,
+        config: Any = None,
+        render_mode: str | None = None,
+        episode_params: EpisodeParams | dict[str, Any] | None = None,
+    ) -> None:
+        """Build ``num_envs`` envs (see :class:`HMVariatorEnv` for the other arguments)."""
+        if render_mode is not None:
+            raise ValueError(f"render_mode = {render_mode!r}: the vector env does not render; use HMVariator-v0")
+        if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
+            raise ValueError(f"num_envs = {num_envs!r}: expected an integer >= 1")
+        self.num_envs = int(num_envs)
+        self.batch = DriveBatch(self.num_envs, cycle, dt=dt, config=config, episode=episode_params)
+        self.single_action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+        self.single_observation_space = gym.spaces.Box(OBS_LOW, OBS_HIGH, dtype=np.float32)
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.render_mode = None
+        self.spec = None
+        self._autoreset = np.zeros(self.num_envs, dtype=np.bool_)
+        self._clipped = np.zeros(self.num_envs, dtype=np.int64)
+        self._started = False
+
+    def reset(self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None):  # type: ignore[override]
+        """Reset every env; ``options={"cycle": ...}`` replaces the cycle table."""
+        seeds = seed if isinstance(seed, list) else [seed]
+        for s in seeds:
+            if s is not None and (isinstance(s, bool) or not isinstance(s, (int, np.integer)) or s < 0):
+                raise ValueError(
+                    f"{ENV_ID} vector env: reset seed = {seed!r}, expected None, an integer >= 0 or a list"
+                )
+        if options is not None:
+            if not isinstance(options, dict) or set(options) - {"cycle"}:
+                raise ValueError(f"{ENV_ID} vector env: reset options = {options!r}, expected None or {{'cycle': ...}}")
+            if "cycle" in options:
+                self.batch.set_cycles(options["cycle"])
+        if isinstance(seed, list):
+            super().reset(seed=seed[0] if seed else None)
+        else:
+            super().reset(seed=seed)
+        self.batch.reset()
+        self._autoreset[:] = False
+        self._clipped[:] = 0
+        self._started = True
+        return self.batch.obs.copy(), {}
+
+    def _actions(self, actions: Any) -> tuple[np.ndarray, np.ndarray]:
+        if isinstance(actions, (str, bytes)):
+            raise ValueError(
+                f"{ENV_ID} vector env: actions {actions!r} is a string; expected shape ({self.num_envs}, 2)"
+            )
+        arr = np.asarray(actions)
+        if arr.dtype.kind not in "fiu" or arr.shape != (self.num_envs, 2):
+            raise ValueError(
+                f"{ENV_ID} vector env: actions with shape {arr.shape} and dtype {arr.dtype}; expected finite numbers "
+                f"of shape ({self.num_envs}, 2) in [-1, 1] [throttle, valve 17 command]"
+            )
+        arr = arr.astype(np.float64)
+        if not np.all(np.isfinite(arr)):
+            bad = np.argwhere(~np.isfinite(arr))[0]
+            raise ValueError(
+                f"{ENV_ID} vector env: actions[{bad[0]}, {bad[1]}] = {arr[bad[0], bad[1]]!r}; expected finite numbers"
+            )
+        out = (arr < -1.0) | (arr > 1.0)
+        self._clipped += out.sum(axis=1)
+        arr = np.clip(arr, -1.0, 1.0)
+        return 0.5 * (arr[:, 0] + 1.0), 0.5 * (arr[:, 1] + 1.0)
+
+    def step(self, actions: Any):  # type: ignore[override]
+        """Step every env; envs whose episode ended last step are reset instead."""
+        if not self._started:
+            raise RuntimeError(f"{ENV_ID} vector env: step() called before reset()")
+        throttle, valve = self._actions(actions)
+        b = self.batch
+        resetting = self._autoreset.copy()
+        if resetting.any():
+            b.reset(resetting)
+            self._clipped[resetting] = 0
+        active = ~resetting
+        b.step(throttle, valve, active)
+        rewards = np.where(active, b.reward, 0.0)
+        terminated = b.terminated & active
+        truncated = np.zeros(self.num_envs, dtype=np.bool_)
+        infos: dict[str, Any] = {
+            "fuel_g": np.where(active, b.pt.book["fuel_kg"] * 1.0e3, 0.0),
+            "speed_mps": b.pt.speed_m_s.copy(),
+            "ref_speed_mps": np.array([b.ref_speed(i) for i in range(self.num_envs)]) if self.num_envs <= 64 else None,
+            "residual_j": np.where(active, b.pt.book["residual_j"], 0.0),
+            "clipped_actions": self._clipped.copy(),
+        }
+        if infos["ref_speed_mps"] is None:
+            del infos["ref_speed_mps"]
+        if terminated.any():
+            summaries = np.full(self.num_envs, None, dtype=object)
+            for i in np.flatnonzero(terminated):
+                summaries[i] = b.summary(int(i))
+            infos["episode_summary"] = summaries
+            infos["_episode_summary"] = terminated.copy()
+        self._autoreset = terminated | truncated
+        return b.obs.copy(), rewards, terminated, truncated, infos
+
+
+__all__ = ["HMVariatorEnv", "HMVariatorVectorEnv"]
