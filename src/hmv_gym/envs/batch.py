@@ -73,6 +73,15 @@ class DriveBatch:
         self.brake_n = np.zeros(self.n_envs)
         self.set_cycles(cycles)
 
+    def __getstate__(self) -> dict[str, Any]:
+        state = self.__dict__.copy()
+        del state["_totals_flat"]  # a view of totals: rebuilt on unpickling
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update(state)
+        self._totals_flat = self.totals.view(np.float64).reshape(self.n_envs, -1)
+
     # --- cycles ---------------------------------------------------------------------------
     def set_cycles(self, cycles: CycleLike | Sequence[CycleLike]) -> None:
         """Replace the cycle table; takes effect for each env at its next reset."""

@@ -95,7 +95,7 @@ class HMVariatorVectorEnv(VectorEnv):
         if not np.all(np.isfinite(arr)):
             bad = np.argwhere(~np.isfinite(arr))[0]
             raise ValueError(
-                f"{ENV_ID} vector env: actions[{bad[0]}, {bad[1]}] = {arr[bad[0], bad[1]]!r}; expected finite numbers"
+                f"{ENV_ID} vector env: actions[{bad[0]}, {bad[1]}] = {float(arr[bad[0], bad[1]])}; expected finite numbers"
             )
         out = (arr < -1.0) | (arr > 1.0)
         self._clipped += out.sum(axis=1)

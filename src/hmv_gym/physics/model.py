@@ -72,6 +72,15 @@ class Powertrain:
         self._book_flat = self.book.view(np.float64).reshape(self.n_envs, -1)
         self.reset()
 
+    def __getstate__(self) -> dict:
+        state = self.__dict__.copy()
+        del state["_book_flat"]  # a view of book: rebuilt on unpickling, or it would be a copy
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._book_flat = self.book.view(np.float64).reshape(self.n_envs, -1)
+
     def reset(self, mask: np.ndarray | None = None, speed_m_s: np.ndarray | float = 0.0) -> None:
         """Put the envs in ``mask`` (all by default) at idle, valve 17 open, car at ``speed_m_s``.
 

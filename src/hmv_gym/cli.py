@@ -1,0 +1,185 @@
+"""The ``hmv-gym`` command: ``simulate`` a policy over a cycle, list the ``cycles``.
+
+Errors are one line on stderr (``hmv-gym: error: ...``) and exit code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from hmv_gym.physics.energy import SINK_TERMS
+
+ENERGY_LABELS = {
+    "engine_loss_j": "engine (heat, exhaust, friction)",
+    "relief_j": "relief valve 16",
+    "valve17_j": "valve 17 (launch slip)",
+    "channel_j": "channel 22",
+    "leakage_j": "pump and motor leakage",
+    "makeup_j": "make-up valves (cavitation)",
+    "machine_friction_j": "pump and motor friction",
+    "carrier_drag_j": "carrier drag",
+    "final_drive_j": "final drive",
+    "rolling_j": "rolling resistance",
+    "aero_j": "aerodynamic drag",
+    "grade_j": "grade",
+    "brake_j": "friction brakes",
+    "kinetic_j": "kinetic energy left",
+    "hydraulic_j": "hydraulic storage left",
+    "numerical_j": "numerical damping",
+}
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file, so no half-written file is ever left."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)
+
+
+def make_policy(name: str, env: Any, seed: int = 0) -> Any:
+    """A policy by name: ``passive``, ``random``, or a path to a saved PPO run."""
+    from hmv_gym.baselines import PassiveDriver, RandomPolicy
+
+    if name == "passive":
+        return PassiveDriver.for_env(env)
+    if name == "random":
+        return RandomPolicy(seed=seed)
+    path = Path(name)
+    if path.exists():
+        from hmv_gym.rl.policy import load_policy
+
+        return load_policy(path)
+    raise ValueError(f"--policy {name!r}: expected passive, random or the path of a saved PPO run")
+
+
+def format_summary(s: dict[str, Any]) -> str:
+    """The table ``hmv-gym simulate`` prints."""
+    j = s["j2951"]
+    lines = [
+        f"cycle                     {s['cycle']}{'' if s['completed'] else '  (NOT COMPLETED)'}",
+        f"distance                  {s['distance_km']:.3f} km of {s['target_distance_km']:.3f} km",
+        f"fuel                      {s['fuel_l_per_100km']:.2f} L/100 km   {s['fuel_g']:.1f} g   "
+        f"{s['fuel_g'] / max(s['distance_km'], 1e-9):.1f} g/km",
+        f"CO2                       {s['co2_g_per_km']:.1f} g/km",
+        f"time outside the band     {s['time_outside_band_s']:.1f} s (not counting full throttle; "
+        f"{s['time_outside_band_total_s']:.1f} s in all)",
+        f"SAE J2951                 ER {j['ER']:+.2f} %  DR {j['DR']:+.2f} %  EER {j['EER']:+.2f} %  "
+        f"ASCR {j['ASCR']:+.2f} %  IWR {j['IWR']:+.2f} %  RMSSE {j['RMSSE_kmh']:.2f} km/h",
+        f"max oil temperature       {s['max_oil_temp_c']:.1f} °C   max engine speed {s['max_engine_rpm']:.0f} rpm",
+        f"engine stalled            {'yes' if s['stalled'] else 'no'}",
+        "",
+        "where the fuel's energy went (share of the fuel's chemical energy)",
+    ]
+    e = s["energy"]
+    fuel = e["fuel_j"]
+    rows = [("engine_loss_j", fuel - e["engine_work_j"])] + [(k, e[k]) for k in SINK_TERMS]
+    for key, value in rows:
+        if abs(value) > 1e-4 * fuel:
+            lines.append(f"  {ENERGY_LABELS[key]:<34} {value / 1e6:9.3f} MJ  {100 * value / fuel:6.2f} %")
+    lines.append(f"  {'fuel (lower heating value)':<34} {fuel / 1e6:9.3f} MJ  100.00 %")
+    lines.append(
+        f"energy book residual      {e['residual_j']:.2e} J "
+        f"({abs(e['residual_j']) / max(abs(e['engine_work_j']), 1e-9):.1e} of the engine work)"
+    )
+    return "\n".join(lines)
+
+
+def _simulate(args: argparse.Namespace) -> int:
+    import gymnasium as gym
+
+    import hmv_gym  # noqa: F401  (registers the env)
+    from hmv_gym.evaluation import run_episode
+    from hmv_gym.plots import episode_figure
+
+    env = gym.make("HMVariator-v0", cycle=args.cycle, dt=args.dt, config=args.config).unwrapped
+    policy = make_policy(args.policy, env, seed=args.seed)
+    bar = None
+    progress = None
+    if not args.quiet:
+        from tqdm import tqdm
+
+        bar = tqdm(total=100, desc=f"{args.policy} on {env.cycle.name}", unit="%", file=sys.stderr, leave=False, disable=None,
+                   bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}")  # fmt: skip
+
+        def progress(frac: float) -> None:
+            bar.n = round(100 * frac)
+            bar.refresh()
+
+    episode = run_episode(env, policy, seed=args.seed, record=args.plot is not None, progress=progress)
+    if bar is not None:
+        bar.close()
+    s = episode.summary
+    print(f"hmv-gym simulate --policy {args.policy} --cycle {args.cycle} (dt {args.dt} s)")
+    print(format_summary(s))
+    if args.json is not None:
+        write_atomic(Path(args.json), json.dumps({"policy": args.policy, "seed": args.seed, **s}, indent=2,
+                                                 default=_json_default) + "\n")  # fmt: skip
+        print(f"summary written to {args.json}")
+    if args.plot is not None:
+        episode_figure({args.policy: episode.trace}, env.batch.pt.engine_map,
+                       f"{args.policy} on {env.cycle.name}: {s['fuel_l_per_100km']:.2f} L/100 km", args.plot)  # fmt: skip
+        print(f"figure written to {args.plot}")
+    return 0
+
+
+def _json_default(value: Any) -> Any:
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    raise TypeError(f"not JSON serialisable: {value!r}")
+
+
+def _cycles(args: argparse.Namespace) -> int:
+    from hmv_gym import cycles
+
+    print(f"{'name':<18} {'duration':>9} {'distance':>10} {'max speed':>11}  source")
+    for name in cycles.available():
+        c = cycles.load(name)
+        print(
+            f"{name:<18} {c.duration_s:>7.0f} s {c.distance_m / 1000:>7.3f} km {c.max_speed_kmh:>7.1f} km/h  {c.source}"
+        )
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``hmv-gym``."""
+    parser = argparse.ArgumentParser(prog="hmv-gym", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    sim = sub.add_parser("simulate", help="drive one cycle with a policy and print the fuel and drive quality")
+    sim.add_argument("--policy", default="passive", help="passive, random, or a saved PPO run folder")
+    sim.add_argument("--cycle", default="wltc_3b", help="a name from 'hmv-gym cycles' or a CSV file")
+    sim.add_argument("--dt", type=float, default=0.1, help="control step in seconds (default 0.1)")
+    sim.add_argument("--config", default=None, help="YAML file overriding physical parameters")
+    sim.add_argument("--seed", type=int, default=0)
+    sim.add_argument("--plot", default=None, help="write a PNG figure of the drive here")
+    sim.add_argument("--json", default=None, help="write the episode summary as JSON here")
+    sim.add_argument("--quiet", action="store_true", help="no progress bar")
+    sim.set_defaults(func=_simulate)
+    cyc = sub.add_parser("cycles", help="list the built-in drive cycles")
+    cyc.set_defaults(func=_cycles)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``hmv-gym`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except (ValueError, OSError, RuntimeError) as exc:
+        print(f"hmv-gym: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("hmv-gym: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

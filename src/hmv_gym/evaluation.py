@@ -1,0 +1,73 @@
+"""Run a policy over a cycle and keep what happened: the loop under ``hmv-gym simulate`` and the leaderboard.
+
+A *policy* is any callable ``policy(obs) -> action`` with an optional
+``reset()``; :mod:`hmv_gym.baselines` has the passive driver and a random policy.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from hmv_gym.envs.hmvariator import HMVariatorEnv
+
+TRACE_FIELDS = (
+    "time_s", "speed_mps", "ref_speed_mps", "throttle", "valve", "engine_speed_rad_s", "engine_torque_nm",
+    "carrier_speed_rad_s", "p1_pa", "p2_pa", "oil_temp_c", "fuel_g", "brake_n",
+)  # fmt: skip
+
+
+@dataclass
+class Episode:
+    """The summary of one episode and, if recorded, its per-step trace (arrays by field)."""
+
+    summary: dict[str, Any]
+    trace: dict[str, np.ndarray] = field(default_factory=dict)
+    total_reward: float = 0.0
+
+
+def run_episode(
+    env: HMVariatorEnv,
+    policy: Callable[[np.ndarray], Any],
+    *,
+    seed: int | None = None,
+    record: bool = False,
+    progress: Callable[[float], None] | None = None,
+) -> Episode:
+    """Drive one whole episode of ``env`` (unwrapped or not) with ``policy``.
+
+    ``progress``, if given, is called with the fraction of the cycle done
+    about every 1 %. With ``record`` the per-step values of
+    :data:`TRACE_FIELDS` are kept (memory grows with the trip: about 100 bytes
+    per step).
+    """
+    if hasattr(policy, "reset"):
+        policy.reset()
+    obs, _ = env.reset(seed=seed)
+    rows: list[tuple[float, ...]] = []
+    total = 0.0
+    base = env.unwrapped if hasattr(env, "unwrapped") else env
+    duration = base.cycle.duration_s
+    next_tick = 0.0
+    while True:
+        obs, reward, terminated, truncated, info = env.step(policy(obs))
+        total += reward
+        if record:
+            t = float(base.batch.episodes["t_s"][0])
+            rows.append((t, *(float(info[k]) for k in TRACE_FIELDS[1:])))
+        if progress is not None:
+            frac = float(base.batch.episodes["t_s"][0]) / duration if duration > 0 else 1.0
+            if frac >= next_tick:
+                progress(min(frac, 1.0))
+                next_tick = frac + 0.01
+        if terminated or truncated:
+            break
+    summary = info.get("episode_summary") or base.batch.summary(0)
+    trace = {}
+    if record:
+        arr = np.array(rows)
+        trace = {name: arr[:, k] for k, name in enumerate(TRACE_FIELDS)}
+    return Episode(summary=summary, trace=trace, total_reward=total)

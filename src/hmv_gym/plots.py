@@ -1,0 +1,64 @@
+"""Figures of episodes: speed trace, throttle and valve 17, operating points on the BSFC map, fuel."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+from hmv_gym.physics.engine import EngineMap
+from hmv_gym.units import RAD_S_TO_RPM
+
+
+def episode_figure(
+    traces: Mapping[str, Mapping[str, np.ndarray]],
+    engine_map: EngineMap,
+    title: str,
+    path: str | Path,
+) -> Path:
+    """Compare recorded episodes (label -> trace of :func:`hmv_gym.evaluation.run_episode`) in one PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from hmv_gym.envs.render import bsfc_axes
+
+    fig = plt.figure(figsize=(14, 9))
+    grid = fig.add_gridspec(3, 2, width_ratios=(1.6, 1.0))
+    ax_v = fig.add_subplot(grid[0, 0])
+    ax_u = fig.add_subplot(grid[1, 0], sharex=ax_v)
+    ax_f = fig.add_subplot(grid[2, 0], sharex=ax_v)
+    ax_m = fig.add_subplot(grid[:, 1])
+    first = next(iter(traces.values()))
+    ax_v.plot(first["time_s"], first["ref_speed_mps"] * 3.6, color="lightgrey", lw=3, label="trace")
+    bsfc_axes(ax_m, engine_map)
+    colors = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple")
+    for (label, tr), color in zip(traces.items(), colors, strict=False):
+        t = tr["time_s"]
+        ax_v.plot(t, tr["speed_mps"] * 3.6, color=color, lw=1.0, label=label)
+        ax_u.plot(t, tr["throttle"], color=color, lw=0.8, label=f"{label} throttle")
+        ax_u.plot(t, tr["valve"], color=color, lw=0.8, ls=":", label=f"{label} valve 17")
+        ax_f.plot(t, np.cumsum(tr["fuel_g"]), color=color, label=label)
+        ax_m.scatter(tr["engine_speed_rad_s"] * RAD_S_TO_RPM, tr["engine_torque_nm"], s=2, color=color, alpha=0.3,
+                     label=label)  # fmt: skip
+    ax_v.set_ylabel("speed (km/h)")
+    ax_u.set_ylabel("throttle, valve 17 (dotted)")
+    ax_u.set_ylim(-0.05, 1.05)
+    ax_f.set_ylabel("cumulative fuel (g)")
+    ax_f.set_xlabel("time (s)")
+    for ax in (ax_v, ax_u, ax_f):
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    ax_m.set_title("engine operating points on the BSFC map (g/kWh)", fontsize=9)
+    ax_m.legend(fontsize=7, markerscale=4)
+    fig.suptitle(title)
+    fig.tight_layout()
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp.png")
+    fig.savefig(tmp, dpi=100)
+    plt.close(fig)
+    tmp.replace(out)
+    return out

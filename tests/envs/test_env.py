@@ -1,0 +1,257 @@
+"""The HMVariator-v0 contract: registration, check_env, determinism, pickling, vector equivalence, inputs."""
+
+from __future__ import annotations
+
+import pickle
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import hmv_gym  # noqa: F401
+from hmv_gym.baselines import PassiveDriver
+from hmv_gym.envs import HMVariatorEnv, HMVariatorVectorEnv
+
+
+def _random_actions(seed: int, n: int, shape=(2,)) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return rng.uniform(-1.0, 1.0, size=(n, *shape)).astype(np.float32)
+
+
+def test_both_make_forms_work_and_give_the_env() -> None:
+    for env_id in ("HMVariator-v0", "hmv_gym:HMVariator-v0"):
+        env = gym.make(env_id)
+        assert isinstance(env.unwrapped, HMVariatorEnv)
+        obs, _ = env.reset(seed=0)
+        assert env.observation_space.contains(obs)
+        env.close()
+
+
+def test_check_env_passes_without_warnings() -> None:
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(gym.make("HMVariator-v0", cycle="wltc_low_3").unwrapped, skip_render_check=False)
+
+
+def test_seeded_runs_are_identical() -> None:
+    actions = _random_actions(3, 400)
+    runs = []
+    for _ in range(2):
+        env = gym.make("HMVariator-v0", cycle="udds")
+        obs, _ = env.reset(seed=123)
+        traj = [obs]
+        for a in actions:
+            obs, r, term, trunc, info = env.step(a)
+            traj.append(np.concatenate([obs, [r, info["fuel_g"]]]))
+        runs.append(np.array(traj, dtype=object))
+    for a, b in zip(runs[0], runs[1], strict=True):
+        assert np.array_equal(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
+
+
+def test_pickle_round_trip_mid_episode_continues_identically() -> None:
+    env = gym.make("HMVariator-v0", cycle="udds").unwrapped
+    env.reset(seed=0)
+    actions = _random_actions(5, 300)
+    for a in actions[:100]:
+        env.step(a)
+    clone = pickle.loads(pickle.dumps(env))
+    for a in actions[100:]:
+        o1, r1, *_ = env.step(a)
+        o2, r2, *_ = clone.step(a)
+        assert np.array_equal(o1, o2) and r1 == r2
+
+
+def test_vector_env_equals_single_env_step_by_step() -> None:
+    n = 3
+    cycles = ["udds", "wltc_low_3", "hwfet"]
+    vec = gym.make_vec("HMVariator-v0", num_envs=n, vectorization_mode="vector_entry_point", cycle=cycles)
+    assert isinstance(vec.unwrapped, HMVariatorVectorEnv)
+    singles = [gym.make("HMVariator-v0", cycle=c).unwrapped for c in cycles]
+    vobs, _ = vec.reset(seed=0)
+    sobs = [s.reset(seed=0)[0] for s in singles]
+    assert np.array_equal(vobs, np.stack(sobs))
+    actions = _random_actions(7, 300, shape=(n, 2))
+    for a in actions:
+        vobs, vrew, vterm, vtrunc, vinfo = vec.step(a)
+        for i, s in enumerate(singles):
+            o, r, term, trunc, info = s.step(a[i])
+            assert np.array_equal(vobs[i], o)
+            assert vrew[i] == r
+            assert vterm[i] == term
+            assert vinfo["fuel_g"][i] == info["fuel_g"]
+
+
+def test_vector_env_autoresets_on_the_next_step() -> None:
+    vec = HMVariatorVectorEnv(num_envs=2, cycle=["wltc_low_3", "udds"], episode_params={"terminate_on_stall": True})
+    vec.reset(seed=0)
+    stall = np.array([[1.0, -1.0], [-1.0, 1.0]], dtype=np.float32)  # env 0: valve shut at idle, full throttle
+    for _ in range(30):
+        obs, rew, term, trunc, info = vec.step(stall)
+        if term[0]:
+            break
+    assert term[0] and not term[1]
+    assert info["_episode_summary"][0] and info["episode_summary"][0]["stalled"]
+    obs, rew, term, trunc, info = vec.step(stall)  # env 0 is reset now, its action ignored
+    assert rew[0] == 0.0 and not term[0]
+    assert obs[0][0] == 0.0 and obs[0][16] == 0.0
+
+
+def test_energy_residual_in_info_is_tiny_over_a_random_episode() -> None:
+    env = gym.make("HMVariator-v0", cycle="wltc_low_3")
+    env.reset(seed=0)
+    work = res = 0.0
+    for a in _random_actions(11, 6000):
+        _, _, term, _, info = env.step(a)
+        work += abs(info["energy"]["engine_work_j"])
+        res += abs(info["energy"]["residual_j"])
+        if term:
+            break
+    assert work > 1e4
+    assert res < 1e-9 * work
+
+
+def test_actions_outside_the_box_are_clipped_and_counted() -> None:
+    env = gym.make("HMVariator-v0").unwrapped
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.array([3.0, -7.0], dtype=np.float32))
+    assert info["clipped_actions"] == 2
+    assert info["throttle"] == 1.0 and info["valve_command"] == 0.0
+    _, _, _, _, info = env.step([0.5, 0.5])
+    assert info["clipped_actions"] == 2
+
+
+@pytest.mark.parametrize(
+    ("action", "message"),
+    [
+        (np.array([np.nan, 0.0]), "NaN or inf"),
+        (np.array([0.0, np.inf]), "NaN or inf"),
+        (np.zeros(3), r"shape \(3,\)"),
+        (np.zeros((2, 1)), r"shape \(2, 1\)"),
+        ("throttle", "is a string"),
+        (np.array([True, False]), "dtype bool"),
+        (np.array(["a", "b"]), "dtype <U1"),
+        ([1.0, None], "dtype object"),
+    ],
+)
+def test_bad_actions_raise_and_leave_the_state_untouched(action, message: str) -> None:
+    env = gym.make("HMVariator-v0").unwrapped
+    env.reset(seed=0)
+    env.step(np.zeros(2, dtype=np.float32))
+    before = (env.batch.pt.state.copy(), env.batch.episodes.copy(), env.batch.obs.copy())
+    with pytest.raises(ValueError, match=message) as err:
+        env.step(action)
+    assert "Box(-1.0, 1.0, (2,), float32)" in str(err.value)
+    assert env.batch.pt.state.tobytes() == before[0].tobytes()
+    assert env.batch.episodes.tobytes() == before[1].tobytes()
+    assert np.array_equal(env.batch.obs, before[2])
+
+
+def test_bad_reset_arguments_raise() -> None:
+    env = gym.make("HMVariator-v0").unwrapped
+    with pytest.raises(ValueError, match="seed = -1"):
+        env.reset(seed=-1)
+    with pytest.raises(ValueError, match="seed = 'x'"):
+        env.reset(seed="x")
+    with pytest.raises(ValueError, match="options"):
+        env.reset(options={"difficulty": 3})
+    obs, info = env.reset(options={"cycle": "hwfet"})
+    assert info["cycle"] == "hwfet"
+
+
+def test_step_after_the_end_needs_a_reset() -> None:
+    env = gym.make("HMVariator-v0", cycle="wltc_low_3").unwrapped
+    env.reset()
+    with pytest.raises(RuntimeError, match="call reset"):
+        for _ in range(10_000):
+            env.step(np.array([-1.0, 1.0], dtype=np.float32))
+
+
+def test_cycle_end_terminates_with_a_summary() -> None:
+    env = gym.make("HMVariator-v0", cycle="wltc_low_3").unwrapped
+    driver = PassiveDriver.for_env(env)
+    obs, _ = env.reset()
+    steps = 0
+    while True:
+        obs, r, term, trunc, info = env.step(driver(obs))
+        steps += 1
+        assert not trunc
+        if term:
+            break
+    assert steps == 5890
+    s = info["episode_summary"]
+    assert s["completed"] and not s["stalled"]
+    assert set(s["j2951"]) == {"ER", "DR", "EER", "ASCR", "IWR", "RMSSE_kmh"}
+    for key in ("fuel_g", "distance_km", "fuel_l_per_100km", "co2_g_per_km", "time_outside_band_s", "relief_j",
+                "valve17_j", "max_oil_temp_c"):  # fmt: skip
+        assert np.isfinite(s[key]), key
+
+
+def test_info_has_the_promised_keys() -> None:
+    env = gym.make("HMVariator-v0").unwrapped
+    env.reset()
+    _, _, _, _, info = env.step(np.zeros(2, dtype=np.float32))
+    for key in ("fuel_g", "energy", "speed_mps", "ref_speed_mps", "engine_speed_rad_s", "carrier_speed_rad_s",
+                "output_speed_rad_s", "p1_pa", "p2_pa", "oil_temp_c", "throttle", "valve", "reward_parts"):  # fmt: skip
+        assert key in info, key
+    assert "residual_j" in info["energy"] and "relief_j" in info["energy"]
+    assert set(info["reward_parts"]) == {"fuel", "band", "stall", "oil", "overspeed"}
+    assert sum(info["reward_parts"].values()) == pytest.approx(env.batch.reward[0])
+
+
+def test_inside_the_band_the_fuel_decides() -> None:
+    """Two policies that both keep to the band: the one that burns less gets the higher return."""
+
+    def run(extra_throttle: float) -> tuple[float, float, float]:
+        env = gym.make("HMVariator-v0", cycle="wltc_low_3").unwrapped
+        drv = PassiveDriver.for_env(env)
+        obs, _ = env.reset()
+        total = 0.0
+        while True:
+            a = drv(obs)
+            a[0] = min(1.0, a[0] + 2.0 * extra_throttle) if a[0] > -1.0 else a[0]
+            obs, r, term, _, info = env.step(a)
+            total += r
+            assert info["reward_parts"]["band"] == 0.0
+            if info["reward_parts"]["stall"] == info["reward_parts"]["oil"] == info["reward_parts"]["overspeed"] == 0:
+                assert r == pytest.approx(-info["fuel_g"])
+            if term:
+                return total, info["episode_summary"]["fuel_g"], info["episode_summary"]["time_outside_band_s"]
+
+    lean, wasteful = run(0.0), run(0.04)  # the wasteful one pushes against the automatic brake
+    assert lean[2] == wasteful[2] == 0.0
+    assert wasteful[1] > lean[1]
+    assert lean[0] > wasteful[0]
+
+
+def test_rgb_array_render_is_an_image() -> None:
+    env = gym.make("HMVariator-v0", render_mode="rgb_array")
+    env.reset()
+    for _ in range(20):
+        env.step(np.zeros(2, dtype=np.float32))
+    image = env.render()
+    assert image.ndim == 3 and image.shape[2] == 3 and image.dtype == np.uint8
+    assert image.std() > 10  # not blank
+
+
+def test_bad_constructor_arguments_raise() -> None:
+    with pytest.raises(ValueError, match="dt = 0"):
+        gym.make("HMVariator-v0", dt=0)
+    with pytest.raises(ValueError, match="render_mode"):
+        HMVariatorEnv(render_mode="ascii")
+    with pytest.raises(ValueError, match="unknown key 'fuel'"):
+        gym.make("HMVariator-v0", episode_params={"fuel": 2.0})
+    with pytest.raises(ValueError, match="unknown key 'K'"):
+        gym.make("HMVariator-v0", config={"variator": {"K": 3.0}})
+    with pytest.raises(ValueError, match="num_envs"):
+        HMVariatorVectorEnv(num_envs=0)
+
+
+def test_vector_env_rejects_bad_actions() -> None:
+    vec = HMVariatorVectorEnv(num_envs=2)
+    vec.reset()
+    with pytest.raises(ValueError, match=r"shape \(2,\)"):
+        vec.step(np.zeros(2))
+    with pytest.raises(ValueError, match=r"actions\[1, 0\] = nan"):
+        vec.step(np.array([[0.0, 0.0], [np.nan, 0.0]]))

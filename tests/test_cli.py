@@ -1,0 +1,48 @@
+"""The hmv-gym command, run as a user runs it: in a subprocess."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+
+def _run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "hmv_gym.cli", *args], capture_output=True, text=True, timeout=600)
+
+
+def test_simulate_prints_the_table_and_writes_json_and_plot(tmp_path: Path) -> None:
+    out_json = tmp_path / "s.json"
+    out_png = tmp_path / "s.png"
+    r = _run(
+        "simulate", "--policy", "passive", "--cycle", "wltc_low_3", "--json", str(out_json), "--plot", str(out_png)
+    )
+    assert r.returncode == 0, r.stderr
+    for text in ("L/100 km", "g/km", "time outside the band", "SAE J2951", "IWR", "RMSSE",
+                 "where the fuel's energy went", "aerodynamic drag", "energy book residual"):  # fmt: skip
+        assert text in r.stdout, text
+    data = json.loads(out_json.read_text())
+    assert data["cycle"] == "wltc_low_3" and data["fuel_g"] > 0
+    assert out_png.stat().st_size > 10_000
+    assert not list(tmp_path.glob("*.tmp*"))
+
+
+def test_cycles_lists_every_cycle() -> None:
+    r = _run("cycles")
+    assert r.returncode == 0
+    for name in ("wltc_3b", "udds", "ftp75", "hwfet", "us06", "nedc"):
+        assert name in r.stdout
+    assert "23.266 km" in r.stdout
+
+
+def test_errors_are_one_line(tmp_path: Path) -> None:
+    r = _run("simulate", "--cycle", "nope")
+    assert r.returncode == 2
+    assert r.stderr.startswith("hmv-gym: error: cycle 'nope'") and r.stderr.count("\n") == 1
+    bad = tmp_path / "bad.csv"
+    bad.write_text("time_s,speed_kmh\n0,0\n1,-3\n")
+    r = _run("simulate", "--cycle", str(bad), "--quiet")
+    assert r.returncode == 2 and "line 3: speed_kmh = -3" in r.stderr and "Traceback" not in r.stderr
+    r = _run("simulate", "--policy", "genius", "--quiet")
+    assert r.returncode == 2 and "--policy 'genius'" in r.stderr
