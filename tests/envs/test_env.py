@@ -255,3 +255,21 @@ def test_vector_env_rejects_bad_actions() -> None:
         vec.step(np.zeros(2))
     with pytest.raises(ValueError, match=r"actions\[1, 0\] = nan"):
         vec.step(np.array([[0.0, 0.0], [np.nan, 0.0]]))
+
+
+def test_parallel_vector_env_equals_single_envs() -> None:
+    from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
+
+    n = PARALLEL_MIN_ENVS + 44
+    vec = HMVariatorVectorEnv(num_envs=n, cycle=["udds", "hwfet", "wltc_low_3"])
+    vec.reset(seed=0)
+    picks = (0, 151, n - 1)
+    singles = {i: gym.make("HMVariator-v0", cycle=["udds", "hwfet", "wltc_low_3"][i % 3]).unwrapped for i in picks}
+    for s in singles.values():
+        s.reset(seed=0)
+    actions = _random_actions(13, 150, shape=(n, 2))
+    for a in actions:
+        vobs, vrew, *_ = vec.step(a)
+        for i, s in singles.items():
+            o, r, *_ = s.step(a[i])
+            assert np.array_equal(vobs[i], o) and vrew[i] == r

@@ -17,16 +17,25 @@ import numpy as np
 
 from hmv_gym import cycles as cycles_mod
 from hmv_gym.cycles import Cycle
-from hmv_gym.envs.kernel import EPISODE_DTYPE, episode_kernel, episode_step_kernel, start_kernel, trace_at
+from hmv_gym.envs.kernel import (
+    EPISODE_DTYPE,
+    episode_kernel,
+    episode_step_kernel,
+    episode_step_kernel_parallel,
+    start_kernel,
+)
 from hmv_gym.envs.spec import OBS_DIM, OBS_HIGH, OBS_LOW, REWARD_PARTS, EpisodeParams
 from hmv_gym.metrics import j2951_from_record
 from hmv_gym.physics import base
 from hmv_gym.physics.energy import BOOK_DTYPE, BOOK_FIELDS, shares
 from hmv_gym.physics.model import Powertrain
+from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 from hmv_gym.physics.params import PowertrainParams, load_params
+from hmv_gym.physics.powertrain import STATE_DTYPE
 from hmv_gym.units import ZERO_CELSIUS_K, co2_g_per_km, fuel_l_per_100km
 
 BOOK_NAMES = tuple(name for name, _ in BOOK_FIELDS)
+_STATE_NAMES = STATE_DTYPE.names
 
 CycleLike = str | Cycle
 
@@ -62,6 +71,7 @@ class DriveBatch:
         self.pt = Powertrain(self.params, n_envs)
         self.n_envs = self.pt.n_envs
         self.n_sub = self.pt.substeps(self.dt)
+        self._r_over_i = self.params.vehicle.speed_per_output_rad_s
         self._k_ep = episode_kernel(self.episode_params, self.params)
         self.episodes = np.zeros(self.n_envs, dtype=EPISODE_DTYPE)
         self.totals = np.zeros(self.n_envs, dtype=BOOK_DTYPE)
@@ -76,11 +86,14 @@ class DriveBatch:
     def __getstate__(self) -> dict[str, Any]:
         state = self.__dict__.copy()
         del state["_totals_flat"]  # a view of totals: rebuilt on unpickling
+        del state["_step_args"]
+        del state["_kernel"]
         return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
         self.__dict__.update(state)
         self._totals_flat = self.totals.view(np.float64).reshape(self.n_envs, -1)
+        self._bind()
 
     # --- cycles ---------------------------------------------------------------------------
     def set_cycles(self, cycles: CycleLike | Sequence[CycleLike]) -> None:
@@ -96,6 +109,7 @@ class DriveBatch:
         self._cyc_len = np.array([c.time_s.size for c in self.cycles], dtype=np.int64)
         self._cyc_off = np.concatenate([[0], np.cumsum(self._cyc_len)[:-1]]).astype(np.int64)
         self._cyc_dur = np.array([c.duration_s for c in self.cycles])
+        self._bind()
 
     def cycle_of(self, i: int) -> Cycle:
         """The cycle env ``i`` is driving."""
@@ -117,46 +131,46 @@ class DriveBatch:
             self._cyc_len, self._cyc_dur, self.dt, self._k_ep, OBS_LOW, OBS_HIGH, self.obs,
         )  # fmt: skip
 
-    def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:
-        """One control step of the active envs; inputs are float64 arrays in [0, 1], shape (n_envs,)."""
+    def _bind(self) -> None:
+        """Collect the kernel's persistent arguments once (the per-step call then costs ~7 us)."""
         pt = self.pt
-        episode_step_kernel(
-            active, throttle, valve, self.episodes, pt.state, pt.book, pt._book_flat, pt.out, self._totals_flat,
+        self._kernel = episode_step_kernel_parallel if self.n_envs >= PARALLEL_MIN_ENVS else episode_step_kernel
+        self._step_args = (
+            self.episodes, pt.state, pt.book, pt._book_flat, pt.out, self._totals_flat,
             self._cyc_t, self._cyc_v, self._cyc_g, self._cyc_off, self._cyc_len, self._cyc_dur,
-            self.dt, self.n_sub, pt._kernels, self.params.solver.max_active_set_passes, pt._maps, self._k_ep,
+            self.dt, self.n_sub, pt._kernels, self.params.solver.max_active_set_passes, *pt._maps, self._k_ep,
             OBS_LOW, OBS_HIGH, self.obs, self.reward, self.parts, self.terminated, self.brake_n,
         )  # fmt: skip
+
+    def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:
+        """One control step of the active envs; inputs are float64 arrays in [0, 1], shape (n_envs,)."""
+        self._kernel(active, throttle, valve, *self._step_args)
 
     # --- reporting ------------------------------------------------------------------------
     def ref_speed(self, i: int) -> float:
         """Trace speed (m/s) of env ``i`` now."""
-        c = int(self.episodes["cycle"][i])
-        return float(
-            trace_at(
-                self._cyc_t, self._cyc_v, int(self._cyc_off[c]), int(self._cyc_len[c]), float(self.episodes["t_s"][i])
-            )
-        )
+        return float(self.episodes["ref_mps"][i])
 
     def step_info(self, i: int) -> dict[str, Any]:
         """The per-step ``info`` of env ``i`` (SI units; see the env docstring)."""
-        s = self.pt.state[i]
-        book = self.pt.book[i]
+        s = dict(zip(_STATE_NAMES, self.pt.state[i].tolist(), strict=True))
+        ep = self.episodes[i]
         return {
-            "fuel_g": float(book["fuel_kg"]) * 1.0e3,
-            "energy": dict(zip(BOOK_NAMES, book.tolist(), strict=True)),
-            "speed_mps": float(s["w8"]) * self.params.vehicle.speed_per_output_rad_s,
-            "ref_speed_mps": self.ref_speed(i),
-            "engine_speed_rad_s": float(s["w1"]),
-            "carrier_speed_rad_s": float(s["wc"]),
-            "output_speed_rad_s": float(s["w8"]),
-            "p1_pa": float(s["p1"]),
-            "p2_pa": float(s["p2"]),
-            "oil_temp_c": float(s["oil_temp_k"]) - ZERO_CELSIUS_K,
-            "throttle": float(self.episodes["last_throttle"][i]),
-            "valve": float(s["valve"]),
+            "fuel_g": float(self.pt.book["fuel_kg"][i]) * 1.0e3,
+            "energy": dict(zip(BOOK_NAMES, self.pt.book[i].tolist(), strict=True)),
+            "speed_mps": s["w8"] * self._r_over_i,
+            "ref_speed_mps": float(ep["ref_mps"]),
+            "engine_speed_rad_s": s["w1"],
+            "carrier_speed_rad_s": s["wc"],
+            "output_speed_rad_s": s["w8"],
+            "p1_pa": s["p1"],
+            "p2_pa": s["p2"],
+            "oil_temp_c": s["oil_temp_k"] - ZERO_CELSIUS_K,
+            "throttle": float(ep["last_throttle"]),
+            "valve": s["valve"],
             "brake_n": float(self.brake_n[i]),
             "engine_torque_nm": float(self.pt.out["engine_torque_nm"][i]),
-            "stalled": bool(s["stalled"]),
+            "stalled": s["stalled"],
             "reward_parts": dict(zip(REWARD_PARTS, self.parts[i].tolist(), strict=True)),
         }
 

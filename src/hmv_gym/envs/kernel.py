@@ -7,18 +7,20 @@ physics inside is :func:`hmv_gym.physics.powertrain.step_env`, unchanged.
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 from hmv_gym.envs.spec import GRADE_SCALE, PREVIEW_S, SPEED_SCALE_M_S, EpisodeParams
 from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, j2951_flush, j2951_push
 from hmv_gym.physics import base
-from hmv_gym.physics.numerics import jit
+from hmv_gym.physics.numerics import jit, jit_parallel
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.physics.powertrain import step_env
 
 EPISODE_DTYPE = np.dtype(
     [
         ("t_s", np.float64),  # time since the start of the episode
+        ("ref_mps", np.float64),  # trace speed now
         ("steps", np.int64),
         ("cycle", np.int64),  # index of this env's cycle in the batch's cycle table
         ("last_throttle", np.float64),
@@ -39,8 +41,6 @@ PREVIEW = np.array(PREVIEW_S)
 
 EpisodeKernel = base.kernel_type(
     EpisodeParams,
-    __name__,
-    "EpisodeKernel",
     ("mass_kg", "me_kg", "r_over_i", "coast_a", "coast_b", "coast_c", "max_brake_n", "w_max", "k", "p_max",
      "t_amb", "t_max"),
 )  # fmt: skip
@@ -116,8 +116,9 @@ def observe(obs, ep, s, ct, cv, cg, off, n, duration, k_ep, low, high) -> None:
 
 
 @jit
-def start_kernel(mask, episodes, state, cyc_t, cyc_v, cyc_g, cyc_off, cyc_len, cyc_dur, dt, k_ep, low, high, obs):
+def start_kernel(mask, episodes, state, cyc_t, cyc_v, cyc_g, cyc_off, cyc_len, cyc_dur, dt, k_rec, low, high, obs):
     """Finish the reset of the envs in ``mask``: first J2951 sample and first observation."""
+    k_ep = k_rec[0]
     for i in range(episodes.shape[0]):
         if not mask[i]:
             continue
@@ -128,25 +129,27 @@ def start_kernel(mask, episodes, state, cyc_t, cyc_v, cyc_g, cyc_off, cyc_len, c
         v = s.w8 * k_ep.r_over_i
         ep.max_oil_k = s.oil_temp_k
         ep.max_engine_rad_s = s.w1
-        j2951_push(ep, v, trace_at(cyc_t, cyc_v, off, n, 0.0), dt, k_ep.coast_a, k_ep.coast_b, k_ep.coast_c, k_ep.me_kg)
+        ep.ref_mps = trace_at(cyc_t, cyc_v, off, n, 0.0)
+        j2951_push(ep, v, ep.ref_mps, dt, k_ep.coast_a, k_ep.coast_b, k_ep.coast_c, k_ep.me_kg)
         observe(obs[i], ep, s, cyc_t, cyc_v, cyc_g, off, n, cyc_dur[c], k_ep, low, high)
 
 
 @jit
-def episode_step_kernel(
-    active, throttle, valve, episodes, state, book, book_flat, out, totals_flat,
+def episode_env_step(
+    i, w, throttle, valve, episodes, state, book, book_flat, out, totals_flat,
     cyc_t, cyc_v, cyc_g, cyc_off, cyc_len, cyc_dur,
-    dt, n_sub, kt, max_passes, maps, k_ep, low, high,
+    dt, n_sub, params, max_passes, cw, cwot, cmot, mw, mt, mf, k_rec, low, high,
     obs, reward, parts, terminated, brake_out,
 ):  # fmt: skip
-    """Advance every active env by one control step ``dt`` (see the env docstring for the rules)."""
-    am = np.empty((5, 5))
-    rhs = np.empty(5)
-    x = np.empty(5)
-    band_v = k_ep.band_speed_kmh / 3.6
-    for i in range(episodes.shape[0]):
-        if not active[i]:
-            continue
+    """Advance env ``i`` by one control step ``dt`` (see the env docstring for the rules); ``w`` is scratch.
+
+    The engine map comes as six arrays (a tuple cannot cross into a parallel loop).
+    """
+    maps = (cw, cwot, cmot, mw, mt, mf)
+    if True:  # one indentation level for the body, kept from the loop it came from
+        k_ep = k_rec[0]
+        p = params[0]
+        band_v = k_ep.band_speed_kmh / 3.6
         ep = episodes[i]
         s = state[i]
         c = ep.cycle
@@ -170,14 +173,15 @@ def episode_step_kernel(
         brake_out[i] = brake
 
         grade = trace_at(cyc_t, cyc_g, off, n, t + 0.5 * dt)
-        step_env(s, book[i], book_flat[i], out[i], throttle[i], valve[i], brake, grade, dt, n_sub, kt, max_passes,
-                 maps, am, rhs, x)  # fmt: skip
+        step_env(s, book[i], book_flat[i], out[i], throttle[i], valve[i], brake, grade, dt, n_sub, p, max_passes,
+                 maps, w[:5], w[5], w[6])  # fmt: skip
         b = book[i]
         t1 = t + dt
         ep.t_s = t1
         ep.steps += 1
         v1 = s.w8 * k_ep.r_over_i
         ref = trace_at(cyc_t, cyc_v, off, n, t1)
+        ep.ref_mps = ref
         lo, hi = trace_range(cyc_t, cyc_v, off, n, t1 - k_ep.band_time_s, t1 + k_ep.band_time_s)
         below = lo - band_v - v1
         above = v1 - hi - band_v
@@ -216,3 +220,23 @@ def episode_step_kernel(
             j2951_flush(ep, dt, k_ep.coast_a, k_ep.coast_b, k_ep.coast_c, k_ep.me_kg)
             ep.done = True
         observe(obs[i], ep, s, cyc_t, cyc_v, cyc_g, off, n, duration, k_ep, low, high)
+
+
+# Two loops over the envs with distinct names (numba's disk cache is keyed by the function's name,
+# so one function compiled twice would load the serial build for both).
+@jit
+def episode_step_kernel(active, *args):  # type: ignore[no-untyped-def]
+    """Advance every active env by one control step (serial loop; small batches)."""
+    work = np.empty((active.shape[0], 7, 5))  # per env: the 5 x 5 matrix, rhs, solution
+    for i in range(active.shape[0]):
+        if active[i]:
+            episode_env_step(i, work[i], *args)
+
+
+@jit_parallel
+def episode_step_kernel_parallel(active, *args):  # type: ignore[no-untyped-def]
+    """Advance every active env by one control step (parallel loop over the cores; large batches)."""
+    work = np.empty((active.shape[0], 7, 5))
+    for i in numba.prange(active.shape[0]):
+        if active[i]:
+            episode_env_step(i, work[i], *args)

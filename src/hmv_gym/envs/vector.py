@@ -124,8 +124,6 @@ class HMVariatorVectorEnv(VectorEnv):
             "residual_j": np.where(active, b.pt.book["residual_j"], 0.0),
             "clipped_actions": self._clipped.copy(),
         }
-        if infos["ref_speed_mps"] is None:
-            del infos["ref_speed_mps"]
         if terminated.any():
             summaries = np.full(self.num_envs, None, dtype=object)
             for i in np.flatnonzero(terminated):

@@ -2,8 +2,9 @@
 
 Every subsystem keeps its parameters in a frozen dataclass (SI units, the unit
 in the field name). The compiled kernel cannot take dataclasses, so each class
-also has a *kernel type*: a ``NamedTuple`` with the same numeric fields plus
-derived quantities, generated from the dataclass so the two never drift apart.
+also has a *kernel type*: a numpy record dtype with the same numeric fields
+plus derived quantities, generated from the dataclass so the two never drift
+apart.
 """
 
 from __future__ import annotations
@@ -11,12 +12,13 @@ from __future__ import annotations
 import dataclasses
 import math
 import typing
-from collections import namedtuple
 from collections.abc import Callable, Mapping
 from typing import Any
 
+import numpy as np
+
 Kernel = Any
-"""Type of a kernel tuple: a generated NamedTuple, so its fields are not known statically."""
+"""Type of a kernel record (a numpy record; its fields are not known statically)."""
 
 
 def _value(obj: object, name: str) -> float:
@@ -70,27 +72,25 @@ def numeric_fields(cls: type) -> list[str]:
     return [f.name for f in dataclasses.fields(cls) if hints[f.name] in (float, bool)]
 
 
-def kernel_type(cls: type, module: str, name: str, derived: tuple[str, ...] = ()) -> type:
-    """Make the NamedTuple type the kernel reads ``cls`` through.
+def kernel_type(cls: type, derived: tuple[str, ...] = ()) -> np.dtype:
+    """Make the record dtype the compiled kernels read ``cls`` through.
 
-    The type is created once at import of ``module`` and must be bound there
-    under ``name`` so that it pickles (numba's on-disk cache needs that).
+    One field per float (float64) or bool (bool_) field of the dataclass, plus
+    the ``derived`` quantities (float64). A record, not a NamedTuple: numba
+    types a record array in a fraction of a microsecond per call, a
+    NamedTuple of 30 fields in over two.
     """
-    tuple_type = namedtuple(name, numeric_fields(cls) + list(derived))  # type: ignore[misc]
-    tuple_type.__module__ = module
-    return tuple_type
+    hints = typing.get_type_hints(cls)
+    fields = [(name, np.bool_ if hints[name] is bool else np.float64) for name in numeric_fields(cls)]
+    return np.dtype(fields + [(name, np.float64) for name in derived])
 
 
-def to_kernel(obj: Any, tuple_type: type, derived: Mapping[str, float] | None = None) -> Any:
-    """Fill ``tuple_type`` from the dataclass ``obj`` and the derived values."""
-    values: dict[str, Any] = {}
-    for name in tuple_type._fields:  # type: ignore[attr-defined]
-        if derived is not None and name in derived:
-            values[name] = float(derived[name])
-        else:
-            raw = getattr(obj, name)
-            values[name] = bool(raw) if isinstance(raw, bool) else float(raw)
-    return tuple_type(**values)
+def to_kernel(obj: Any, dtype: np.dtype, derived: Mapping[str, float] | None = None) -> np.ndarray:
+    """Fill a one-element record array of ``dtype`` from the dataclass ``obj`` and the derived values."""
+    rec = np.zeros(1, dtype=dtype)
+    for name in dtype.names or ():
+        rec[name] = derived[name] if derived is not None and name in derived else getattr(obj, name)
+    return rec
 
 
 def from_mapping(cls: Callable[..., Any], data: Mapping[str, Any], where: str) -> Any:

@@ -29,7 +29,7 @@ import numpy as np
 
 from hmv_gym.csvio import read_numeric_csv, require_columns
 from hmv_gym.physics import base
-from hmv_gym.physics.numerics import interp1, interp2, jit, lag_factor, secant_tanh
+from hmv_gym.physics.numerics import interp1, interp2, jit, secant_tanh
 from hmv_gym.units import G_S_TO_KG_S, RPM_TO_RAD_S, rpm
 
 BUILTIN_FUEL_MAP = "engine_2l0_na_fuel.csv"
@@ -71,7 +71,7 @@ class EngineParams:
         base.require(self, self.rated_speed_rad_s <= self.max_speed_rad_s, "max_speed_rad_s", ">= rated_speed_rad_s")
 
 
-EngineKernel = base.kernel_type(EngineParams, __name__, "EngineKernel")
+EngineKernel = base.kernel_type(EngineParams)
 
 
 def engine_kernel(params: EngineParams) -> base.Kernel:
@@ -210,9 +210,12 @@ def drive_torque(
     load: float,
     throttle: float,
     stalled: bool,
-    h: float,
+    load_gain: float,
 ) -> tuple[float, float, float, bool]:
     """Advance the engine load over a substep and give its torque law.
+
+    ``load_gain`` is the discrete gain of the load lag over the substep,
+    ``lag_factor(h, torque_lag_s)``, computed once per control step.
 
     Returns ``(load_new, t_drive, c_friction, cut)``: the brake torque over the
     substep is ``t_drive - c_friction * w1_new`` (N·m), ``t_drive >= 0`` the
@@ -231,7 +234,7 @@ def drive_torque(
         u = max(throttle, u_gov)
         if w1 > e.max_speed_rad_s:
             u = 0.0
-    load_new = load + (u - load) * lag_factor(h, e.torque_lag_s)
+    load_new = load + (u - load) * load_gain
     overrun = throttle <= e.cutoff_throttle and u_gov <= 0.0 and w1 > e.idle_speed_rad_s + e.cutoff_margin_rad_s
     cut = stalled or overrun or w1 > e.max_speed_rad_s
     t_drive = 0.0 if cut else load_new * span

@@ -86,7 +86,7 @@ class HydraulicParams:
         return self.channel_laminar_pa_s_m3 == 0.0 and self.channel_turbulent_pa_s2_m6 == 0.0
 
 
-HydraulicKernel = base.kernel_type(HydraulicParams, __name__, "HydraulicKernel", ("c1_m3_pa", "c2_m3_pa", "rigid"))
+HydraulicKernel = base.kernel_type(HydraulicParams, ("c1_m3_pa", "c2_m3_pa", "rigid"))
 
 
 def hydraulic_kernel(params: HydraulicParams) -> base.Kernel:

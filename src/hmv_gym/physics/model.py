@@ -13,8 +13,9 @@ import numpy as np
 from hmv_gym.physics.energy import BOOK_DTYPE
 from hmv_gym.physics.engine import EngineMap, engine_kernel, load_engine_map, zero_torque_load
 from hmv_gym.physics.hydraulics import hydraulic_kernel
+from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 from hmv_gym.physics.params import PowertrainParams, load_params
-from hmv_gym.physics.powertrain import OUT_DTYPE, STATE_DTYPE, step_kernel
+from hmv_gym.physics.powertrain import OUT_DTYPE, PARAMS_DTYPE, STATE_DTYPE, step_kernel, step_kernel_parallel
 from hmv_gym.physics.thermal import thermal_kernel
 from hmv_gym.physics.variator import variator_kernel
 from hmv_gym.physics.vehicle import vehicle_kernel
@@ -59,13 +60,12 @@ class Powertrain:
             m.curve_speed_rad_s, m.wot_torque_nm, m.motoring_torque_nm,
             m.map_speed_rad_s, m.map_torque_nm, m.fuel_kg_s,
         )  # fmt: skip
-        self._kernels = (
-            engine_kernel(p.engine),
-            variator_kernel(p.variator),
-            hydraulic_kernel(p.hydraulics),
-            thermal_kernel(p.thermal),
-            vehicle_kernel(p.vehicle),
-        )
+        self._kernels = np.zeros(1, dtype=PARAMS_DTYPE)
+        self._kernels["engine"] = engine_kernel(p.engine)
+        self._kernels["variator"] = variator_kernel(p.variator)
+        self._kernels["hydraulics"] = hydraulic_kernel(p.hydraulics)
+        self._kernels["thermal"] = thermal_kernel(p.thermal)
+        self._kernels["vehicle"] = vehicle_kernel(p.vehicle)
         self.state = np.zeros(self.n_envs, dtype=STATE_DTYPE)
         self.book = np.zeros(self.n_envs, dtype=BOOK_DTYPE)
         self.out = np.zeros(self.n_envs, dtype=OUT_DTYPE)
@@ -141,9 +141,10 @@ class Powertrain:
             grade = _inputs("grade", grade, n, -1.0, 1.0)
             if not (isinstance(dt, (int, float)) and 1.0e-4 <= dt <= 10.0):
                 raise ValueError(f"Powertrain.step: dt = {dt!r}, expected seconds in [1e-4, 10]")
-        step_kernel(
+        kernel = step_kernel_parallel if self.n_envs >= PARALLEL_MIN_ENVS else step_kernel
+        kernel(
             self.state, self.book, self._book_flat, self.out, throttle, valve, brake_n, grade,
-            float(dt), self.substeps(dt), self._kernels, self.params.solver.max_active_set_passes, self._maps,
+            float(dt), self.substeps(dt), self._kernels, self.params.solver.max_active_set_passes, *self._maps,
         )  # fmt: skip
         return self.book
 

@@ -12,6 +12,11 @@ import numba
 import numpy as np
 
 jit = numba.njit(cache=True, nogil=True)
+jit_parallel = numba.njit(cache=True, nogil=True, parallel=True)
+"""The same kernel body compiled to run its ``prange`` loop over the envs on every core."""
+
+PARALLEL_MIN_ENVS = 256
+"""Batches this large use the parallel kernels; smaller ones the serial (thread start-up costs ~10 us)."""
 
 
 @jit

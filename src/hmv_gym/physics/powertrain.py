@@ -30,10 +30,11 @@ One compiled kernel loops over the envs; the single env is ``n_envs = 1``.
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 from hmv_gym.physics import engine, hydraulics, thermal, variator, vehicle
-from hmv_gym.physics.numerics import jit, lag_factor, solve_dense
+from hmv_gym.physics.numerics import jit, jit_parallel, lag_factor, solve_dense
 from hmv_gym.units import GASOLINE_LHV_J_KG
 
 P_SCALE = 1.0e6  # Pa per unit of the scaled pressure unknowns
@@ -58,6 +59,17 @@ STATE_DTYPE = np.dtype(
     ]
 )
 
+PARAMS_DTYPE = np.dtype(
+    [
+        ("engine", engine.EngineKernel),
+        ("variator", variator.VariatorKernel),
+        ("hydraulics", hydraulics.HydraulicKernel),
+        ("thermal", thermal.ThermalKernel),
+        ("vehicle", vehicle.VehicleKernel),
+    ]
+)
+"""The kernels' view of every parameter: one record, a nested record per subsystem."""
+
 OUT_DTYPE = np.dtype(
     [
         ("engine_torque_nm", np.float64),  # brake torque, last substep
@@ -78,9 +90,12 @@ OUT_DTYPE = np.dtype(
 
 
 @jit
-def _substep(s, thr, vcmd, brake_n, grade, h, kt, max_passes, maps, b, o, am, rhs, x):
-    """One implicit substep of one env: ``s`` state, ``b`` book and ``o`` outputs (records)."""
-    ek, vk, hk, tk, wk = kt
+def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, am, rhs, x):
+    """One implicit substep of one env: ``s`` state, ``b`` book and ``o`` outputs (records), ``p`` parameters.
+
+    ``gains`` are the discrete gains of the engine-load and valve-17 lags over ``h``.
+    """
+    ek, vk, hk, tk, wk = p.engine, p.variator, p.hydraulics, p.thermal, p.vehicle
     cw, cwot, cmot, mw, mt, mf = maps
     a = vk.a_m3_rad
     dm = vk.dm_m3_rad
@@ -89,9 +104,9 @@ def _substep(s, thr, vcmd, brake_n, grade, h, kt, max_passes, maps, b, o, am, rh
     w1o, wco, w8o, p1o, p2o = s.w1, s.wc, s.w8, s.p1, s.p2
 
     # --- explicit parts and lagged coefficients --------------------------------------
-    load, t_drive, c_e, cut = engine.drive_torque(ek, cw, cwot, cmot, w1o, s.load, thr, s.stalled, h)
+    load, t_drive, c_e, cut = engine.drive_torque(ek, cw, cwot, cmot, w1o, s.load, thr, s.stalled, gains[0])
     s.load = load
-    s.valve += (vcmd - s.valve) * lag_factor(h, hk.valve17_lag_s)
+    s.valve += (vcmd - s.valve) * gains[1]
     visc = thermal.viscosity_factor(tk, s.oil_temp_k)
     c_p = variator.pump_loss_coeff(vk, p1o, w1o - wco, visc)
     c_m = variator.motor_loss_coeff(vk, p2o, w8o - wco, visc)
@@ -262,7 +277,7 @@ def _substep(s, thr, vcmd, brake_n, grade, h, kt, max_passes, maps, b, o, am, rh
 
 
 @jit
-def step_env(s, b, b_flat, o, thr, vcmd, brake_n, grade, dt, n_sub, kt, max_passes, maps, am, rhs, x):
+def step_env(s, b, b_flat, o, thr, vcmd, brake_n, grade, dt, n_sub, p, max_passes, maps, am, rhs, x):
     """Advance one env by ``dt`` in ``n_sub`` substeps; ``b`` is rewritten with the step's book."""
     b_flat[:] = 0.0
     o.balance_max_nm = 0.0
@@ -270,8 +285,9 @@ def step_env(s, b, b_flat, o, thr, vcmd, brake_n, grade, dt, n_sub, kt, max_pass
     o.unconverged = 0
     o.stall_event = False
     h = dt / n_sub
+    gains = (lag_factor(h, p.engine.torque_lag_s), lag_factor(h, p.hydraulics.valve17_lag_s))
     for _ in range(n_sub):
-        _substep(s, thr, vcmd, brake_n, grade, h, kt, max_passes, maps, b, o, am, rhs, x)
+        _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, am, rhs, x)
     b.residual_j = b.engine_work_j + b.freewheel_j - (
         b.relief_j + b.valve17_j + b.channel_j + b.leakage_j + b.makeup_j + b.machine_friction_j
         + b.carrier_drag_j + b.final_drive_j + b.rolling_j + b.aero_j + b.grade_j + b.brake_j
@@ -280,13 +296,30 @@ def step_env(s, b, b_flat, o, thr, vcmd, brake_n, grade, dt, n_sub, kt, max_pass
 
 
 @jit
-def step_kernel(state, book, book_flat, out, throttle, valve_cmd, brake_n, grade, dt, n_sub, kt, max_passes, maps):
-    """Advance every env by ``dt``: the batched physics core (inputs are arrays of shape (n_envs,))."""
-    am = np.empty((5, 5))
-    rhs = np.empty(5)
-    x = np.empty(5)
+def _step_one(i, w, state, book, book_flat, out, throttle, valve_cmd, brake_n, grade, dt, n_sub, params, max_passes,
+              cw, cwot, cmot, mw, mt, mf):  # fmt: skip
+    step_env(
+        state[i], book[i], book_flat[i], out[i], throttle[i], valve_cmd[i], brake_n[i], grade[i],
+        dt, n_sub, params[0], max_passes, (cw, cwot, cmot, mw, mt, mf), w[:5], w[5], w[6],
+    )  # fmt: skip
+
+
+# Two loops with distinct names: numba's disk cache is keyed by the function's name.
+@jit
+def step_kernel(state, *args):  # type: ignore[no-untyped-def]
+    """Advance every env by ``dt``: the batched physics core (serial loop; small batches).
+
+    Arguments after ``state``: book, book_flat, out, throttle, valve_cmd, brake_n, grade, dt, n_sub,
+    params, max_passes and the six engine-map arrays (see :class:`hmv_gym.physics.model.Powertrain`).
+    """
+    work = np.empty((state.shape[0], 7, 5))  # per env: the 5 x 5 matrix, rhs, solution
     for i in range(state.shape[0]):
-        step_env(
-            state[i], book[i], book_flat[i], out[i], throttle[i], valve_cmd[i], brake_n[i], grade[i],
-            dt, n_sub, kt, max_passes, maps, am, rhs, x,
-        )  # fmt: skip
+        _step_one(i, work[i], state, *args)
+
+
+@jit_parallel
+def step_kernel_parallel(state, *args):  # type: ignore[no-untyped-def]
+    """The same as :func:`step_kernel`, its loop over the envs spread over the cores."""
+    work = np.empty((state.shape[0], 7, 5))
+    for i in numba.prange(state.shape[0]):
+        _step_one(i, work[i], state, *args)

@@ -46,7 +46,7 @@ class ThermalParams:
         )
 
 
-ThermalKernel = base.kernel_type(ThermalParams, __name__, "ThermalKernel")
+ThermalKernel = base.kernel_type(ThermalParams)
 
 
 def thermal_kernel(params: ThermalParams) -> base.Kernel:

@@ -94,7 +94,7 @@ class VariatorParams:
         return self.k * self.a_m3_rad
 
 
-VariatorKernel = base.kernel_type(VariatorParams, __name__, "VariatorKernel", ("a_m3_rad", "dm_m3_rad", "k"))
+VariatorKernel = base.kernel_type(VariatorParams, ("a_m3_rad", "dm_m3_rad", "k"))
 
 
 def variator_kernel(params: VariatorParams) -> base.Kernel:

@@ -92,7 +92,7 @@ class VehicleParams:
         )
 
 
-VehicleKernel = base.kernel_type(VehicleParams, __name__, "VehicleKernel", ("r_over_i",))
+VehicleKernel = base.kernel_type(VehicleParams, ("r_over_i",))
 
 
 def vehicle_kernel(params: VehicleParams) -> base.Kernel:

@@ -1,0 +1,170 @@
+"""Speed of HMVariator-v0 next to gymnasium's CartPole-v1, measured in one run.
+
+Usage:  python benchmarks/bench_env.py [--seconds 3] [--out docs/performance.md]
+
+Measures steps per second with uniform random actions (episodes reset as
+they end) of
+
+* ``gym.make("HMVariator-v0")`` and the unwrapped env, against ``gym.make("CartPole-v1")``;
+* the native vector env at N = 1, 64, 1024, 4096, against CartPole-v1's
+  vector env (``vectorization_mode="vector_entry_point"``) at the same N;
+* the passive driver through ``gym.make`` (a load that drives the cycle);
+* one whole UDDS and WLTC 3b drive with the passive driver.
+
+and writes the table into ``docs/performance.md`` with the command, commit and machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import subprocess
+import sys
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+
+import hmv_gym  # noqa: F401
+from hmv_gym.baselines import PassiveDriver
+from hmv_gym.cli import write_atomic
+from hmv_gym.evaluation import run_episode
+
+ROOT = Path(__file__).resolve().parents[1]
+VECTOR_SIZES = (1, 64, 1024, 4096)
+
+
+def single_rate(env: gym.Env, seconds: float, policy=None) -> float:
+    """Steps per second of ``env`` with random actions (or ``policy``), resetting as episodes end."""
+    rng = np.random.default_rng(0)
+    space = env.action_space
+    discrete = isinstance(space, gym.spaces.Discrete)
+    batch = 4096
+    obs, _ = env.reset(seed=0)
+    if policy is not None and hasattr(policy, "reset"):
+        policy.reset()
+    steps = 0
+    start = time.perf_counter()
+    while True:
+        if discrete:
+            actions = rng.integers(0, space.n, size=batch)
+        else:
+            actions = rng.uniform(-1.0, 1.0, size=(batch, *space.shape)).astype(np.float32)
+        for a in actions:
+            obs, _, terminated, truncated, _ = env.step(policy(obs) if policy is not None else a)
+            if terminated or truncated:
+                obs, _ = env.reset()
+                if policy is not None and hasattr(policy, "reset"):
+                    policy.reset()
+        steps += batch
+        elapsed = time.perf_counter() - start
+        if elapsed >= seconds:
+            return steps / elapsed
+
+
+def vector_rate(env: gym.vector.VectorEnv, seconds: float) -> float:
+    """Env-steps per second of a vector env with random actions (autoreset by the env)."""
+    rng = np.random.default_rng(0)
+    env.reset(seed=0)
+    space = env.single_action_space
+    n = env.num_envs
+    steps = 0
+    start = time.perf_counter()
+    while True:
+        for _ in range(8):
+            if isinstance(space, gym.spaces.Discrete):
+                actions = rng.integers(0, space.n, size=n)
+            else:
+                actions = rng.uniform(-1.0, 1.0, size=(n, *space.shape)).astype(np.float32)
+            env.step(actions)
+        steps += 8 * n
+        elapsed = time.perf_counter() - start
+        if elapsed >= seconds:
+            return steps / elapsed
+
+
+def whole_drive(cycle: str) -> tuple[float, int]:
+    env = gym.make("HMVariator-v0", cycle=cycle).unwrapped
+    driver = PassiveDriver.for_env(env)
+    run_episode(env, driver)  # warm-up (compilation is cached on disk, this only warms caches)
+    start = time.perf_counter()
+    ep = run_episode(env, driver)
+    return time.perf_counter() - start, ep.summary["steps"]
+
+
+def commit() -> str:
+    try:
+        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True,
+                               text=True).stdout.strip()  # fmt: skip
+        return out.stdout.strip() + ("+dirty" if dirty else "")
+    except OSError:
+        return "unknown"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=3.0, help="measuring time per row")
+    parser.add_argument("--out", type=Path, default=ROOT / "docs" / "performance.md")
+    args = parser.parse_args(argv)
+    sec = args.seconds
+    rows: list[tuple[str, float, float | None]] = []
+
+    # Warm-up: the first call of each compiled kernel loads it from numba's cache.
+    single_rate(gym.make("HMVariator-v0"), 0.2)
+    vector_rate(gym.make_vec("HMVariator-v0", num_envs=2, vectorization_mode="vector_entry_point"), 0.2)
+
+    cart = single_rate(gym.make("CartPole-v1"), sec)
+    made = single_rate(gym.make("HMVariator-v0"), sec)
+    rows.append(('gym.make("HMVariator-v0"), random actions', made, cart))
+    rows.append(("HMVariatorEnv unwrapped, random actions", single_rate(gym.make("HMVariator-v0").unwrapped, sec), cart))
+    env = gym.make("HMVariator-v0")
+    rows.append(('gym.make("HMVariator-v0"), passive driver', single_rate(env, sec, PassiveDriver.for_env(env)), cart))
+    for n in VECTOR_SIZES:
+        ours = vector_rate(gym.make_vec("HMVariator-v0", num_envs=n, vectorization_mode="vector_entry_point"), sec)
+        theirs = vector_rate(gym.make_vec("CartPole-v1", num_envs=n, vectorization_mode="vector_entry_point"), sec)
+        rows.append((f"vector env, N = {n}, random actions", ours, theirs))
+        print(f"N = {n}: {ours:,.0f} vs CartPole {theirs:,.0f}", file=sys.stderr)
+    drives = {c: whole_drive(c) for c in ("udds", "wltc_3b")}
+
+    threads = os.environ.get("NUMBA_NUM_THREADS", "-")
+    lines = [
+        "# Performance",
+        "",
+        "Generated by `python benchmarks/bench_env.py`; do not edit by hand, rerun the script.",
+        "",
+        f"- commit `{commit()}`, {datetime.now(timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
+        f"- machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+        f"numpy {np.__version__}, gymnasium {gym.__version__}, numba threads {threads}",
+        f"- each row measured for {sec:g} s in the same run; random actions are uniform in the action box,",
+        "  episodes reset as they end (with random valve-17 commands the engine often stalls, so resets are",
+        "  frequent; the passive-driver row is a load that drives the cycle).",
+        "",
+        "| what | HMVariator-v0 (steps/s) | CartPole-v1 (steps/s) | ratio |",
+        "|---|---:|---:|---:|",
+    ]
+    for label, ours, theirs in rows:
+        ratio = f"{ours / theirs:.2f}" if theirs else ""
+        lines.append(f"| {label} | {ours:,.0f} | {theirs:,.0f} | {ratio} |")
+    lines += [
+        "",
+        "Goals on this 2-core machine: the single env through `gym.make` at least half of CartPole-v1's rate;",
+        "the vector env at N = 1024 at least a fifth of CartPole-v1's vector rate.",
+        "",
+        "| whole drive, passive driver, `run_episode` | steps | wall time | simulated s per wall s |",
+        "|---|---:|---:|---:|",
+    ]
+    for cycle, (wall, steps) in drives.items():
+        lines.append(f"| {cycle} | {steps} | {wall:.2f} s | {steps * 0.1 / wall:,.0f} |")
+    lines.append("")
+    text = "\n".join(lines)
+    print(text)
+    write_atomic(args.out, text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
