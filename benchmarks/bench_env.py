@@ -120,7 +120,9 @@ def main(argv: list[str] | None = None) -> int:
     cart = single_rate(gym.make("CartPole-v1"), sec)
     made = single_rate(gym.make("HMVariator-v0"), sec)
     rows.append(('gym.make("HMVariator-v0"), random actions', made, cart))
-    rows.append(("HMVariatorEnv unwrapped, random actions", single_rate(gym.make("HMVariator-v0").unwrapped, sec), cart))
+    rows.append(
+        ("HMVariatorEnv unwrapped, random actions", single_rate(gym.make("HMVariator-v0").unwrapped, sec), cart)
+    )
     env = gym.make("HMVariator-v0")
     rows.append(('gym.make("HMVariator-v0"), passive driver', single_rate(env, sec, PassiveDriver.for_env(env)), cart))
     for n in VECTOR_SIZES:

@@ -99,15 +99,21 @@ def _simulate(args: argparse.Namespace) -> int:
     from hmv_gym.evaluation import run_episode
     from hmv_gym.plots import episode_figure
 
-    env = gym.make("HMVariator-v0", cycle=args.cycle, dt=args.dt, config=args.config).unwrapped
+    env: Any = gym.make("HMVariator-v0", cycle=args.cycle, dt=args.dt, config=args.config).unwrapped
     policy = make_policy(args.policy, env, seed=args.seed)
     bar = None
     progress = None
     if not args.quiet:
         from tqdm import tqdm
 
-        bar = tqdm(total=100, desc=f"{args.policy} on {env.cycle.name}", unit="%", file=sys.stderr, leave=False, disable=None,
-                   bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}")  # fmt: skip
+        bar = tqdm(
+            total=100,
+            desc=f"{args.policy} on {env.cycle.name}",
+            file=sys.stderr,
+            leave=False,
+            disable=None,  # no bar when stderr is not a terminal
+            bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}",
+        )
 
         def progress(frac: float) -> None:
             bar.n = round(100 * frac)
@@ -124,8 +130,8 @@ def _simulate(args: argparse.Namespace) -> int:
                                                  default=_json_default) + "\n")  # fmt: skip
         print(f"summary written to {args.json}")
     if args.plot is not None:
-        episode_figure({args.policy: episode.trace}, env.batch.pt.engine_map,
-                       f"{args.policy} on {env.cycle.name}: {s['fuel_l_per_100km']:.2f} L/100 km", args.plot)  # fmt: skip
+        title = f"{args.policy} on {env.cycle.name}: {s['fuel_l_per_100km']:.2f} L/100 km"
+        episode_figure({args.policy: episode.trace}, env.batch.pt.engine_map, title, args.plot)
         print(f"figure written to {args.plot}")
     return 0
 

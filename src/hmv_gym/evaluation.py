@@ -10,6 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 
 from hmv_gym.envs.hmvariator import HMVariatorEnv
@@ -30,7 +31,7 @@ class Episode:
 
 
 def run_episode(
-    env: HMVariatorEnv,
+    env: HMVariatorEnv | gym.Env,
     policy: Callable[[np.ndarray], Any],
     *,
     seed: int | None = None,
@@ -49,12 +50,12 @@ def run_episode(
     obs, _ = env.reset(seed=seed)
     rows: list[tuple[float, ...]] = []
     total = 0.0
-    base = env.unwrapped if hasattr(env, "unwrapped") else env
+    base: Any = env.unwrapped
     duration = base.cycle.duration_s
     next_tick = 0.0
     while True:
         obs, reward, terminated, truncated, info = env.step(policy(obs))
-        total += reward
+        total += float(reward)
         if record:
             t = float(base.batch.episodes["t_s"][0])
             rows.append((t, *(float(info[k]) for k in TRACE_FIELDS[1:])))

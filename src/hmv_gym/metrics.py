@@ -52,7 +52,7 @@ J2951_DTYPE = [
 METRIC_NAMES = ("ER", "DR", "EER", "ASCR", "IWR", "RMSSE_kmh")
 
 
-def _ratings(dd, dt_, iwd, iwt, ced, cet, ascd, asct, sse, n) -> dict[str, float]:  # type: ignore[no-untyped-def]
+def _ratings(dd, dt_, iwd, iwt, ced, cet, ascd, asct, sse, n) -> dict[str, float]:
     def pct(d: float, t: float) -> float:
         return 100.0 * (d - t) / t if t > 0.0 else math.nan
 

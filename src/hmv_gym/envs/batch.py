@@ -35,7 +35,7 @@ from hmv_gym.physics.powertrain import STATE_DTYPE
 from hmv_gym.units import ZERO_CELSIUS_K, co2_g_per_km, fuel_l_per_100km
 
 BOOK_NAMES = tuple(name for name, _ in BOOK_FIELDS)
-_STATE_NAMES = STATE_DTYPE.names
+_STATE_NAMES: tuple[str, ...] = tuple(STATE_DTYPE.names or ())
 
 CycleLike = str | Cycle
 

@@ -189,11 +189,11 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         self._history: list[tuple[float, ...]] = []
 
     @property
-    def cycle(self):  # type: ignore[no-untyped-def]
+    def cycle(self):
         """The cycle of the current episode."""
         return self.batch.cycle_of(0)
 
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):  # type: ignore[override]
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         """Start an episode at the beginning of the cycle; ``options={"cycle": ...}`` switches cycle."""
         if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
             raise ValueError(f"{ENV_ID}: reset seed = {seed!r}, expected None or an integer >= 0")
@@ -211,7 +211,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
             self._record()
         return self.batch.obs[0].copy(), {"cycle": self.cycle.name}
 
-    def step(self, action: Any):  # type: ignore[override]
+    def step(self, action: Any):
         """Advance 0.1 s (``dt``); see the class docstring."""
         throttle, valve, clipped = parse_action(action)
         if self._needs_reset:
@@ -245,7 +245,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
             )
         )  # fmt: skip
 
-    def render(self):  # type: ignore[no-untyped-def]
+    def render(self):
         """The dashboard: speed and trace, engine operating points on the BSFC map, carrier, pressures, oil."""
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' to gym.make")

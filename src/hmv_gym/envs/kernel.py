@@ -225,7 +225,7 @@ def episode_env_step(
 # Two loops over the envs with distinct names (numba's disk cache is keyed by the function's name,
 # so one function compiled twice would load the serial build for both).
 @jit
-def episode_step_kernel(active, *args):  # type: ignore[no-untyped-def]
+def episode_step_kernel(active, *args):
     """Advance every active env by one control step (serial loop; small batches)."""
     work = np.empty((active.shape[0], 7, 5))  # per env: the 5 x 5 matrix, rhs, solution
     for i in range(active.shape[0]):
@@ -234,7 +234,7 @@ def episode_step_kernel(active, *args):  # type: ignore[no-untyped-def]
 
 
 @jit_parallel
-def episode_step_kernel_parallel(active, *args):  # type: ignore[no-untyped-def]
+def episode_step_kernel_parallel(active, *args):
     """Advance every active env by one control step (parallel loop over the cores; large batches)."""
     work = np.empty((active.shape[0], 7, 5))
     for i in numba.prange(active.shape[0]):

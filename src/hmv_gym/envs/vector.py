@@ -57,7 +57,7 @@ class HMVariatorVectorEnv(VectorEnv):
         self._clipped = np.zeros(self.num_envs, dtype=np.int64)
         self._started = False
 
-    def reset(self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None):  # type: ignore[override]
+    def reset(self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None):
         """Reset every env; ``options={"cycle": ...}`` replaces the cycle table."""
         seeds = seed if isinstance(seed, list) else [seed]
         for s in seeds:
@@ -94,15 +94,14 @@ class HMVariatorVectorEnv(VectorEnv):
         arr = arr.astype(np.float64)
         if not np.all(np.isfinite(arr)):
             bad = np.argwhere(~np.isfinite(arr))[0]
-            raise ValueError(
-                f"{ENV_ID} vector env: actions[{bad[0]}, {bad[1]}] = {float(arr[bad[0], bad[1]])}; expected finite numbers"
-            )
+            value = float(arr[bad[0], bad[1]])
+            raise ValueError(f"{ENV_ID} vector env: actions[{bad[0]}, {bad[1]}] = {value}; expected finite numbers")
         out = (arr < -1.0) | (arr > 1.0)
         self._clipped += out.sum(axis=1)
         arr = np.clip(arr, -1.0, 1.0)
         return 0.5 * (arr[:, 0] + 1.0), 0.5 * (arr[:, 1] + 1.0)
 
-    def step(self, actions: Any):  # type: ignore[override]
+    def step(self, actions: Any):
         """Step every env; envs whose episode ended last step are reset instead."""
         if not self._started:
             raise RuntimeError(f"{ENV_ID} vector env: step() called before reset()")

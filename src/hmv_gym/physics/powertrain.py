@@ -306,7 +306,7 @@ def _step_one(i, w, state, book, book_flat, out, throttle, valve_cmd, brake_n, g
 
 # Two loops with distinct names: numba's disk cache is keyed by the function's name.
 @jit
-def step_kernel(state, *args):  # type: ignore[no-untyped-def]
+def step_kernel(state, *args):
     """Advance every env by ``dt``: the batched physics core (serial loop; small batches).
 
     Arguments after ``state``: book, book_flat, out, throttle, valve_cmd, brake_n, grade, dt, n_sub,
@@ -318,7 +318,7 @@ def step_kernel(state, *args):  # type: ignore[no-untyped-def]
 
 
 @jit_parallel
-def step_kernel_parallel(state, *args):  # type: ignore[no-untyped-def]
+def step_kernel_parallel(state, *args):
     """The same as :func:`step_kernel`, its loop over the envs spread over the cores."""
     work = np.empty((state.shape[0], 7, 5))
     for i in numba.prange(state.shape[0]):
