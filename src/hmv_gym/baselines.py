@@ -66,9 +66,12 @@ class PassiveDriver:
         batch = env.unwrapped.batch if hasattr(env, "unwrapped") and hasattr(env.unwrapped, "batch") else env.batch
         return cls(params=batch.params, dt=batch.dt, engine_map=batch.pt.engine_map, **kwargs)
 
-    def reset(self) -> None:
-        """Forget the integral term (call at every episode start)."""
-        self._integral = None
+    def reset(self, mask: np.ndarray | None = None) -> None:
+        """Forget the integral term, of every env or of those in ``mask`` (call at every episode start)."""
+        if mask is None or self._integral is None:
+            self._integral = None
+        else:
+            self._integral[np.asarray(mask, dtype=bool)] = 0.0
 
     def valve(self, speed_m_s: np.ndarray, ref_now: np.ndarray, ref_ahead: np.ndarray) -> np.ndarray:
         """Valve 17 opening in [0, 1] for the given speeds."""
@@ -131,7 +134,7 @@ class RandomPolicy:
         """Seed the generator."""
         self._rng = np.random.default_rng(self.seed)
 
-    def reset(self) -> None:
+    def reset(self, mask: np.ndarray | None = None) -> None:
         """Nothing to forget; the generator keeps running."""
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:

@@ -154,6 +154,58 @@ def _cycles(args: argparse.Namespace) -> int:
     return 0
 
 
+def _agent(spec: str) -> Any:
+    from hmv_gym.leaderboard import DEFAULT_AGENTS, Agent
+
+    if "=" in spec:
+        name, source = spec.split("=", 1)
+        return Agent(name, source)
+    if spec in DEFAULT_AGENTS:
+        return Agent(spec, DEFAULT_AGENTS[spec])
+    if Path(spec).is_dir():
+        return Agent(Path(spec).name, spec)
+    raise ValueError(f"--agent {spec!r}: expected passive, random, ppo, a PPO run folder, or NAME=PATH")
+
+
+def _evaluate(args: argparse.Namespace) -> int:
+    from hmv_gym.leaderboard import PROTOCOL_CYCLES, evaluate, feasible
+
+    agent = _agent(args.agent)
+    cycles = args.cycle or list(PROTOCOL_CYCLES)
+    summaries = evaluate(agent, cycles, seeds=args.seeds)
+    print(
+        f"{'cycle':<10} {'seed':>4} {'L/100 km':>9} {'CO2 g/km':>9} {'outside s':>9} {'IWR %':>7} {'RMSSE':>6}  valid"
+    )
+    for s in summaries:
+        ok, why = feasible(s)
+        print(f"{s['cycle']:<10} {s['seed']:>4} {s['fuel_l_per_100km']:>9.2f} {s['co2_g_per_km']:>9.1f} "
+              f"{s['time_outside_band_s']:>9.1f} {s['j2951']['IWR']:>+7.2f} {s['j2951']['RMSSE_kmh']:>6.2f}  "
+              f"{'yes' if ok else 'NO: ' + why}")  # fmt: skip
+    if args.json is not None:
+        write_atomic(Path(args.json), json.dumps(summaries, indent=2, default=_json_default) + "\n")
+        print(f"summaries written to {args.json}")
+    return 0
+
+
+def _leaderboard(args: argparse.Namespace) -> int:
+    from hmv_gym.leaderboard import DEFAULT_AGENTS, PROTOCOL_CYCLES, Agent, run_leaderboard
+
+    agents = [_agent(a) for a in args.agent] if args.agent else [Agent(n, s) for n, s in DEFAULT_AGENTS.items()]
+    if not any(a.name == "passive" for a in agents):
+        agents.insert(0, Agent("passive", "passive"))
+
+    def progress(message: str) -> None:
+        print(f"  running {message}", file=sys.stderr)
+
+    board = run_leaderboard(
+        agents, args.cycle or PROTOCOL_CYCLES, args.out_dir, progress=None if args.quiet else progress
+    )
+    out = Path(args.out_dir)
+    print((out / "LEADERBOARD.md").read_text(encoding="utf-8"))
+    print(f"written {out / 'LEADERBOARD.md'} and {out / 'leaderboard.json'} (commit {board['commit']})")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``hmv-gym``."""
     parser = argparse.ArgumentParser(prog="hmv-gym", description=__doc__.splitlines()[0])
@@ -168,6 +220,20 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--json", default=None, help="write the episode summary as JSON here")
     sim.add_argument("--quiet", action="store_true", help="no progress bar")
     sim.set_defaults(func=_simulate)
+    ev = sub.add_parser("evaluate", help="run an agent over the evaluation protocol (or given cycles)")
+    ev.add_argument("--agent", required=True, help="passive, random, ppo, a PPO run folder, or NAME=PATH")
+    ev.add_argument("--cycle", action="append", help="a cycle (repeatable); default: the protocol's five")
+    ev.add_argument("--seeds", type=int, nargs="+", default=None, help="seeds (default: 0, or 0 1 2 if random)")
+    ev.add_argument("--json", default=None, help="write the episode summaries as JSON here")
+    ev.set_defaults(func=_evaluate)
+    lb = sub.add_parser(
+        "leaderboard", help="run the protocol over the agents, write LEADERBOARD.md and leaderboard.json"
+    )
+    lb.add_argument("--agent", action="append", help="agents (repeatable; default: passive, random, ppo)")
+    lb.add_argument("--cycle", action="append", help="cycles (repeatable; default: the protocol's five)")
+    lb.add_argument("--out-dir", default=".", help="where the two files go (default: here)")
+    lb.add_argument("--quiet", action="store_true")
+    lb.set_defaults(func=_leaderboard)
     cyc = sub.add_parser("cycles", help="list the built-in drive cycles")
     cyc.set_defaults(func=_cycles)
     return parser

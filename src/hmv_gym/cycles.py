@@ -197,6 +197,40 @@ def read_csv(path: str | os.PathLike[str], *, name: str | None = None, source: s
     )
 
 
+def micro_trips(cycle: Cycle, min_duration_s: float = 20.0, lead_s: float = 2.0) -> list[Cycle]:
+    """Cut a cycle into its micro-trips: from standstill to standstill, each with ``lead_s`` of rest before.
+
+    Micro-trips shorter than ``min_duration_s`` are merged into the next one. Used for training on
+    random pieces of a cycle (``configs/ppo``); every piece starts and ends at rest.
+    """
+    v = cycle.speed_mps
+    t = cycle.time_s
+    moving = v > 0.0
+    starts = np.flatnonzero(moving & ~np.concatenate([[False], moving[:-1]]))
+    ends = np.flatnonzero(moving & ~np.concatenate([moving[1:], [False]]))
+    pieces: list[Cycle] = []
+    begin = None
+    for k, (a, b) in enumerate(zip(starts, ends, strict=True)):
+        if begin is None:
+            begin = a
+        stop = min(b + 1, v.size - 1)
+        if t[stop] - t[begin] < min_duration_s and k < starts.size - 1:
+            continue
+        first = int(np.searchsorted(t, t[begin] - lead_s))
+        seg = slice(first, stop + 1)
+        pieces.append(
+            Cycle(
+                f"{cycle.name}#{len(pieces)}",
+                t[seg] - t[first],
+                v[seg].copy(),
+                cycle.grade[seg].copy(),
+                source=f"{cycle.name} from {t[first]:g} s to {t[stop]:g} s",
+            )
+        )
+        begin = None
+    return pieces
+
+
 def _ftp75() -> Cycle:
     udds = load("udds")
     n = FTP75_BAG3_POINTS

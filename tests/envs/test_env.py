@@ -273,3 +273,30 @@ def test_parallel_vector_env_equals_single_envs() -> None:
         for i, s in singles.items():
             o, r, *_ = s.step(a[i])
             assert np.array_equal(vobs[i], o) and vrew[i] == r
+
+
+def test_stalling_never_pays() -> None:
+    """Ending an episode by a stall must cost more than driving the cycle to its end."""
+    env = gym.make("HMVariator-v0", cycle="nedc").unwrapped
+    driver = PassiveDriver.for_env(env)
+    obs, _ = env.reset()
+    driven = 0.0
+    while True:
+        obs, r, term, _, info = env.step(driver(obs))
+        driven += r
+        if term:
+            break
+    for stall_at in (5, 3000, 9000):
+        obs, _ = env.reset()
+        driver.reset()
+        total = 0.0
+        for k in range(20000):
+            a = driver(obs) if k < stall_at else np.array([1.0, -1.0], dtype=np.float32)  # dump the clutch
+            if k >= stall_at and env.batch.pt.speed_m_s[0] > 0.5:
+                a = np.array([-1.0, -1.0], dtype=np.float32)  # throttle shut, valve shut: stalls when slow
+            obs, r, term, _, info = env.step(a)
+            total += r
+            if term:
+                break
+        assert info["episode_summary"]["stalled"]
+        assert total < driven, (stall_at, total, driven)

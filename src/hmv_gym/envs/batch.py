@@ -109,7 +109,17 @@ class DriveBatch:
         self._cyc_len = np.array([c.time_s.size for c in self.cycles], dtype=np.int64)
         self._cyc_off = np.concatenate([[0], np.cumsum(self._cyc_len)[:-1]]).astype(np.int64)
         self._cyc_dur = np.array([c.duration_s for c in self.cycles])
+        self._cyc_rest = np.concatenate([self._standing_cost(c) for c in self.cycles])
         self._bind()
+
+    def _standing_cost(self, cycle: Cycle) -> np.ndarray:
+        """Band penalty a car standing still would collect from each point of ``cycle`` to its end."""
+        e = self.episode_params
+        excess_kmh = np.maximum(cycle.speed_mps * 3.6 - e.band_speed_kmh, 0.0)
+        rate = e.band_weight_per_kmh_s * excess_kmh + e.outside_weight_per_s * (excess_kmh > 0.0)
+        dt = np.diff(cycle.time_s)
+        seg = 0.5 * (rate[1:] + rate[:-1]) * dt
+        return np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])
 
     def cycle_of(self, i: int) -> Cycle:
         """The cycle env ``i`` is driving."""
@@ -137,7 +147,7 @@ class DriveBatch:
         self._kernel = episode_step_kernel_parallel if self.n_envs >= PARALLEL_MIN_ENVS else episode_step_kernel
         self._step_args = (
             self.episodes, pt.state, pt.book, pt._book_flat, pt.out, self._totals_flat,
-            self._cyc_t, self._cyc_v, self._cyc_g, self._cyc_off, self._cyc_len, self._cyc_dur,
+            self._cyc_t, self._cyc_v, self._cyc_g, self._cyc_off, self._cyc_len, self._cyc_dur, self._cyc_rest,
             self.dt, self.n_sub, pt._kernels, self.params.solver.max_active_set_passes, *pt._maps, self._k_ep,
             OBS_LOW, OBS_HIGH, self.obs, self.reward, self.parts, self.terminated, self.brake_n,
         )  # fmt: skip

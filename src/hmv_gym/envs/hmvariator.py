@@ -110,8 +110,11 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
       second outside at all. The band is the regulations' (UN GTR 15,
       40 CFR 86.115): the trace's lowest and highest speed within +-1 s,
       widened by +-2 km/h;
-    * stall: `-200` once, when the engine stalls;
-    * oil: `-10` per kelvin above the oil limit (120 °C) per second;
+    * stall: `-200` once, when the engine stalls, and, since a stall ends the
+      episode, the band penalty a car standing still would collect over the
+      rest of the cycle (so that ending early never pays);
+    * oil: `-10` per kelvin above the oil limit (120 °C) per second, and the
+      same rest-of-cycle charge when overheating ends the episode;
     * overspeed: `-10` per second with the engine above 6500 rpm.
 
     Inside the band and within the limits only the fuel term acts, so of two

@@ -137,7 +137,7 @@ def start_kernel(mask, episodes, state, cyc_t, cyc_v, cyc_g, cyc_off, cyc_len, c
 @jit
 def episode_env_step(
     i, w, throttle, valve, episodes, state, book, book_flat, out, totals_flat,
-    cyc_t, cyc_v, cyc_g, cyc_off, cyc_len, cyc_dur,
+    cyc_t, cyc_v, cyc_g, cyc_off, cyc_len, cyc_dur, cyc_rest,
     dt, n_sub, params, max_passes, cw, cwot, cmot, mw, mt, mf, k_rec, low, high,
     obs, reward, parts, terminated, brake_out,
 ):  # fmt: skip
@@ -212,9 +212,19 @@ def episode_env_step(
             totals_flat[i, m] += book_flat[i, m]
         j2951_push(ep, v1, ref, dt, k_ep.coast_a, k_ep.coast_b, k_ep.coast_c, k_ep.me_kg)
 
-        done = t1 >= duration - 1.0e-9
-        done = done or (k_ep.terminate_on_stall and s.stalled)
-        done = done or (k_ep.terminate_on_overheat and s.oil_temp_k > k_ep.t_max)
+        finished = t1 >= duration - 1.0e-9
+        failed_stall = k_ep.terminate_on_stall and s.stalled
+        failed_oil = k_ep.terminate_on_overheat and s.oil_temp_k > k_ep.t_max
+        done = finished or failed_stall or failed_oil
+        if done and not finished:
+            # Ending early must not pay: charge the band penalty that a car standing still would
+            # collect over the rest of the cycle.
+            rest = trace_at(cyc_t, cyc_rest, off, n, t1)
+            if failed_stall:
+                parts[i, 2] -= rest
+            else:
+                parts[i, 3] -= rest
+            reward[i] -= rest
         terminated[i] = done
         if done:
             j2951_flush(ep, dt, k_ep.coast_a, k_ep.coast_b, k_ep.coast_c, k_ep.me_kg)

@@ -1,0 +1,305 @@
+"""The evaluation protocol and the generated fuel-use leaderboard.
+
+The question it answers: on standard drive cycles, how much fuel does a
+learned controller of throttle and valve 17 save over the variator's passive
+torque-balance behaviour, while following the trace as well?
+
+Protocol (fixed; docs/agents.md):
+
+* cycles: HWFET, FTP-75, NEDC, US06 and WLTC 3a, none of which any agent
+  trained on (training uses WLTC 3b and UDDS); dt = 0.1 s, default design;
+* deterministic actions; agents with randomness run several seeds
+  (:data:`RANDOM_SEEDS`), deterministic ones one;
+* feasibility gate: a result whose time outside the trace band (not counting
+  full throttle) exceeds 1 % of the cycle, or that stalls, overheats or does
+  not finish the cycle, is **invalid** and not ranked.
+
+Results are cached per agent, cycle and seed in ``<out>/.leaderboard_work``
+(one JSON file each, written atomically, keyed by a fingerprint of the agent
+and the code), so a killed run resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+import hmv_gym  # noqa: F401  (registers the env)
+from hmv_gym.cli import write_atomic
+from hmv_gym.evaluation import run_episode
+
+PROTOCOL_CYCLES = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a")
+TRAIN_CYCLES = ("wltc_3b", "udds")
+RANDOM_SEEDS = (0, 1, 2)
+FEASIBILITY_LIMIT = 0.01
+REFERENCE = "passive"
+ROOT = Path(__file__).resolve().parents[2]
+DEFAULT_AGENTS = {
+    "passive": "passive",
+    "random": "random",
+    "ppo": "agents/pretrained/ppo_hmvariator",
+}
+
+
+@dataclass
+class Agent:
+    """An agent of the leaderboard: ``passive``, ``random``, a PPO run folder, or a user callable."""
+
+    name: str
+    source: str | Callable[[], Any]
+
+    @property
+    def stochastic(self) -> bool:
+        """Whether the agent's actions depend on a seed."""
+        return self.source == "random"
+
+    def describe(self) -> dict[str, Any]:
+        """What the leaderboard records about the agent (kind, and for PPO its run's seed, config, commit)."""
+        if self.source == "passive":
+            return {"kind": "passive torque-balance baseline (hmv_gym.baselines.PassiveDriver)"}
+        if self.source == "random":
+            return {"kind": "uniform random actions (hmv_gym.baselines.RandomPolicy)"}
+        if callable(self.source):
+            return {"kind": f"user callable {getattr(self.source, '__name__', repr(self.source))}"}
+        from hmv_gym.rl.policy import load_policy
+
+        pol = load_policy(self._path())
+        rec = pol.record
+        return {
+            "kind": pol.label,
+            "path": str(self.source),
+            "trained_seed": rec.get("seed"),
+            "trained_commit": rec.get("commit"),
+            "timesteps": rec.get("timesteps_done"),
+            "train_wall_time_s": rec.get("wall_time_s"),
+            "config": rec.get("config"),
+            "command": rec.get("command"),
+        }
+
+    def _path(self) -> Path:
+        assert isinstance(self.source, str)
+        p = Path(self.source)
+        return p if p.is_absolute() or p.exists() else ROOT / p
+
+    def fingerprint(self) -> str:
+        """A digest of what the agent's results depend on (its files, or its name)."""
+        h = hashlib.sha256()
+        if isinstance(self.source, str) and self.source not in ("passive", "random"):
+            for name in ("model.zip", "vecnormalize.pkl", "run.yaml"):
+                h.update((self._path() / name).read_bytes())
+        else:
+            h.update(str(self.source if isinstance(self.source, str) else self.name).encode())
+        return h.hexdigest()[:16]
+
+    def policy(self, env: Any, seed: int) -> tuple[Any, dict[str, Any]]:
+        """The policy for ``env`` and the env arguments the agent needs."""
+        from hmv_gym.baselines import PassiveDriver, RandomPolicy
+
+        if self.source == "passive":
+            return PassiveDriver.for_env(env), {}
+        if self.source == "random":
+            return RandomPolicy(seed=seed), {}
+        if callable(self.source):
+            return self.source(), {}
+        from hmv_gym.rl.policy import load_policy
+
+        pol = load_policy(self._path())
+        return pol, pol.env_kwargs
+
+
+def evaluate(agent: Agent, cycles: Sequence[str], seeds: Sequence[int] | None = None) -> list[dict[str, Any]]:
+    """Episode summaries of ``agent`` on each cycle and seed (deterministic agents: seed 0 only)."""
+    seeds = list(seeds) if seeds is not None else (list(RANDOM_SEEDS) if agent.stochastic else [0])
+    out = []
+    for cycle in cycles:
+        for seed in seeds:
+            out.append(_episode(agent, cycle, seed))
+    return out
+
+
+def _episode(agent: Agent, cycle: str, seed: int) -> dict[str, Any]:
+    probe = gym.make("HMVariator-v0", cycle=cycle).unwrapped
+    policy, env_kwargs = agent.policy(probe, seed)
+    env = gym.make("HMVariator-v0", cycle=cycle, **env_kwargs).unwrapped if env_kwargs else probe
+    if hasattr(policy, "bind"):
+        policy.bind(env)
+    summary = run_episode(env, policy, seed=seed).summary
+    return {"agent": agent.name, "seed": seed, **summary}
+
+
+def feasible(summary: Mapping[str, Any]) -> tuple[bool, str]:
+    """The feasibility gate: (valid, reason if not)."""
+    if summary["stalled"]:
+        return False, "engine stalled"
+    if summary["overheated"]:
+        return False, "oil over its limit"
+    if not summary["completed"]:
+        return False, "cycle not completed"
+    limit = FEASIBILITY_LIMIT * summary["duration_s"]
+    if summary["time_outside_band_s"] > limit:
+        return False, f"{summary['time_outside_band_s']:.1f} s outside the band > {limit:.1f} s"
+    return True, ""
+
+
+def _stat(values: Sequence[float]) -> dict[str, float]:
+    arr = np.asarray(values, dtype=float)
+    return {"mean": float(arr.mean()), "std": float(arr.std(ddof=1)) if arr.size > 1 else 0.0}
+
+
+def aggregate(summaries: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    """One leaderboard cell from an agent's summaries on one cycle (over seeds)."""
+    gates = [feasible(s) for s in summaries]
+    return {
+        "n_seeds": len(summaries),
+        "valid": all(ok for ok, _ in gates),
+        "invalid_reasons": sorted({why for ok, why in gates if not ok}),
+        "fuel_l_per_100km": _stat([s["fuel_l_per_100km"] for s in summaries]),
+        "co2_g_per_km": _stat([s["co2_g_per_km"] for s in summaries]),
+        "time_outside_band_s": _stat([s["time_outside_band_s"] for s in summaries]),
+        "iwr_pct": _stat([s["j2951"]["IWR"] for s in summaries]),
+        "rmsse_kmh": _stat([s["j2951"]["RMSSE_kmh"] for s in summaries]),
+        "relief_kj": _stat([s["relief_j"] / 1e3 for s in summaries]),
+        "distance_km": _stat([s["distance_km"] for s in summaries]),
+    }
+
+
+def run_leaderboard(
+    agents: Sequence[Agent],
+    cycles: Sequence[str] = PROTOCOL_CYCLES,
+    out_dir: str | Path = ".",
+    commit: str | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
+    """Run the protocol over ``agents`` and write ``LEADERBOARD.md`` and ``leaderboard.json`` into ``out_dir``."""
+    from hmv_gym.rl.train import git_commit
+
+    names = [a.name for a in agents]
+    if REFERENCE not in names:
+        raise ValueError(f"leaderboard: the agents must include {REFERENCE!r}, the reference; got {names}")
+    if len(set(names)) != len(names):
+        raise ValueError(f"leaderboard: agent names must be unique, got {names}")
+    out = Path(out_dir)
+    work = out / ".leaderboard_work"
+    commit = commit or git_commit()
+    code = commit.split("+")[0]
+    results: dict[str, dict[str, Any]] = {}
+    for agent in agents:
+        fp = agent.fingerprint()
+        seeds = list(RANDOM_SEEDS) if agent.stochastic else [0]
+        results[agent.name] = {"agent": agent.describe(), "cycles": {}}
+        for cycle in cycles:
+            summaries = []
+            for seed in seeds:
+                cache = work / f"{agent.name}__{cycle}__{seed}.json"
+                key = f"{fp}:{code}"
+                if cache.is_file():
+                    cached = json.loads(cache.read_text())
+                    if cached.get("key") == key:
+                        summaries.append(cached["summary"])
+                        continue
+                if progress is not None:
+                    progress(f"{agent.name} on {cycle}, seed {seed}")
+                s = _episode(agent, cycle, seed)
+                write_atomic(cache, json.dumps({"key": key, "summary": s}, default=_json_default))
+                summaries.append(json.loads(json.dumps(s, default=_json_default)))
+            results[agent.name]["cycles"][cycle] = aggregate(summaries)
+    for res in results.values():
+        for cycle, cell in res["cycles"].items():
+            ref = results[REFERENCE]["cycles"][cycle]["fuel_l_per_100km"]["mean"]
+            cell["change_vs_passive_pct"] = 100.0 * (cell["fuel_l_per_100km"]["mean"] - ref) / ref
+    board = {
+        "generated_by": "hmv-gym leaderboard",
+        "commit": commit,
+        "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "protocol": {
+            "cycles": list(cycles),
+            "train_cycles": list(TRAIN_CYCLES),
+            "dt_s": 0.1,
+            "random_seeds": list(RANDOM_SEEDS),
+            "feasibility_limit_fraction_of_cycle": FEASIBILITY_LIMIT,
+            "reference": REFERENCE,
+        },
+        "results": results,
+    }
+    write_atomic(out / "leaderboard.json", json.dumps(board, indent=2, default=_json_default) + "\n")
+    write_atomic(out / "LEADERBOARD.md", render_markdown(board))
+    return board
+
+
+def _json_default(value: Any) -> Any:
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, (np.floating, np.integer)):
+        return value.item()
+    raise TypeError(f"not JSON serialisable: {value!r}")
+
+
+def _pm(stat: Mapping[str, float], fmt: str) -> str:
+    return f"{stat['mean']:{fmt}}" + (f" ± {stat['std']:{fmt}}" if stat["std"] > 0 else "")
+
+
+def render_markdown(board: Mapping[str, Any]) -> str:
+    """LEADERBOARD.md from the leaderboard data."""
+    proto = board["protocol"]
+    lines = [
+        "# HMVariator-v0 fuel-use leaderboard",
+        "",
+        f"Generated by `hmv-gym leaderboard` at commit `{board['commit']}` on {board['date']}; "
+        "do not edit by hand, rerun the command.",
+        "",
+        f"Protocol: cycles {', '.join(proto['cycles'])} (held out: agents train on "
+        f"{', '.join(proto['train_cycles'])}); dt {proto['dt_s']} s; deterministic actions; agents with "
+        f"randomness over seeds {proto['random_seeds']}. A result is **invalid** and not ranked when its time "
+        "outside the trace band (±2 km/h, ±1 s; not counting full throttle) exceeds "
+        f"{100 * proto['feasibility_limit_fraction_of_cycle']:g} % of the cycle, or the engine stalls, the oil "
+        "overheats or the cycle is not completed. Change is the fuel against the passive baseline.",
+        "",
+    ]
+    results = board["results"]
+    for cycle in proto["cycles"]:
+        cells = [(name, res["cycles"][cycle]) for name, res in results.items()]
+        valid = sorted((c for c in cells if c[1]["valid"]), key=lambda c: c[1]["fuel_l_per_100km"]["mean"])
+        invalid = [c for c in cells if not c[1]["valid"]]
+        lines += [
+            f"## {cycle}",
+            "",
+            "| rank | agent | L/100 km | CO2 g/km | change vs passive | outside band s | IWR % | RMSSE km/h | "
+            "relief kJ | seeds |",
+            "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        ]
+        for rank, (name, c) in enumerate(valid, 1):
+            lines.append(
+                f"| {rank} | {name} | {_pm(c['fuel_l_per_100km'], '.2f')} | {_pm(c['co2_g_per_km'], '.1f')} | "
+                f"{c['change_vs_passive_pct']:+.2f} % | {_pm(c['time_outside_band_s'], '.1f')} | "
+                f"{_pm(c['iwr_pct'], '+.2f')} | {_pm(c['rmsse_kmh'], '.2f')} | {_pm(c['relief_kj'], '.1f')} | "
+                f"{c['n_seeds']} |"
+            )
+        for name, c in invalid:
+            lines.append(
+                f"| invalid | {name} | {_pm(c['fuel_l_per_100km'], '.2f')} | {_pm(c['co2_g_per_km'], '.1f')} | "
+                f"{c['change_vs_passive_pct']:+.2f} % | {_pm(c['time_outside_band_s'], '.1f')} | "
+                f"{_pm(c['iwr_pct'], '+.2f')} | {_pm(c['rmsse_kmh'], '.2f')} | {_pm(c['relief_kj'], '.1f')} | "
+                f"{c['n_seeds']} ({'; '.join(c['invalid_reasons'])}) |"
+            )
+        lines.append("")
+    lines += ["## Agents", ""]
+    for name, res in results.items():
+        a = res["agent"]
+        extra = ""
+        if "path" in a:
+            extra = (
+                f": `{a['path']}`, trained with seed {a['trained_seed']} for {a['timesteps']} steps "
+                f"({a['train_wall_time_s'] / 60:.1f} min) at commit `{a['trained_commit']}` by `{a['command']}`"
+            )
+        lines.append(f"- **{name}**: {a['kind']}{extra}")
+    lines.append("")
+    return "\n".join(lines)

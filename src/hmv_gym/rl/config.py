@@ -1,0 +1,155 @@
+"""PPO hyperparameters from YAML, keyed by env id as in rl-baselines3-zoo, validated.
+
+A file in ``configs/ppo/`` holds one mapping per env id::
+
+    HMVariator-v0:
+      policy: MlpPolicy
+      n_envs: 32
+      n_timesteps: 2.0e6
+      learning_rate: lin_3.0e-4     # a float, or lin_<float> for a linear decay to 0
+      ...
+
+Unknown keys are an error naming the key; every number is read as a float
+or an integer as the field needs (``2e6`` is accepted).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from hmv_gym.yamlio import load_yaml
+
+ENV_ID = "HMVariator-v0"
+
+
+@dataclass(frozen=True)
+class PPOConfig:
+    """Everything a PPO run on HMVariator-v0 is made from (the resolved form is saved in the run folder)."""
+
+    policy: str = "MlpPolicy"
+    n_envs: int = 32
+    n_timesteps: int = 2_000_000
+    learning_rate: float | str = 3.0e-4
+    n_steps: int = 256
+    batch_size: int = 2048
+    n_epochs: int = 10
+    gamma: float = 0.99
+    gae_lambda: float = 0.95
+    clip_range: float = 0.2
+    ent_coef: float = 0.0
+    vf_coef: float = 0.5
+    max_grad_norm: float = 0.5
+    policy_kwargs: dict[str, Any] = field(default_factory=dict)
+    normalize: dict[str, Any] = field(default_factory=lambda: {"norm_obs": True, "norm_reward": True})
+    env_kwargs: dict[str, Any] = field(default_factory=dict)
+    train_cycles: list[str] = field(default_factory=lambda: ["wltc_3b", "udds"])
+    micro_trips: bool = True
+    eval_cycle: str = "nedc"
+    eval_freq: int = 200_000
+    checkpoint_freq: int = 200_000
+    residual: dict[str, float] | None = None
+    torch_threads: int = 1
+
+    def __post_init__(self) -> None:
+        """Check the values that SB3 would only reject deep inside a run."""
+        positive_ints = ("n_envs", "n_timesteps", "n_steps", "batch_size", "n_epochs", "eval_freq", "checkpoint_freq",
+                         "torch_threads")  # fmt: skip
+        for name in positive_ints:
+            if getattr(self, name) < 1:
+                raise ValueError(f"ppo config: {name} = {getattr(self, name)!r}, expected an integer >= 1")
+        for name in ("gamma", "gae_lambda"):
+            if not 0.0 < getattr(self, name) <= 1.0:
+                raise ValueError(f"ppo config: {name} = {getattr(self, name)!r}, expected in (0, 1]")
+        if (self.n_envs * self.n_steps) % self.batch_size != 0:
+            raise ValueError(
+                f"ppo config: n_envs * n_steps = {self.n_envs * self.n_steps} is not a multiple of "
+                f"batch_size = {self.batch_size}"
+            )
+        lr_schedule(self.learning_rate)  # validates
+        unknown = set(self.normalize) - {"norm_obs", "norm_reward", "clip_obs", "clip_reward"}
+        if unknown:
+            raise ValueError(f"ppo config: normalize has unknown key(s) {sorted(unknown)}")
+        if self.residual is not None:
+            unknown = set(self.residual) - {"throttle_scale", "valve_scale"}
+            if unknown:
+                raise ValueError(f"ppo config: residual has unknown key(s) {sorted(unknown)}")
+        if not self.train_cycles:
+            raise ValueError("ppo config: train_cycles is empty")
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain dict, for the run folder."""
+        return dataclasses.asdict(self)
+
+
+def lr_schedule(value: float | str) -> float | Callable[[float], float]:
+    """A constant learning rate, or ``lin_<float>``: linear from that value to 0 over the run."""
+    if isinstance(value, bool):
+        raise ValueError(f"ppo config: learning_rate = {value!r}, expected a number or lin_<number>")
+    if isinstance(value, (int, float)):
+        if not (math.isfinite(value) and value > 0.0):
+            raise ValueError(f"ppo config: learning_rate = {value!r}, expected > 0")
+        return float(value)
+    if isinstance(value, str) and value.startswith("lin_"):
+        try:
+            start = float(value[4:])
+        except ValueError:
+            raise ValueError(f"ppo config: learning_rate = {value!r}, expected lin_<number>") from None
+        if not start > 0.0:
+            raise ValueError(f"ppo config: learning_rate = {value!r}, expected a positive start")
+        return lambda progress_remaining: progress_remaining * start
+    raise ValueError(f"ppo config: learning_rate = {value!r}, expected a number or lin_<number>")
+
+
+_FIELD_TYPES: dict[str, tuple[type, ...]] = {
+    "policy": (str,),
+    "learning_rate": (int, float, str),
+    "policy_kwargs": (dict,),
+    "normalize": (dict,),
+    "env_kwargs": (dict,),
+    "train_cycles": (list,),
+    "micro_trips": (bool,),
+    "eval_cycle": (str,),
+    "residual": (dict, type(None)),
+}
+_INT_FIELDS = {"n_envs", "n_timesteps", "n_steps", "batch_size", "n_epochs", "eval_freq", "checkpoint_freq",
+               "torch_threads"}  # fmt: skip
+_FLOAT_FIELDS = {"gamma", "gae_lambda", "clip_range", "ent_coef", "vf_coef", "max_grad_norm"}
+
+
+def ppo_config(data: Mapping[str, Any], where: str = "ppo config") -> PPOConfig:
+    """Build a :class:`PPOConfig` from one env id's mapping; unknown keys and wrong types are errors."""
+    known = {f.name for f in dataclasses.fields(PPOConfig)}
+    kwargs: dict[str, Any] = {}
+    for key, value in data.items():
+        if key not in known:
+            raise ValueError(f"{where}: unknown key {key!r}; expected one of {sorted(known)}")
+        if key in _INT_FIELDS:
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or float(value) != int(value):
+                raise ValueError(f"{where}.{key} = {value!r}: expected a whole number")
+            value = int(value)
+        elif key in _FLOAT_FIELDS:
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"{where}.{key} = {value!r}: expected a number")
+            value = float(value)
+        elif not isinstance(value, _FIELD_TYPES[key]) or (key != "micro_trips" and isinstance(value, bool)):
+            expected = " or ".join(t.__name__ for t in _FIELD_TYPES[key])
+            raise ValueError(f"{where}.{key} = {value!r}: expected {expected}")
+        kwargs[key] = value
+    return PPOConfig(**kwargs)
+
+
+def load_ppo_config(path: str | os.PathLike[str], env_id: str = ENV_ID) -> PPOConfig:
+    """Read ``path`` and return the validated config of ``env_id``."""
+    data = load_yaml(path)
+    if not isinstance(data, Mapping) or env_id not in data:
+        keys = sorted(data) if isinstance(data, Mapping) else type(data).__name__
+        raise ValueError(f"ppo config file {str(path)!r}: no entry for {env_id!r} (found {keys})")
+    extra = set(data) - {env_id}
+    if extra:
+        raise ValueError(f"ppo config file {str(path)!r}: unknown env id(s) {sorted(extra)}; expected {env_id!r}")
+    return ppo_config(data[env_id], where=f"{path}:{env_id}")

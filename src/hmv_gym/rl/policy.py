@@ -1,0 +1,91 @@
+"""A saved PPO run as a policy: ``policy(obs) -> action`` with deterministic actions.
+
+The run folder's ``model.zip``, ``vecnormalize.pkl`` (observation statistics)
+and ``run.yaml`` (the config: env arguments, residual scales) are all it
+needs; :func:`load_policy` returns a callable that the evaluation protocol
+drives like any other policy.
+"""
+
+from __future__ import annotations
+
+import pickle
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from hmv_gym.rl.residual import Residual
+
+
+class PPOPolicy:
+    """Deterministic actions of a trained PPO run on single observations or batches."""
+
+    def __init__(self, run_dir: str | Path) -> None:
+        """Load ``model.zip``, ``vecnormalize.pkl`` and ``run.yaml`` from ``run_dir``."""
+        import torch
+        from stable_baselines3 import PPO
+
+        run = Path(run_dir)
+        for name in ("model.zip", "vecnormalize.pkl", "run.yaml"):
+            if not (run / name).is_file():
+                raise ValueError(
+                    f"PPO run {str(run)!r}: missing {name}; expected a folder written by agents/train_ppo.py"
+                )
+        self.run_dir = run
+        self.record: dict[str, Any] = yaml.safe_load((run / "run.yaml").read_text(encoding="utf-8"))
+        cfg = self.record["config"]
+        self.env_kwargs: dict[str, Any] = dict(cfg.get("env_kwargs") or {})
+        torch.set_num_threads(int(cfg.get("torch_threads", 1)))
+        self.model = PPO.load(run / "model.zip", device="cpu")
+        with open(run / "vecnormalize.pkl", "rb") as fh:
+            norm = pickle.load(fh)  # noqa: S301 - a file this project wrote (SB3's VecNormalize.save)
+        self.obs_rms = norm.obs_rms if norm.norm_obs else None
+        self.clip_obs = float(norm.clip_obs)
+        self.epsilon = float(norm.epsilon)
+        self.residual = Residual(**cfg["residual"]) if cfg.get("residual") else None
+        self._bound = False
+
+    @property
+    def label(self) -> str:
+        """How the leaderboard names this agent's kind."""
+        return "PPO, residual over the passive driver" if self.residual is not None else "PPO, direct control"
+
+    def bind(self, env: Any) -> PPOPolicy:
+        """Match the residual's passive driver to ``env``'s parameters (done on first use otherwise)."""
+        if self.residual is not None:
+            batch = env.unwrapped.batch if hasattr(env, "unwrapped") else env.batch
+            self.residual.bind(batch)
+        self._bound = True
+        return self
+
+    def reset(self, mask: np.ndarray | None = None) -> None:
+        """Start of an episode: reset the residual's driver state."""
+        if self.residual is not None and self._bound:
+            self.residual.reset(mask)
+
+    def _normalize(self, obs: np.ndarray) -> np.ndarray:
+        if self.obs_rms is None:
+            return obs
+        z = (obs - self.obs_rms.mean) / np.sqrt(self.obs_rms.var + self.epsilon)
+        return np.clip(z, -self.clip_obs, self.clip_obs).astype(np.float32)
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        """Action(s) in the env's box for one observation or a batch."""
+        if self.residual is not None and not self._bound:
+            from hmv_gym.envs.batch import DriveBatch
+
+            self.residual.bind(DriveBatch(1, config=self.env_kwargs.get("config")))
+            self._bound = True
+        o = np.asarray(obs, dtype=np.float32)
+        batch = o.reshape(-1, o.shape[-1])
+        action, _ = self.model.predict(self._normalize(batch), deterministic=True)
+        action = np.clip(np.asarray(action, dtype=np.float64).reshape(-1, 2), -1.0, 1.0)
+        if self.residual is not None:
+            action = self.residual.combine(batch, action)
+        return action.astype(np.float32).reshape(o.shape[:-1] + (2,))
+
+
+def load_policy(run_dir: str | Path) -> PPOPolicy:
+    """Load a PPO run folder as a policy."""
+    return PPOPolicy(run_dir)

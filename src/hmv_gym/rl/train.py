@@ -1,0 +1,262 @@
+"""Training PPO on HMVariator-v0: the library under ``agents/train_ppo.py``.
+
+A run folder holds everything a run is and did:
+
+* ``run.yaml``: the resolved PPO config, seed, command line, git commit, the env's
+  parameters, timesteps done, wall time and the env's share of it (rewritten atomically);
+* ``checkpoints/``: ``step_<N>.zip`` and ``step_<N>_vecnormalize.pkl``, written
+  through temporary files so a killed run never leaves a half-written one;
+* ``model.zip`` and ``vecnormalize.pkl``: the final policy and its observation statistics;
+* ``eval/``: EvalCallback results on the held-out ``eval_cycle`` (and ``best/``);
+* ``tb/``: TensorBoard logs.
+
+``train(..., resume=True)`` continues a killed run from its last complete checkpoint.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList, EvalCallback
+from stable_baselines3.common.vec_env import VecNormalize
+
+from hmv_gym import cycles as cycles_mod
+from hmv_gym.cli import write_atomic
+from hmv_gym.rl.config import PPOConfig, lr_schedule
+from hmv_gym.rl.residual import Residual
+from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
+
+ROOT = Path(__file__).resolve().parents[3]
+
+
+def git_commit() -> str:
+    """The commit of the working tree (with ``+dirty`` if it has uncommitted changes), or ``unknown``."""
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, timeout=10)
+        if head.returncode != 0:
+            return "unknown"
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True,
+                               text=True, timeout=10).stdout.strip()  # fmt: skip
+        return head.stdout.strip() + ("+dirty" if dirty else "")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+class TimedVecEnv(HMVariatorSB3VecEnv):
+    """The adapter, timing its own ``step_wait`` (the env's share of the training wall time)."""
+
+    env_seconds = 0.0
+
+    def step_wait(self):  # type: ignore[no-untyped-def]
+        """Step and add the wall time to ``env_seconds``."""
+        start = time.perf_counter()
+        out = super().step_wait()
+        self.env_seconds += time.perf_counter() - start
+        return out
+
+
+def training_cycles(cfg: PPOConfig) -> list[Any]:
+    """The training cycles, cut into micro-trips if the config says so."""
+    cycles = [cycles_mod.load(c) for c in cfg.train_cycles]
+    if not cfg.micro_trips:
+        return cycles
+    return [piece for c in cycles for piece in cycles_mod.micro_trips(c)]
+
+
+def make_envs(cfg: PPOConfig, seed: int) -> tuple[VecNormalize, VecNormalize, TimedVecEnv]:
+    """The training env (normalised) and the evaluation env on the held-out cycle."""
+    residual = Residual(**cfg.residual) if cfg.residual is not None else None
+    raw = TimedVecEnv(cfg.n_envs, training_cycles(cfg), residual=residual, shuffle=True, **cfg.env_kwargs)
+    raw.seed(seed)
+    norm = {"gamma": cfg.gamma, **cfg.normalize}
+    env = VecNormalize(raw, **norm)
+    eval_raw = HMVariatorSB3VecEnv(1, cfg.eval_cycle, residual=Residual(**cfg.residual) if cfg.residual else None,
+                                   **cfg.env_kwargs)  # fmt: skip
+    eval_env = VecNormalize(eval_raw, training=False, norm_obs=norm.get("norm_obs", True), norm_reward=False)
+    return env, eval_env, raw
+
+
+class AtomicCheckpoint(BaseCallback):
+    """Save the model and the VecNormalize statistics every ``every`` steps, atomically."""
+
+    def __init__(self, every: int, folder: Path, on_save: Any = None) -> None:
+        super().__init__()
+        self.every = every
+        self.folder = folder
+        self.on_save = on_save
+        self._next = every
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps >= self._next:
+            self._next = (self.num_timesteps // self.every + 1) * self.every
+            save_checkpoint(self.model, self.folder, self.num_timesteps)
+            if self.on_save is not None:
+                self.on_save(self.num_timesteps)
+        return True
+
+
+class ProgressBar(BaseCallback):
+    """A tqdm bar over the run's timesteps (no bar when stderr is not a terminal)."""
+
+    def __init__(self, total: int, done: int = 0) -> None:
+        super().__init__()
+        self.total = total
+        self.done = done
+
+    def _on_training_start(self) -> None:
+        from tqdm import tqdm
+
+        self.bar = tqdm(total=self.total, initial=self.done, unit="step", file=sys.stderr, disable=None, smoothing=0.05)
+
+    def _on_step(self) -> bool:
+        self.bar.n = min(self.num_timesteps, self.total)
+        if self.n_calls % 64 == 0:
+            self.bar.refresh()
+        return True
+
+    def _on_training_end(self) -> None:
+        self.bar.close()
+
+
+def save_checkpoint(model: Any, folder: Path, steps: int) -> Path:
+    """Write ``step_<steps>.zip`` and its VecNormalize statistics through temporary files."""
+    folder.mkdir(parents=True, exist_ok=True)
+    target = folder / f"step_{steps}.zip"
+    tmp = folder / f".step_{steps}.{os.getpid()}.tmp.zip"
+    model.save(tmp)
+    norm = model.get_vec_normalize_env()
+    if norm is not None:
+        ntmp = folder / f".step_{steps}_vecnormalize.{os.getpid()}.tmp"
+        norm.save(ntmp)
+        ntmp.replace(folder / f"step_{steps}_vecnormalize.pkl")
+    tmp.replace(target)  # the zip last: a checkpoint counts only once both files are in place
+    return target
+
+
+def last_checkpoint(folder: Path) -> tuple[int, Path] | None:
+    """The newest complete checkpoint in ``folder`` (zip and statistics both present)."""
+    best: tuple[int, Path] | None = None
+    for p in folder.glob("step_*.zip"):
+        try:
+            steps = int(p.stem.split("_")[1])
+        except (IndexError, ValueError):
+            continue
+        if (folder / f"step_{steps}_vecnormalize.pkl").exists() and (best is None or steps > best[0]):
+            best = (steps, p)
+    return best
+
+
+def _write_run(run_dir: Path, record: dict[str, Any]) -> None:
+    write_atomic(run_dir / "run.yaml", yaml.safe_dump(record, sort_keys=False))
+
+
+def train(
+    cfg: PPOConfig,
+    run_dir: str | os.PathLike[str],
+    seed: int = 0,
+    argv: Sequence[str] | None = None,
+    resume: bool = False,
+    progress: bool = True,
+) -> Path:
+    """Train PPO by ``cfg`` into ``run_dir``; returns the run folder."""
+    import torch
+    from stable_baselines3 import PPO
+
+    run = Path(run_dir)
+    ckpt_dir = run / "checkpoints"
+    if run.exists() and any(run.iterdir()) and not resume:
+        raise ValueError(f"run folder {str(run)!r} exists and is not empty; pass --resume to continue it")
+    run.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(cfg.torch_threads)
+    env, eval_env, raw = make_envs(cfg, seed)
+    done = 0
+    previous: dict[str, Any] = {}
+    if resume and (found := last_checkpoint(ckpt_dir)) is not None:
+        done, path = found
+        env = VecNormalize.load(str(ckpt_dir / f"step_{done}_vecnormalize.pkl"), raw)
+        model = PPO.load(path, env=env, device="cpu", tensorboard_log=str(run / "tb"))
+        if (run / "run.yaml").exists():
+            previous = yaml.safe_load((run / "run.yaml").read_text()) or {}
+    else:
+        hyper = {k: getattr(cfg, k) for k in ("n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda", "clip_range",
+                                              "ent_coef", "vf_coef", "max_grad_norm")}  # fmt: skip
+        model = PPO(cfg.policy, env, learning_rate=lr_schedule(cfg.learning_rate), policy_kwargs=cfg.policy_kwargs,
+                    seed=seed, device="cpu", tensorboard_log=str(run / "tb"), verbose=0, **hyper)  # fmt: skip
+    started = time.time()
+    wall_before = float(previous.get("wall_time_s", 0.0))
+    env_before = float(previous.get("env_time_s", 0.0))
+    record: dict[str, Any] = {
+        "env_id": "HMVariator-v0",
+        "algorithm": "PPO (stable-baselines3)",
+        "seed": seed,
+        "command": " ".join(argv) if argv is not None else " ".join(sys.argv),
+        "commit": git_commit(),
+        "status": "running",
+        "timesteps_done": done,
+        "config": cfg.to_dict(),
+        "environment": raw.batch.describe() | {"cycles": [c.name for c in raw.batch.cycles]},
+        "wall_time_s": wall_before,
+        "env_time_s": env_before,
+    }
+    if previous.get("commit") and previous.get("commit") != record["commit"]:
+        record["resumed_from_commit"] = previous["commit"]
+
+    def on_save(steps: int) -> None:
+        record["timesteps_done"] = steps
+        record["wall_time_s"] = wall_before + time.time() - started
+        record["env_time_s"] = env_before + raw.env_seconds
+        _write_run(run, record)
+
+    _write_run(run, record)
+    callbacks = [
+        AtomicCheckpoint(cfg.checkpoint_freq, ckpt_dir, on_save),
+        EvalCallback(
+            eval_env,
+            eval_freq=max(1, cfg.eval_freq // cfg.n_envs),
+            n_eval_episodes=1,
+            warn=False,  # the adapter reports episodes itself, as Monitor would
+            deterministic=True,
+            best_model_save_path=str(run / "best"),
+            log_path=str(run / "eval"),
+            verbose=0,
+        ),  # fmt: skip
+    ]
+    if progress:
+        callbacks.append(ProgressBar(cfg.n_timesteps, done))
+    remaining = max(0, cfg.n_timesteps - done)
+    if remaining:
+        model.learn(total_timesteps=remaining, callback=CallbackList(callbacks), reset_num_timesteps=not resume,
+                    tb_log_name="PPO")  # fmt: skip
+    tmp = run / f".model.{os.getpid()}.tmp.zip"
+    model.save(tmp)
+    norm = model.get_vec_normalize_env()
+    assert norm is not None
+    ntmp = run / f".vecnormalize.{os.getpid()}.tmp"
+    norm.save(ntmp)
+    ntmp.replace(run / "vecnormalize.pkl")
+    tmp.replace(run / "model.zip")
+    record.update(
+        status="complete",
+        timesteps_done=int(model.num_timesteps),
+        wall_time_s=wall_before + time.time() - started,
+        env_time_s=env_before + raw.env_seconds,
+    )
+    record["env_share_of_wall_time"] = record["env_time_s"] / max(record["wall_time_s"], 1e-9)
+    _write_run(run, record)
+    return run
+
+
+def steps_per_second(record: dict[str, Any]) -> float:
+    """Training throughput of a finished run record."""
+    return float(record["timesteps_done"]) / max(float(record["wall_time_s"]), 1e-9)
+
+
+__all__ = ["train", "save_checkpoint", "last_checkpoint", "git_commit", "steps_per_second", "np"]

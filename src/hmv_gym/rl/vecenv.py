@@ -1,0 +1,140 @@
+"""A stable-baselines3 ``VecEnv`` over the batched physics core: N envs, one process, one compiled call.
+
+SB3 expects *same-step* autoreset: the step that ends an episode returns the
+first observation of the next one and keeps the last in
+``infos[i]["terminal_observation"]``. The adapter does exactly that on top of
+:class:`~hmv_gym.envs.batch.DriveBatch`, and adds the ``episode`` entry SB3's
+loggers read (return and length), as ``Monitor`` would. Observations,
+rewards and episode ends are those of ``HMVariator-v0`` for the same actions.
+
+With a :class:`~hmv_gym.rl.residual.Residual`, the agent's action is a
+correction added to the passive driver's (see that module).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from stable_baselines3.common.vec_env.base_vec_env import VecEnv
+
+from hmv_gym.envs.batch import CycleLike, DriveBatch
+from hmv_gym.envs.spec import OBS_HIGH, OBS_LOW, EpisodeParams
+from hmv_gym.rl.residual import Residual
+
+
+class HMVariatorSB3VecEnv(VecEnv):
+    """``num_envs`` HMVariator-v0 episodes for SB3; env ``i`` drives ``cycles[i % len(cycles)]``.
+
+    With several cycles and ``shuffle=True``, an env that ends an episode
+    draws its next cycle at random from the list (seeded by :meth:`seed`).
+    """
+
+    def __init__(
+        self,
+        num_envs: int,
+        cycles: CycleLike | Sequence[CycleLike] = "wltc_3b",
+        dt: float = 0.1,
+        config: Any = None,
+        episode_params: EpisodeParams | dict[str, Any] | None = None,
+        residual: Residual | None = None,
+        shuffle: bool = False,
+    ) -> None:
+        """Build the batch (arguments as for :class:`~hmv_gym.envs.vector.HMVariatorVectorEnv`)."""
+        self.batch = DriveBatch(num_envs, cycles, dt=dt, config=config, episode=episode_params)
+        self.residual = residual.bind(self.batch) if residual is not None else None
+        self.shuffle = shuffle
+        self.render_mode = None
+        self._rng = np.random.default_rng(0)
+        observation_space = gym.spaces.Box(OBS_LOW, OBS_HIGH, dtype=np.float32)
+        action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+        super().__init__(num_envs, observation_space, action_space)
+        self._actions = np.zeros((num_envs, 2), dtype=np.float32)
+        self._active = np.ones(num_envs, dtype=np.bool_)
+        self._returns = np.zeros(num_envs)
+        self._lengths = np.zeros(num_envs, dtype=np.int64)
+
+    def seed(self, seed: int | None = None) -> Sequence[None | int]:  # type: ignore[override]
+        """Seed the cycle draw (the physics is deterministic)."""
+        self._rng = np.random.default_rng(seed)
+        return [seed] * self.num_envs
+
+    def _draw_cycles(self, mask: np.ndarray) -> None:
+        if self.shuffle and len(self.batch.cycles) > 1:
+            self.batch.env_cycle[mask] = self._rng.integers(0, len(self.batch.cycles), size=int(mask.sum()))
+
+    def reset(self) -> np.ndarray:
+        """Reset every env; returns the batch of first observations."""
+        everyone = np.ones(self.num_envs, dtype=np.bool_)
+        self._draw_cycles(everyone)
+        self.batch.reset()
+        if self.residual is not None:
+            self.residual.reset(everyone)
+        self._returns[:] = 0.0
+        self._lengths[:] = 0
+        return self.batch.obs.copy()
+
+    def step_async(self, actions: np.ndarray) -> None:
+        """Store the actions of the next step (shape (num_envs, 2), in the action box)."""
+        self._actions = np.asarray(actions, dtype=np.float32).reshape(self.num_envs, 2)
+
+    def step_wait(self):  # type: ignore[no-untyped-def]
+        """Step every env; ended episodes are reset in the same step, as SB3 expects."""
+        b = self.batch
+        action = np.clip(self._actions.astype(np.float64), -1.0, 1.0)
+        if not np.all(np.isfinite(action)):
+            raise ValueError(f"HMVariatorSB3VecEnv: actions contain NaN or inf: {self._actions!r}")
+        if self.residual is not None:
+            action = self.residual.combine(b.obs, action)
+        b.step(0.5 * (action[:, 0] + 1.0), 0.5 * (action[:, 1] + 1.0), self._active)
+        obs = b.obs.copy()
+        rewards = b.reward.astype(np.float32)
+        dones = b.terminated.copy()
+        self._returns += b.reward
+        self._lengths += 1
+        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        if dones.any():
+            for i in np.flatnonzero(dones):
+                infos[i] = {
+                    "terminal_observation": obs[i].copy(),
+                    "episode": {"r": float(self._returns[i]), "l": int(self._lengths[i])},
+                    "episode_summary": b.summary(int(i)),
+                    "TimeLimit.truncated": False,
+                }
+            self._draw_cycles(dones)
+            b.reset(dones)
+            if self.residual is not None:
+                self.residual.reset(dones)
+            obs[dones] = b.obs[dones]
+            self._returns[dones] = 0.0
+            self._lengths[dones] = 0
+        return obs, rewards, dones, infos
+
+    def close(self) -> None:
+        """Nothing to close: one process, no files."""
+
+    def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
+        """The attribute of the adapter (or else of the batch), once per env index."""
+        owner = self if attr_name in self.__dict__ else self.batch
+        return [getattr(owner, attr_name)] * len(self._indices(indices))
+
+    def set_attr(self, attr_name: str, value: Any, indices: Any = None) -> None:
+        """Set an attribute of the batch (shared by every env)."""
+        setattr(self.batch, attr_name, value)
+
+    def env_method(self, method_name: str, *args: Any, indices: Any = None, **kwargs: Any) -> list[Any]:
+        """Call a method of the batch once per env index."""
+        return [getattr(self.batch, method_name)(*args, **kwargs) for _ in self._indices(indices)]
+
+    def env_is_wrapped(self, wrapper_class: type, indices: Any = None) -> list[bool]:
+        """No gymnasium wrappers inside; the adapter plays Monitor's part itself."""
+        return [False] * len(self._indices(indices))
+
+    def _indices(self, indices: Any) -> list[int]:
+        if indices is None:
+            return list(range(self.num_envs))
+        if isinstance(indices, int):
+            return [indices]
+        return list(indices)

@@ -1,0 +1,160 @@
+"""PPO training smoke run, the SB3 adapter, evaluation determinism, the leaderboard and its gate, configs."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import hmv_gym  # noqa: F401
+from hmv_gym.leaderboard import Agent, evaluate, feasible, run_leaderboard
+from hmv_gym.rl.config import PPOConfig, load_ppo_config, ppo_config
+from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _tiny(**kw) -> PPOConfig:
+    cfg = load_ppo_config(ROOT / "configs" / "ppo" / "hmvariator.yaml")
+    base = dict(n_envs=4, n_timesteps=512, n_steps=64, batch_size=128, n_epochs=1, eval_freq=256,
+                checkpoint_freq=256, eval_cycle="wltc_low_3")  # fmt: skip
+    return dataclasses.replace(cfg, **(base | kw))
+
+
+@pytest.fixture(scope="module")
+def smoke_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    from hmv_gym.rl.train import train
+
+    return train(_tiny(), tmp_path_factory.mktemp("runs") / "ppo", seed=3, argv=["test"], progress=False)
+
+
+def test_smoke_training_writes_a_loadable_run(smoke_run: Path) -> None:
+    import yaml
+
+    from hmv_gym.rl.policy import load_policy
+
+    for name in ("model.zip", "vecnormalize.pkl", "run.yaml"):
+        assert (smoke_run / name).is_file(), name
+    record = yaml.safe_load((smoke_run / "run.yaml").read_text())
+    assert record["status"] == "complete" and record["seed"] == 3 and record["timesteps_done"] >= 512
+    assert record["config"]["n_envs"] == 4 and record["commit"]
+    assert 0.0 < record["env_share_of_wall_time"] < 1.0
+    assert list((smoke_run / "checkpoints").glob("step_*.zip"))
+    assert list((smoke_run / "tb").rglob("events.out.tfevents.*"))
+    policy = load_policy(smoke_run)
+    env = gym.make("HMVariator-v0", cycle="wltc_low_3").unwrapped
+    obs, _ = env.reset()
+    action = policy.bind(env)(obs)
+    assert action.shape == (2,) and env.action_space.contains(action)
+
+
+def test_training_resumes_from_the_last_checkpoint(smoke_run: Path, tmp_path: Path) -> None:
+    import shutil
+
+    import yaml
+
+    from hmv_gym.rl.train import last_checkpoint, train
+
+    run = tmp_path / "resumed"
+    shutil.copytree(smoke_run, run)
+    (run / "model.zip").unlink()  # as if killed before the end
+    steps, _ = last_checkpoint(run / "checkpoints")
+    train(_tiny(n_timesteps=1024), run, seed=3, argv=["test"], resume=True, progress=False)
+    record = yaml.safe_load((run / "run.yaml").read_text())
+    assert record["status"] == "complete" and record["timesteps_done"] >= 1024 > steps
+    with pytest.raises(ValueError, match="not empty"):
+        train(_tiny(), run, seed=3, progress=False)
+
+
+def test_sb3_adapter_matches_the_single_env() -> None:
+    cycles = ["wltc_low_3", "hwfet"]
+    adapter = HMVariatorSB3VecEnv(2, cycles)
+    singles = [gym.make("HMVariator-v0", cycle=c).unwrapped for c in cycles]
+    obs = adapter.reset()
+    for i, s in enumerate(singles):
+        assert np.array_equal(obs[i], s.reset()[0])
+    rng = np.random.default_rng(1)
+    for _ in range(300):
+        a = rng.uniform(-1, 1, (2, 2)).astype(np.float32)
+        adapter.step_async(a)
+        obs, rewards, dones, infos = adapter.step_wait()
+        for i, s in enumerate(singles):
+            o, r, term, _, info = s.step(a[i])
+            assert rewards[i] == np.float32(r) and dones[i] == term
+            if term:
+                assert np.array_equal(infos[i]["terminal_observation"], o)
+                assert infos[i]["episode_summary"]["fuel_g"] == info["episode_summary"]["fuel_g"]
+                o, _ = s.reset()
+            assert np.array_equal(obs[i], o)
+
+
+def test_evaluation_is_deterministic(smoke_run: Path) -> None:
+    for agent in (Agent("passive", "passive"), Agent("ppo", str(smoke_run))):
+        a = evaluate(agent, ["wltc_low_3"])
+        b = evaluate(agent, ["wltc_low_3"])
+        assert json.dumps(a, sort_keys=True, default=str) == json.dumps(b, sort_keys=True, default=str)
+    r = evaluate(Agent("random", "random"), ["wltc_low_3"])
+    assert [s["seed"] for s in r] == [0, 1, 2]
+
+
+class _StandStill:
+    """An agent that never drives: throttle shut, valve open."""
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        return np.array([-1.0, 1.0], dtype=np.float32)
+
+
+def test_leaderboard_on_a_tiny_protocol_gates_an_agent_that_does_not_drive(tmp_path: Path) -> None:
+    agents = [Agent("passive", "passive"), Agent("standstill", _StandStill)]
+    board = run_leaderboard(agents, ["wltc_low_3"], tmp_path, commit="test")
+    cells = {name: res["cycles"]["wltc_low_3"] for name, res in board["results"].items()}
+    assert cells["passive"]["valid"] and cells["passive"]["change_vs_passive_pct"] == 0.0
+    assert not cells["standstill"]["valid"]
+    assert "outside the band" in cells["standstill"]["invalid_reasons"][0]
+    md = (tmp_path / "LEADERBOARD.md").read_text()
+    assert "Generated by `hmv-gym leaderboard` at commit `test`" in md
+    assert "| 1 | passive |" in md and "| invalid | standstill |" in md
+    data = json.loads((tmp_path / "leaderboard.json").read_text())
+    assert data["protocol"]["cycles"] == ["wltc_low_3"]
+    # A second run reuses the cached episodes and writes the same table.
+    again = run_leaderboard(agents, ["wltc_low_3"], tmp_path, commit="test")
+    assert again["results"] == board["results"]
+
+
+def test_feasibility_gate_rules() -> None:
+    ok = {"stalled": False, "overheated": False, "completed": True, "duration_s": 1000.0, "time_outside_band_s": 10.0}
+    assert feasible(ok) == (True, "")
+    assert not feasible(ok | {"time_outside_band_s": 10.1})[0]
+    assert feasible(ok | {"stalled": True}) == (False, "engine stalled")
+    assert not feasible(ok | {"completed": False})[0]
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        ({"n_env": 8}, "unknown key 'n_env'"),
+        ({"n_envs": 8.5}, "expected a whole number"),
+        ({"gamma": "high"}, "expected a number"),
+        ({"learning_rate": "cos_3e-4"}, "expected a number or lin_"),
+        ({"learning_rate": -1.0}, "expected > 0"),
+        ({"n_envs": 3, "n_steps": 10, "batch_size": 4}, "not a multiple of batch_size"),
+        ({"residual": {"throttle": 0.5}}, "residual has unknown key"),
+        ({"micro_trips": "yes"}, "expected bool"),
+    ],
+)
+def test_config_validation_errors(data: dict, message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        ppo_config(data)
+
+
+def test_config_file_errors(tmp_path: Path) -> None:
+    bad = tmp_path / "c.yaml"
+    bad.write_text("CartPole-v1:\n  n_envs: 4\n")
+    with pytest.raises(ValueError, match="no entry for 'HMVariator-v0'"):
+        load_ppo_config(bad)
+    bad.write_text("HMVariator-v0:\n  n_timesteps: 2e6\n")  # 2e6 reads as a number
+    assert load_ppo_config(bad).n_timesteps == 2_000_000
