@@ -104,7 +104,9 @@ def channel_conductance(hk: base.Kernel, q12_last: float, viscosity: float) -> f
     """Secant conductance of channel 22 (m³/(s·Pa)) from the last flow; inf-free: rigid gives 0."""
     if hk.rigid > 0.0:
         return 0.0
-    return 1.0 / (hk.channel_laminar_pa_s_m3 * viscosity + hk.channel_turbulent_pa_s2_m6 * abs(q12_last))
+    # The turbulent secant is taken at 1 mL/s at least: a purely turbulent channel has no finite
+    # secant at zero flow.
+    return 1.0 / (hk.channel_laminar_pa_s_m3 * viscosity + hk.channel_turbulent_pa_s2_m6 * max(abs(q12_last), 1.0e-6))
 
 
 @jit

@@ -25,6 +25,10 @@ The five equations, the rows of the linear system (pressures scaled by
     C1 dp1/dt = a (w1 - wc) - G12 (p1 - p2) - (G17 + kLp) p1 - Q16 + q1     node 1
     C2 dp2/dt = G12 (p1 - p2) - Dm (w8 - wc) - kLm p2 + q2                  node 2
 
+The solved system uses the sum of the two node rows (the total flow balance,
+free of the channel terms) in place of node 1's, which keeps a stiff channel
+well conditioned; the rigid channel replaces node 2's row by p2 = p1.
+
 One compiled kernel loops over the envs; the single env is ``n_envs = 1``.
 """
 
@@ -155,10 +159,14 @@ def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, 
         am[2, 1] = -c_m
         am[2, 2] = j8 / h + c_m + c_o
         am[2, 4] = -dm * ps
+        # Row 3: the loop's total flow balance (node 1 + node 2), assembled without the channel terms:
+        # with a stiff channel (G12 huge) the node-1 row would carry +-G12 terms whose cancellation
+        # drowns the rest in round-off. Row 4: node 2.
         am[3, 0] = -a * ps
-        am[3, 1] = a * ps
-        am[3, 3] = (c1 / h + g_ch + g_by + k_lp + (k16 if rl else 0.0)) * s2
-        am[3, 4] = -g_ch * s2
+        am[3, 1] = (a - dm) * ps
+        am[3, 2] = dm * ps
+        am[3, 3] = (c1 / h + g_by + k_lp + (k16 if rl else 0.0)) * s2
+        am[3, 4] = (c2 / h + k_lm) * s2
         am[4, 1] = -dm * ps
         am[4, 2] = dm * ps
         am[4, 3] = -g_ch * s2
@@ -166,11 +174,9 @@ def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, 
         rhs[0] = j1 * w1o / h + t_drive
         rhs[1] = jc * wco / h
         rhs[2] = j8 * w8o / h - t_grade
-        rhs[3] = (c1 * p1o / h + (k16 * pmax if rl else 0.0)) * ps
+        rhs[3] = (c1 * p1o / h + c2 * p2o / h + (k16 * pmax if rl else 0.0)) * ps
         rhs[4] = c2 * p2o / h * ps
-        if rigid:  # one node: add the node equations, then require p2 = p1
-            am[3, :] += am[4, :]
-            rhs[3] += rhs[4]
+        if rigid:  # one node: row 4 becomes p2 = p1
             am[4, :] = 0.0
             am[4, 3] = -1.0
             am[4, 4] = 1.0
@@ -179,13 +185,14 @@ def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, 
         if fw:  # wc = 0 is known; its column carries tau instead
             am[:, 1] = 0.0
             am[1, 1] = -1.0
-        if m1:  # p1 = p_min is known; its column carries q1
+        if m1:  # p1 = p_min is known; its column carries q1 (node 1, so the total balance)
             rhs[:] -= am[:, 3] * (pmin / ps)
             am[:, 3] = 0.0
             am[3, 3] = -ps
-        if m2:
+        if m2:  # p2 = p_min is known; its column carries q2 (node 2 and the total balance)
             rhs[:] -= am[:, 4] * (pmin / ps)
             am[:, 4] = 0.0
+            am[3, 4] = -ps
             am[4, 4] = -ps
         solve_dense(am, rhs, x)
         w1 = x[0]

@@ -179,6 +179,10 @@ def train(
     env, eval_env, raw = make_envs(cfg, seed)
     done = 0
     previous: dict[str, Any] = {}
+    if resume:
+        # A killed run may leave temporary files behind; they were never renamed, so they are not results.
+        for stale in [*ckpt_dir.glob(".step_*.tmp*"), *run.glob(".model.*.tmp*"), *run.glob(".vecnormalize.*.tmp")]:
+            stale.unlink()
     if resume and (found := last_checkpoint(ckpt_dir)) is not None:
         done, path = found
         env = VecNormalize.load(str(ckpt_dir / f"step_{done}_vecnormalize.pkl"), raw)

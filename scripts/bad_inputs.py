@@ -1,0 +1,143 @@
+"""Try every kind of bad input on the library and list the message each gets (docs/reliability.md).
+
+Usage:  python scripts/bad_inputs.py [--out docs/reliability.md]
+
+Each case must raise ``ValueError`` (or, for stepping a finished episode,
+``RuntimeError``); the script fails if one does not.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+
+import hmv_gym  # noqa: F401
+from hmv_gym import cycles
+from hmv_gym.cli import write_atomic
+from hmv_gym.physics import load_engine_map, load_params
+from hmv_gym.rl.config import load_ppo_config
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=ROOT / "docs" / "reliability.md")
+    args = parser.parse_args(argv)
+    tmp = Path(tempfile.mkdtemp())
+
+    def csv(name: str, text: str | bytes) -> Path:
+        p = tmp / name
+        p.write_bytes(text if isinstance(text, bytes) else text.encode())
+        return p
+
+    env = gym.make("HMVariator-v0").unwrapped
+    env.reset()
+    curves = csv("curves.csv", "rpm,wot_torque_nm,motoring_torque_nm\n1000,150,-20\n3000,200,-30\n")
+    grid = "rpm,torque_nm,fuel_g_s\n1000,0,0.1\n1000,100,0.5\n3000,0,0.3\n3000,100,1.5\n"
+    big = csv("big.csv", b"")
+    with open(big, "wb") as fh:  # sparse: 70 MB of nothing on disk
+        fh.seek(70 * 1024 * 1024)
+        fh.write(b"\n")
+    cases: list[tuple[str, Callable[[], object]]] = [
+        ("action with NaN", lambda: env.step(np.array([np.nan, 0.0]))),
+        ("action with inf", lambda: env.step(np.array([0.0, np.inf]))),
+        ("action of wrong shape", lambda: env.step(np.zeros(3))),
+        ("action of wrong dtype (bool)", lambda: env.step(np.array([True, False]))),
+        ("action as a string", lambda: env.step("full throttle")),
+        ("reset with a negative seed", lambda: env.reset(seed=-1)),
+        ("reset with a non-integer seed", lambda: env.reset(seed=1.5)),
+        ("reset with unknown options", lambda: env.reset(options={"weather": "rain"})),
+        ("cycle CSV: empty", lambda: cycles.load(csv("empty.csv", ""))),
+        ("cycle CSV: header only", lambda: cycles.load(csv("header.csv", "time_s,speed_kmh\n"))),
+        ("cycle CSV: missing speed column", lambda: cycles.load(csv("nospeed.csv", "time_s,grade\n0,0\n1,0\n"))),
+        ("cycle CSV: misspelled column", lambda: cycles.load(csv("typo.csv", "time_s,sped_kmh\n0,0\n1,1\n"))),
+        ("cycle CSV: duplicated time", lambda: cycles.load(csv("dup.csv", "time_s,speed_kmh\n0,0\n1,1\n1,2\n"))),
+        ("cycle CSV: time going back", lambda: cycles.load(csv("back.csv", "time_s,speed_kmh\n0,0\n2,1\n1,2\n"))),
+        ("cycle CSV: negative speed", lambda: cycles.load(csv("neg.csv", "time_s,speed_kmh\n0,0\n1,-3\n"))),
+        ("cycle CSV: NaN speed", lambda: cycles.load(csv("nan.csv", "time_s,speed_kmh\n0,0\n1,nan\n"))),
+        (
+            "cycle CSV: absurd speed (> 300 km/h)",
+            lambda: cycles.load(csv("fast.csv", "time_s,speed_kmh\n0,0\n1,420\n")),
+        ),
+        ("cycle CSV: a gap in time", lambda: cycles.load(csv("gap.csv", "time_s,speed_kmh\n0,0\n1,1\n90,1\n"))),
+        (
+            "cycle CSV: a cell that is not a number",
+            lambda: cycles.load(csv("txt.csv", "time_s,speed_kmh\n0,0\n1,fast\n")),
+        ),
+        ("cycle CSV: a short row", lambda: cycles.load(csv("short.csv", "time_s,speed_kmh\n0,0\n1\n"))),
+        (
+            "cycle CSV: not UTF-8",
+            lambda: cycles.load(csv("latin.csv", "time_s,speed_kmh\n0,0\n1,\xe9\n".encode("latin-1"))),
+        ),
+        ("cycle CSV: 70 MB", lambda: cycles.load(big)),
+        (
+            "engine map: a hole in the grid",
+            lambda: load_engine_map(csv("hole.csv", grid.rsplit("\n", 2)[0] + "\n"), curves),
+        ),
+        ("engine map: negative fuel", lambda: load_engine_map(csv("negf.csv", grid.replace("0.5", "-0.5")), curves)),
+        ("engine map: a point twice", lambda: load_engine_map(csv("twice.csv", grid + "1000,0,0.2\n"), curves)),
+        (
+            "engine curves: rpm not increasing",
+            lambda: load_engine_map(
+                None, csv("c2.csv", "rpm,wot_torque_nm,motoring_torque_nm\n3000,1,-1\n1000,1,-1\n")
+            ),
+        ),
+        ("config: unknown key", lambda: load_params({"vehicle": {"mass": 1500}})),
+        ("config: unknown section", lambda: load_params({"gearbox": {"ratio": 3}})),
+        ("config: wrong type", lambda: load_params({"vehicle": {"mass_kg": "heavy"}})),
+        ("config: impossible value (K <= 1)", lambda: load_params({"variator": {"i78": 0.5}})),
+        ("config: negative mass", lambda: load_params({"vehicle": {"mass_kg": -1500}})),
+        ("config: p_max <= 0", lambda: load_params({"hydraulics": {"relief_pressure_pa": 0}})),
+        ("config: not YAML", lambda: load_params(csv("bad.yaml", "engine: [1, 2\n"))),
+        ("PPO config: unknown key", lambda: load_ppo_config(csv("p.yaml", "HMVariator-v0:\n  n_env: 8\n"))),
+        ("PPO config: wrong env id", lambda: load_ppo_config(csv("q.yaml", "CartPole-v1:\n  n_envs: 8\n"))),
+        ("env: dt out of range", lambda: gym.make("HMVariator-v0", dt=5.0)),
+        ("env: unknown episode parameter", lambda: gym.make("HMVariator-v0", episode_params={"fuel": 1.0})),
+    ]
+    rows = []
+    failures = 0
+    for label, call in cases:
+        try:
+            call()
+        except (ValueError, RuntimeError) as exc:
+            msg = str(exc).replace(str(tmp) + "/", "").replace("|", "\\|")
+            rows.append(f"| {label} | `{type(exc).__name__}: {msg}` |")
+        else:
+            failures += 1
+            rows.append(f"| {label} | **no error raised** |")
+    text = "\n".join(
+        [
+            "## Bad input (generated)",
+            "",
+            "Generated by `python scripts/bad_inputs.py`; do not edit by hand. Every message names the file or",
+            "field, the value and what was expected; `hmv-gym` prints the same message as one line",
+            "(`hmv-gym: error: ...`, exit code 2) and writes no output file (`tests/test_bad_inputs_cli.py`).",
+            "",
+            "| bad input | what the library raises |",
+            "|---|---|",
+            *rows,
+            "",
+        ]
+    )
+    print(text)
+    body = args.out.read_text(encoding="utf-8") if args.out.exists() else "# Reliability\n\n"
+    marker = "## Bad input (generated)"
+    if marker in body:
+        head, _, rest = body.partition(marker)
+        tail = rest.split("\n## ", 1)
+        body = head + text + ("\n## " + tail[1] if len(tail) > 1 else "")
+    else:
+        body = body.rstrip("\n") + "\n\n" + text
+    write_atomic(args.out, body)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
