@@ -3,13 +3,13 @@
 # Numbers: 2e6, 2.0e6 and 2000000 all read as numbers. Unknown keys are an error.
 HMVariator-v0:
   policy: MlpPolicy
-  n_envs: 32
-  n_timesteps: 2.0e6
+  n_envs: 64
+  n_timesteps: 2.0e7
   learning_rate: lin_3.0e-4
   n_steps: 256
-  batch_size: 2048
+  batch_size: 4096
   n_epochs: 10
-  gamma: 0.99
+  gamma: 0.995
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
@@ -17,7 +17,7 @@ HMVariator-v0:
   max_grad_norm: 0.5
   policy_kwargs:
     net_arch: [64, 64]
-    log_std_init: -1.5
+    log_std_init: -2.0
   normalize:
     norm_obs: true
     norm_reward: true
@@ -28,10 +28,12 @@ HMVariator-v0:
   train_cycles: [wltc_3b, udds]
   micro_trips: true
   eval_cycle: nedc
-  eval_freq: 2.0e5
-  checkpoint_freq: 2.0e5
+  # EvalCallback monitors NEDC; the leaderboard uses the final model, not the best one on NEDC, so no
+  # test cycle takes part in model selection.
+  eval_freq: 1.0e6
+  checkpoint_freq: 1.0e6
   # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
   residual:
-    throttle_scale: 0.5
-    valve_scale: 1.0
+    throttle_scale: 0.3
+    valve_scale: 0.5
   torch_threads: 1

@@ -120,4 +120,7 @@ def from_mapping(cls: Callable[..., Any], data: Mapping[str, Any], where: str) -
             if value is not None and not isinstance(value, str):
                 raise ValueError(f"{where}.{key} = {value!r}: expected a string")
         kwargs[key] = value
-    return cls(**kwargs)
+    try:
+        return cls(**kwargs)
+    except ValueError as exc:  # name the file and section too
+        raise ValueError(f"{where}: {exc}") from None
