@@ -31,7 +31,7 @@ import numpy as np
 import hmv_gym  # noqa: F401
 from hmv_gym import cycles
 from hmv_gym.baselines import PassiveDriver
-from hmv_gym.cli import write_atomic
+from hmv_gym.cli import replace_section
 from hmv_gym.envs import HMVariatorVectorEnv
 from hmv_gym.envs.spec import OBS_HIGH, OBS_LOW
 
@@ -139,15 +139,7 @@ def main(argv: list[str] | None = None) -> int:
     text = "\n".join(lines)
     print(text)
     target = args.out
-    body = target.read_text(encoding="utf-8") if target.exists() else "# Reliability\n\n"
-    marker = "## Fuzzing (generated)"
-    if marker in body:
-        head, _, rest = body.partition(marker)
-        tail = rest.split("\n## ", 1)
-        body = head + text + ("\n## " + tail[1] if len(tail) > 1 else "")
-    else:
-        body = body.rstrip("\n") + "\n\n" + text
-    write_atomic(target, body)
+    replace_section(target, "## Fuzzing (generated)", text)
     return 0 if nonfinite == 0 and outside_space == 0 else 1
 
 

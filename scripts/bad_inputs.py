@@ -19,7 +19,7 @@ import numpy as np
 
 import hmv_gym  # noqa: F401
 from hmv_gym import cycles
-from hmv_gym.cli import write_atomic
+from hmv_gym.cli import replace_section
 from hmv_gym.physics import load_engine_map, load_params
 from hmv_gym.rl.config import load_ppo_config
 
@@ -127,15 +127,7 @@ def main(argv: list[str] | None = None) -> int:
         ]
     )
     print(text)
-    body = args.out.read_text(encoding="utf-8") if args.out.exists() else "# Reliability\n\n"
-    marker = "## Bad input (generated)"
-    if marker in body:
-        head, _, rest = body.partition(marker)
-        tail = rest.split("\n## ", 1)
-        body = head + text + ("\n## " + tail[1] if len(tail) > 1 else "")
-    else:
-        body = body.rstrip("\n") + "\n\n" + text
-    write_atomic(args.out, body)
+    replace_section(args.out, "## Bad input (generated)", text)
     return 1 if failures else 0
 
 

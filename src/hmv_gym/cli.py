@@ -44,6 +44,21 @@ def write_atomic(path: Path, text: str) -> None:
     tmp.replace(path)
 
 
+def replace_section(path: Path, heading: str, text: str) -> None:
+    """Put ``text`` (which starts with the line ``heading``) in place of that section of a Markdown file.
+
+    The section runs from ``heading`` to the next ``## `` heading; it is appended if absent.
+    """
+    body = path.read_text(encoding="utf-8") if path.exists() else "# Reliability\n\n"
+    if heading in body:
+        head, _, rest = body.partition(heading)
+        tail = rest.split("\n## ", 1)
+        body = head + text + ("\n## " + tail[1] if len(tail) > 1 else "")
+    else:
+        body = body.rstrip("\n") + "\n\n" + text
+    write_atomic(path, body)
+
+
 def make_policy(name: str, env: Any, seed: int = 0) -> Any:
     """A policy by name: ``passive``, ``random``, or a path to a saved PPO run."""
     from hmv_gym.baselines import PassiveDriver, RandomPolicy

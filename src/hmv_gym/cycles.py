@@ -209,11 +209,11 @@ def micro_trips(cycle: Cycle, min_duration_s: float = 20.0, lead_s: float = 2.0)
     starts = np.flatnonzero(moving & ~np.concatenate([[False], moving[:-1]]))
     ends = np.flatnonzero(moving & ~np.concatenate([moving[1:], [False]]))
     pieces: list[Cycle] = []
-    begin = None
-    for k, (a, b) in enumerate(zip(starts, ends, strict=True)):
+    begin: int | None = None
+    for k, (a, b) in enumerate(zip(starts.tolist(), ends.tolist(), strict=True)):
         if begin is None:
-            begin = a
-        stop = min(b + 1, v.size - 1)
+            begin = int(a)
+        stop = min(int(b) + 1, v.size - 1)
         if t[stop] - t[begin] < min_duration_s and k < starts.size - 1:
             continue
         first = int(np.searchsorted(t, t[begin] - lead_s))

@@ -8,6 +8,7 @@ the YAML 1.2 float rule on top of ``yaml.SafeLoader``; nothing else changes
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 from typing import Any
@@ -26,7 +27,7 @@ _Loader.add_implicit_resolver(
 )
 
 
-def load_yaml(path: str | Path) -> Any:
+def load_yaml(path: str | os.PathLike[str]) -> Any:
     """Parse a YAML file; raises ``ValueError`` naming the file when it is not valid YAML."""
     p = Path(path)
     if not p.is_file():

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from hmv_gym.physics import Powertrain
-from hmv_gym.physics.energy import SINK_TERMS, residual, totals
+from hmv_gym.physics.energy import OIL_LOSS_TERMS, SINK_TERMS, residual, totals
 from tests.conftest import drive_random
 
 
@@ -55,16 +55,5 @@ def test_book_closes_for_the_series_valve_variant() -> None:
 def test_oil_heat_balance_closes() -> None:
     pt = Powertrain(n_envs=2)
     for _, book, _, _ in drive_random(pt, "hwfet", seed=2, duration_s=300.0):
-        heat_in = sum(
-            book[t]
-            for t in (
-                "relief_j",
-                "valve17_j",
-                "channel_j",
-                "leakage_j",
-                "makeup_j",
-                "machine_friction_j",
-                "carrier_drag_j",
-            )
-        )
+        heat_in = sum(book[t] for t in OIL_LOSS_TERMS)
         np.testing.assert_allclose(heat_in, book["oil_heat_j"] + book["heat_to_ambient_j"], rtol=1e-9, atol=1e-6)

@@ -55,7 +55,7 @@ class TimedVecEnv(HMVariatorSB3VecEnv):
 
     env_seconds = 0.0
 
-    def step_wait(self):  # type: ignore[no-untyped-def]
+    def step_wait(self):
         """Step and add the wall time to ``env_seconds``."""
         start = time.perf_counter()
         out = super().step_wait()
@@ -135,7 +135,7 @@ def save_checkpoint(model: Any, folder: Path, steps: int) -> Path:
     norm = model.get_vec_normalize_env()
     if norm is not None:
         ntmp = folder / f".step_{steps}_vecnormalize.{os.getpid()}.tmp"
-        norm.save(ntmp)
+        norm.save(str(ntmp))
         ntmp.replace(folder / f"step_{steps}_vecnormalize.pkl")
     tmp.replace(target)  # the zip last: a checkpoint counts only once both files are in place
     return target
@@ -244,7 +244,7 @@ def train(
     norm = model.get_vec_normalize_env()
     assert norm is not None
     ntmp = run / f".vecnormalize.{os.getpid()}.tmp"
-    norm.save(ntmp)
+    norm.save(str(ntmp))
     ntmp.replace(run / "vecnormalize.pkl")
     tmp.replace(run / "model.zip")
     record.update(

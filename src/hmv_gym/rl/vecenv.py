@@ -56,7 +56,7 @@ class HMVariatorSB3VecEnv(VecEnv):
         self._returns = np.zeros(num_envs)
         self._lengths = np.zeros(num_envs, dtype=np.int64)
 
-    def seed(self, seed: int | None = None) -> Sequence[None | int]:  # type: ignore[override]
+    def seed(self, seed: int | None = None) -> Sequence[None | int]:
         """Seed the cycle draw (the physics is deterministic)."""
         self._rng = np.random.default_rng(seed)
         return [seed] * self.num_envs
@@ -80,7 +80,7 @@ class HMVariatorSB3VecEnv(VecEnv):
         """Store the actions of the next step (shape (num_envs, 2), in the action box)."""
         self._actions = np.asarray(actions, dtype=np.float32).reshape(self.num_envs, 2)
 
-    def step_wait(self):  # type: ignore[no-untyped-def]
+    def step_wait(self):
         """Step every env; ended episodes are reset in the same step, as SB3 expects."""
         b = self.batch
         action = np.clip(self._actions.astype(np.float64), -1.0, 1.0)
