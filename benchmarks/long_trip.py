@@ -24,17 +24,6 @@ from hmv_gym.cli import replace_section
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def trip(path: Path, repeats: int) -> Path:
-    c = cycles.load("hwfet")
-    rows = ["time_s,speed_mps"]
-    t0 = 0.0
-    for _ in range(repeats):
-        rows += [f"{t0 + t:.1f},{v:.6f}" for t, v in zip(c.time_s, c.speed_mps, strict=True)]
-        t0 += c.duration_s + 1.0
-    path.write_text("\n".join(rows) + "\n")
-    return path
-
-
 def peak(csv: Path, out_json: Path) -> tuple[float, float]:
     code = textwrap.dedent(
         f"""
@@ -55,8 +44,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "reliability.md")
     args = parser.parse_args(argv)
     tmp = Path(tempfile.mkdtemp())
-    short = trip(tmp / "short.csv", 1)
-    long = trip(tmp / "long.csv", args.repeats)
+    hwfet = cycles.load("hwfet")
+    short = cycles.write_csv(hwfet, tmp / "short.csv")
+    long = cycles.write_csv(cycles.repeat(hwfet, args.repeats), tmp / "long.csv")
     short_mb, short_s = peak(short, tmp / "short.json")
     long_mb, long_s = peak(long, tmp / "long.json")
     s = json.loads((tmp / "long.json").read_text())

@@ -118,3 +118,20 @@ def test_oversized_files_are_refused_with_the_limit(tmp_path: Path, monkeypatch:
     path = _csv(tmp_path, "time_s,speed_kmh\n" + "".join(f"{i},1\n" for i in range(50)))
     with pytest.raises(ValueError, match=r"larger than the limit of 100 bytes"):
         cycles.load(path)
+
+
+def test_repeat_and_write_csv_round_trip(tmp_path: Path) -> None:
+    h = cycles.load("hwfet")
+    trip = cycles.repeat(h, 3, gap_s=1.0)
+    assert trip.duration_s == pytest.approx(3 * h.duration_s + 2.0)
+    assert trip.distance_m == pytest.approx(3 * h.distance_m, rel=1e-12)
+    back = cycles.load(cycles.write_csv(trip, tmp_path / "trip.csv"))
+    np.testing.assert_array_equal(back.time_s, trip.time_s)
+    np.testing.assert_array_equal(back.speed_mps, trip.speed_mps)
+    np.testing.assert_array_equal(back.grade, trip.grade)
+    assert not list(tmp_path.glob(".*.tmp"))
+    for bad, message in [(0, "repeats = 0"), (2.0, "repeats = 2.0"), (True, "repeats = True")]:
+        with pytest.raises(ValueError, match=re.escape(message)):
+            cycles.repeat(h, bad)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match=r"gap_s = 20\.0"):
+        cycles.repeat(h, 2, gap_s=20.0)

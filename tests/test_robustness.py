@@ -21,14 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _trip_csv(path: Path, base: str, repeats: int) -> Path:
-    c = cycles.load(base)
-    rows = ["time_s,speed_mps"]
-    t0 = 0.0
-    for _ in range(repeats):
-        rows += [f"{t0 + t:.1f},{v:.6f}" for t, v in zip(c.time_s, c.speed_mps, strict=True)]
-        t0 += c.duration_s + 1.0
-    path.write_text("\n".join(rows) + "\n")
-    return path
+    return cycles.write_csv(cycles.repeat(cycles.load(base), repeats), path)
 
 
 def _peak_rss_mb(*cli: str) -> tuple[float, str]:

@@ -231,6 +231,43 @@ def micro_trips(cycle: Cycle, min_duration_s: float = 20.0, lead_s: float = 2.0)
     return pieces
 
 
+def repeat(cycle: Cycle, repeats: int, gap_s: float = 1.0) -> Cycle:
+    """The cycle driven ``repeats`` times in a row, each pass starting ``gap_s`` after the last one ends.
+
+    Makes long trips for memory and drift checks (``benchmarks/long_trip.py``).
+    """
+    if isinstance(repeats, bool) or not isinstance(repeats, int) or repeats < 1:
+        raise ValueError(f"repeat: repeats = {repeats!r}, expected an integer >= 1")
+    if not (np.isfinite(gap_s) and 0.0 < gap_s <= MAX_GAP_S):
+        raise ValueError(f"repeat: gap_s = {gap_s!r}, expected a time in (0, {MAX_GAP_S:g}] s")
+    period = cycle.duration_s + gap_s
+    t = np.concatenate([cycle.time_s + k * period for k in range(repeats)])
+    return Cycle(
+        f"{cycle.name}x{repeats}",
+        t,
+        np.tile(cycle.speed_mps, repeats),
+        np.tile(cycle.grade, repeats),
+        source=f"{cycle.name} driven {repeats} times, {gap_s:g} s apart",
+    )
+
+
+def write_csv(cycle: Cycle, path: str | os.PathLike[str]) -> Path:
+    """Write a cycle as a CSV file that :func:`read_csv` reads back to the same arrays.
+
+    The file is written through a temporary file and renamed, so it is never left half-written.
+    """
+    path = Path(path)
+    rows = ["time_s,speed_mps,grade"]
+    rows += [
+        f"{t!r},{v!r},{g!r}"
+        for t, v, g in zip(cycle.time_s.tolist(), cycle.speed_mps.tolist(), cycle.grade.tolist(), strict=True)
+    ]
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text("\n".join(rows) + "\n", encoding="utf-8")
+    tmp.replace(path)
+    return path
+
+
 def _ftp75() -> Cycle:
     udds = load("udds")
     n = FTP75_BAG3_POINTS
