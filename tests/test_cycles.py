@@ -135,3 +135,13 @@ def test_repeat_and_write_csv_round_trip(tmp_path: Path) -> None:
             cycles.repeat(h, bad)  # type: ignore[arg-type]
     with pytest.raises(ValueError, match=r"gap_s = 20\.0"):
         cycles.repeat(h, 2, gap_s=20.0)
+
+
+def test_time_scaled_multiplies_every_acceleration() -> None:
+    u = cycles.load("udds")
+    fast = cycles.time_scaled(u, 1.5)
+    np.testing.assert_allclose(np.diff(fast.speed_mps) / np.diff(fast.time_s), 1.5 * np.diff(u.speed_mps), rtol=1e-12)
+    assert fast.distance_m == pytest.approx(u.distance_m / 1.5)
+    assert cycles.time_scaled(u, 1.0) is u
+    with pytest.raises(ValueError, match=r"factor = 10, expected a number in \[0.25, 4\]"):
+        cycles.time_scaled(u, 10)

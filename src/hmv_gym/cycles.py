@@ -251,6 +251,25 @@ def repeat(cycle: Cycle, repeats: int, gap_s: float = 1.0) -> Cycle:
     )
 
 
+def time_scaled(cycle: Cycle, factor: float) -> Cycle:
+    """The same speeds reached ``factor`` times sooner: every acceleration times ``factor``.
+
+    Used to train on harder driving than the training cycles hold (``time_scales`` in
+    ``configs/ppo``) without touching a test cycle. ``factor`` = 1 returns the cycle itself.
+    """
+    if not (isinstance(factor, (int, float)) and not isinstance(factor, bool) and 0.25 <= factor <= 4.0):
+        raise ValueError(f"time_scaled: factor = {factor!r}, expected a number in [0.25, 4]")
+    if factor == 1.0:
+        return cycle
+    return Cycle(
+        f"{cycle.name}/{factor:g}",
+        cycle.time_s / factor,
+        cycle.speed_mps.copy(),
+        cycle.grade.copy(),
+        source=f"{cycle.name} with time compressed {factor:g} times",
+    )
+
+
 def write_csv(cycle: Cycle, path: str | os.PathLike[str]) -> Path:
     """Write a cycle as a CSV file that :func:`read_csv` reads back to the same arrays.
 

@@ -144,6 +144,9 @@ def test_feasibility_gate_rules() -> None:
         ({"n_envs": 3, "n_steps": 10, "batch_size": 4}, "not a multiple of batch_size"),
         ({"residual": {"throttle": 0.5}}, "residual has unknown key"),
         ({"micro_trips": "yes"}, "expected bool"),
+        ({"time_scales": [1.0, 9.0]}, r"time_scales = \[1.0, 9.0\], expected a list of numbers in \[0.25, 4\]"),
+        ({"time_scales": []}, "time_scales = \\[\\]"),
+        ({"time_scales": 1.5}, "expected list"),
     ],
 )
 def test_config_validation_errors(data: dict, message: str) -> None:
@@ -158,3 +161,15 @@ def test_config_file_errors(tmp_path: Path) -> None:
         load_ppo_config(bad)
     bad.write_text("HMVariator-v0:\n  n_timesteps: 2e6\n")  # 2e6 reads as a number
     assert load_ppo_config(bad).n_timesteps == 2_000_000
+
+
+def test_time_scales_add_compressed_copies_of_the_training_pieces() -> None:
+    from hmv_gym.rl.train import training_cycles
+
+    base = training_cycles(ppo_config({}))
+    both = training_cycles(ppo_config({"time_scales": [1.0, 1.5]}))
+    assert len(both) == 2 * len(base)
+    for plain, fast in zip(base, both[len(base) :], strict=True):
+        assert fast.duration_s == pytest.approx(plain.duration_s / 1.5)
+        np.testing.assert_array_equal(fast.speed_mps, plain.speed_mps)
+        assert fast.name == f"{plain.name}/1.5"

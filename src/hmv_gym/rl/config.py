@@ -49,6 +49,7 @@ class PPOConfig:
     env_kwargs: dict[str, Any] = field(default_factory=dict)
     train_cycles: list[str] = field(default_factory=lambda: ["wltc_3b", "udds"])
     micro_trips: bool = True
+    time_scales: list[float] = field(default_factory=lambda: [1.0])
     eval_cycle: str = "nedc"
     eval_freq: int = 200_000
     checkpoint_freq: int = 200_000
@@ -80,6 +81,10 @@ class PPOConfig:
                 raise ValueError(f"ppo config: residual has unknown key(s) {sorted(unknown)}")
         if not self.train_cycles:
             raise ValueError("ppo config: train_cycles is empty")
+        if not self.time_scales or not all(
+            isinstance(f, (int, float)) and not isinstance(f, bool) and 0.25 <= f <= 4.0 for f in self.time_scales
+        ):
+            raise ValueError(f"ppo config: time_scales = {self.time_scales!r}, expected a list of numbers in [0.25, 4]")
 
     def to_dict(self) -> dict[str, Any]:
         """Plain dict, for the run folder."""
@@ -113,6 +118,7 @@ _FIELD_TYPES: dict[str, tuple[type, ...]] = {
     "env_kwargs": (dict,),
     "train_cycles": (list,),
     "micro_trips": (bool,),
+    "time_scales": (list,),
     "eval_cycle": (str,),
     "residual": (dict, type(None)),
 }

@@ -64,11 +64,11 @@ class TimedVecEnv(HMVariatorSB3VecEnv):
 
 
 def training_cycles(cfg: PPOConfig) -> list[Any]:
-    """The training cycles, cut into micro-trips if the config says so."""
+    """The training cycles, cut into micro-trips if the config says so, at each of its time scales."""
     cycles = [cycles_mod.load(c) for c in cfg.train_cycles]
-    if not cfg.micro_trips:
-        return cycles
-    return [piece for c in cycles for piece in cycles_mod.micro_trips(c)]
+    if cfg.micro_trips:
+        cycles = [piece for c in cycles for piece in cycles_mod.micro_trips(c)]
+    return [cycles_mod.time_scaled(c, float(f)) for f in cfg.time_scales for c in cycles]
 
 
 def make_envs(cfg: PPOConfig, seed: int) -> tuple[VecNormalize, VecNormalize, TimedVecEnv]:
