@@ -300,3 +300,30 @@ def test_stalling_never_pays() -> None:
                 break
         assert info["episode_summary"]["stalled"]
         assert total < driven, (stall_at, total, driven)
+
+
+def test_excuse_full_throttle_waives_the_band_penalty_only_behind_at_full_throttle() -> None:
+    """US06 outruns the car: behind at full throttle the excused env charges nothing, the other does."""
+    envs = [
+        gym.make("HMVariator-v0", cycle="us06", episode_params={"excuse_full_throttle": flag}).unwrapped
+        for flag in (False, True)
+    ]
+    drivers = [PassiveDriver.for_env(e) for e in envs]
+    obs = [e.reset()[0] for e in envs]
+    waived = 0
+    while True:
+        steps = [e.step(d(o)) for e, d, o in zip(envs, drivers, obs, strict=True)]
+        obs = [s[0] for s in steps]
+        (_, _, term, _, plain), (_, _, _, _, excused) = steps
+        assert plain["speed_mps"] == excused["speed_mps"]  # the reward does not touch the physics
+        behind_wot = plain["speed_mps"] < plain["ref_speed_mps"] - 2.0 / 3.6 and plain["throttle"] >= 0.98
+        if plain["reward_parts"]["band"] < 0.0 and excused["reward_parts"]["band"] == 0.0:
+            waived += 1
+        elif not behind_wot:
+            assert excused["reward_parts"] == plain["reward_parts"]
+        if term:
+            break
+    summary = plain["episode_summary"]
+    assert waived > 0
+    assert waived * 0.1 <= summary["time_outside_band_total_s"] - summary["time_outside_band_s"] + 1e-9
+    assert excused["episode_summary"]["time_outside_band_s"] == summary["time_outside_band_s"]

@@ -187,14 +187,16 @@ def episode_env_step(
         above = v1 - hi - band_v
         violation = max(below, above, 0.0)
         outside = violation > 0.0
+        excused = below > 0.0 and throttle[i] >= k_ep.full_throttle  # behind at full throttle
         if outside:
             ep.outside_s += dt
-            if not (below > 0.0 and throttle[i] >= k_ep.full_throttle):
+            if not excused:
                 ep.outside_counted_s += dt
+        charged = outside and not (excused and k_ep.excuse_full_throttle)
 
         parts[i, 0] = -k_ep.fuel_weight_per_g * b.fuel_kg * 1.0e3
         parts[i, 1] = (
-            -(k_ep.band_weight_per_kmh_s * violation * 3.6 + (k_ep.outside_weight_per_s if outside else 0.0)) * dt
+            -(k_ep.band_weight_per_kmh_s * violation * 3.6 + k_ep.outside_weight_per_s) * dt if charged else 0.0
         )
         parts[i, 2] = -k_ep.stall_penalty if out[i].stall_event else 0.0
         parts[i, 3] = -k_ep.oil_weight_per_k_s * max(s.oil_temp_k - k_ep.t_max, 0.0) * dt

@@ -53,6 +53,7 @@ class EpisodeParams:
     band_speed_kmh: float = 2.0  # trace tolerance: +-2 km/h ...
     band_time_s: float = 1.0  # ... and +-1 s (UN GTR 15 / 40 CFR 86.115)
     full_throttle: float = 0.98  # throttle at or above which falling behind is not counted
+    excuse_full_throttle: bool = False  # true: no band penalty either while behind at full throttle
     brake_time_constant_s: float = 0.5  # automatic brake: closes the overspeed in this time
     hold_brake_n: float = 3000.0  # holds the car while the trace stands still
     terminate_on_stall: bool = True
@@ -72,5 +73,5 @@ class EpisodeParams:
         )
         base.positive(self, "band_speed_kmh", "band_time_s", "brake_time_constant_s")
         base.in_range(self, "full_throttle", 0.5, 1.0)
-        for name in ("terminate_on_stall", "terminate_on_overheat"):
+        for name in ("terminate_on_stall", "terminate_on_overheat", "excuse_full_throttle"):
             base.require(self, isinstance(getattr(self, name), bool), name, "true or false")
