@@ -9,7 +9,10 @@ they end) of
 * the native vector env at N = 1, 64, 1024, 4096, against CartPole-v1's
   vector env (``vectorization_mode="vector_entry_point"``) at the same N;
 * the passive driver through ``gym.make`` (a load that drives the cycle);
-* one whole UDDS and WLTC 3b drive with the passive driver.
+* one whole UDDS and WLTC 3b drive with the passive driver;
+* where the single env's step time goes (action parsing, the compiled step,
+  building ``info``, gymnasium's wrappers) and the compiled step's cost per
+  env and substep in the vector env.
 
 and writes the table into ``docs/performance.md`` with the command, commit and machine.
 """
@@ -31,6 +34,8 @@ import numpy as np
 import hmv_gym  # noqa: F401
 from hmv_gym.baselines import PassiveDriver
 from hmv_gym.cli import write_atomic
+from hmv_gym.envs.batch import DriveBatch
+from hmv_gym.envs.hmvariator import parse_action
 from hmv_gym.evaluation import run_episode
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -95,6 +100,62 @@ def whole_drive(cycle: str) -> tuple[float, int]:
     return time.perf_counter() - start, ep.summary["steps"]
 
 
+def per_call_us(fn, calls: int) -> float:
+    """Mean wall time of ``fn()`` in microseconds over ``calls`` calls."""
+    start = time.perf_counter()
+    for _ in range(calls):
+        fn()
+    return (time.perf_counter() - start) / calls * 1.0e6
+
+
+def kernel_us(n_envs: int, calls: int) -> float:
+    """Microseconds per call of the compiled control step of a batch of ``n_envs``, random inputs, resets as needed."""
+    b = DriveBatch(n_envs)
+    b.reset()
+    rng = np.random.default_rng(0)
+    thr, valve = rng.uniform(0.0, 1.0, size=(2, calls, n_envs))
+    active = np.ones(n_envs, dtype=np.bool_)
+    b.step(thr[0], valve[0], active)  # the first call loads the compiled kernel
+    b.reset()
+    start = time.perf_counter()
+    for k in range(calls):
+        b.step(thr[k], valve[k], active)
+        if b.terminated.any():
+            b.reset(b.terminated.copy())
+    return (time.perf_counter() - start) / calls * 1.0e6
+
+
+def profile(made_rate: float, unwrapped_rate: float) -> list[str]:
+    """Where one step of the single env goes, and the compiled step's cost per env-substep."""
+    calls = 20_000
+    action = np.array([0.2, -1.0], dtype=np.float32)
+    parse = per_call_us(lambda: parse_action(action), calls)
+    step = kernel_us(1, calls)
+    b = DriveBatch(1)
+    b.reset()
+    info = per_call_us(lambda: b.step_info(0), calls)
+    made, unwrapped = 1.0e6 / made_rate, 1.0e6 / unwrapped_rate
+    lines = [
+        f"Where the single env's step goes (µs per step, each piece timed alone over {calls:,} calls; random actions):",
+        "",
+        "| piece | µs per step |",
+        "|---|---:|",
+        f"| action validation (`parse_action`) | {parse:.2f} |",
+        f"| compiled control step (`DriveBatch.step`, {b.n_sub} substeps, n_envs = 1) | {step:.2f} |",
+        f"| building `info` (`DriveBatch.step_info`) | {info:.2f} |",
+        f"| the rest of `HMVariatorEnv.step` (observation copy, bookkeeping) | {unwrapped - parse - step - info:.2f} |",
+        f"| gymnasium's wrappers added by `gym.make` | {made - unwrapped:.2f} |",
+        f"| **one step through `gym.make`** | **{made:.2f}** |",
+        "",
+        "| compiled step, batch of N | µs per call | ns per env-step | ns per env-substep |",
+        "|---|---:|---:|---:|",
+    ]
+    for n in (1, 64, 1024):
+        us = kernel_us(n, max(200, 200_000 // n))
+        lines.append(f"| N = {n} | {us:,.1f} | {us * 1e3 / n:,.0f} | {us * 1e3 / n / b.n_sub:,.0f} |")
+    return lines
+
+
 def commit() -> str:
     try:
         out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True)
@@ -119,10 +180,9 @@ def main(argv: list[str] | None = None) -> int:
 
     cart = single_rate(gym.make("CartPole-v1"), sec)
     made = single_rate(gym.make("HMVariator-v0"), sec)
+    unwrapped = single_rate(gym.make("HMVariator-v0").unwrapped, sec)
     rows.append(('gym.make("HMVariator-v0"), random actions', made, cart))
-    rows.append(
-        ("HMVariatorEnv unwrapped, random actions", single_rate(gym.make("HMVariator-v0").unwrapped, sec), cart)
-    )
+    rows.append(("HMVariatorEnv unwrapped, random actions", unwrapped, cart))
     env = gym.make("HMVariator-v0")
     rows.append(('gym.make("HMVariator-v0"), passive driver', single_rate(env, sec, PassiveDriver.for_env(env)), cart))
     for n in VECTOR_SIZES:
@@ -161,7 +221,7 @@ def main(argv: list[str] | None = None) -> int:
     ]
     for cycle, (wall, steps) in drives.items():
         lines.append(f"| {cycle} | {steps} | {wall:.2f} s | {steps * 0.1 / wall:,.0f} |")
-    lines.append("")
+    lines += ["", *profile(made, unwrapped), ""]
     text = "\n".join(lines)
     print(text)
     write_atomic(args.out, text)
