@@ -23,10 +23,14 @@ HMVariator-v0:
     norm_reward: true
   env_kwargs:
     dt: 0.1
-  # Train/test split (docs/agents.md): train on WLTC 3b and UDDS, cut into micro-trips between stops;
-  # evaluate on HWFET, FTP-75, NEDC, US06 and WLTC 3a, never seen in training.
+    episode_params:
+      excuse_full_throttle: true  # the env's default, spelled out: no band penalty behind at full throttle
+  # Train/test split (docs/agents.md): train on WLTC 3b and UDDS, cut into micro-trips between stops,
+  # each also driven twice as fast (time_scales: accelerations doubled, so the agent meets a car that
+  # cannot follow); evaluate on HWFET, FTP-75, NEDC, US06 and WLTC 3a, never seen in training.
   train_cycles: [wltc_3b, udds]
   micro_trips: true
+  time_scales: [1.0, 2.0]
   eval_cycle: nedc
   # EvalCallback monitors NEDC; the leaderboard uses the final model, not the best one on NEDC, so no
   # test cycle takes part in model selection.

@@ -109,9 +109,10 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
     * band: `-5` per km/h outside the trace band per second, and `-1` per
       second outside at all. The band is the regulations' (UN GTR 15,
       40 CFR 86.115): the trace's lowest and highest speed within +-1 s,
-      widened by +-2 km/h. With `excuse_full_throttle` the time behind the
-      trace with the throttle at its stop (>= 0.98) is not charged, as the
-      summary and the leaderboard's gate do not count it (default false);
+      widened by +-2 km/h. Time behind the trace with the throttle at its
+      stop (>= 0.98) is not charged (`excuse_full_throttle`, default true),
+      just as the summary and the leaderboard's gate do not count it: the
+      reward charges what the benchmark counts;
     * stall: `-200` once, when the engine stalls, and, since a stall ends the
       episode, the band penalty a car standing still would collect over the
       rest of the cycle (so that ending early never pays);

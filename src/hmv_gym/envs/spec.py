@@ -53,7 +53,7 @@ class EpisodeParams:
     band_speed_kmh: float = 2.0  # trace tolerance: +-2 km/h ...
     band_time_s: float = 1.0  # ... and +-1 s (UN GTR 15 / 40 CFR 86.115)
     full_throttle: float = 0.98  # throttle at or above which falling behind is not counted
-    excuse_full_throttle: bool = False  # true: no band penalty either while behind at full throttle
+    excuse_full_throttle: bool = True  # no band penalty while behind at full throttle (as counted)
     brake_time_constant_s: float = 0.5  # automatic brake: closes the overspeed in this time
     hold_brake_n: float = 3000.0  # holds the car while the trace stands still
     terminate_on_stall: bool = True
