@@ -46,7 +46,8 @@ ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_AGENTS = {
     "passive": "passive",
     "random": "random",
-    "ppo": "agents/pretrained/ppo_hmvariator",
+    "ppo": "agents/pretrained/ppo_hmvariator",  # the default config, training seed 0
+    "ppo_seed1": "agents/pretrained/ppo_hmvariator_seed1",  # the same config, training seed 1
 }
 
 

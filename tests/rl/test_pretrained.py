@@ -10,13 +10,14 @@ import pytest
 from hmv_gym.leaderboard import DEFAULT_AGENTS, Agent, evaluate
 
 ROOT = Path(__file__).resolve().parents[2]
-PRETRAINED = ROOT / DEFAULT_AGENTS["ppo"]
 
 
-def test_the_pretrained_agent_is_committed_with_its_config() -> None:
+@pytest.mark.parametrize("agent", ["ppo", "ppo_seed1"])
+def test_the_pretrained_agents_are_committed_with_their_config(agent: str) -> None:
+    folder = ROOT / DEFAULT_AGENTS[agent]
     for name in ("model.zip", "vecnormalize.pkl", "run.yaml"):
-        assert (PRETRAINED / name).is_file(), name
-    assert (PRETRAINED / "model.zip").stat().st_size < 2_000_000  # small files
+        assert (folder / name).is_file(), name
+    assert (folder / "model.zip").stat().st_size < 2_000_000  # small files
 
 
 @pytest.mark.parametrize("cycle", ["hwfet", "nedc"])

@@ -1,9 +1,9 @@
 env_id: HMVariator-v0
 algorithm: PPO (stable-baselines3)
 seed: 0
-command: python agents/train_ppo.py --config configs/ppo/hmvariator.yaml --run runs/ppo_default
+command: python agents/train_ppo.py --config configs/ppo/hmvariator.yaml --run runs/ppo_seed0
   --seed 0 --no-progress
-commit: 1d484a5234daa659f6543e612c8ba6e252a62640+dirty
+commit: c6eb9099f07e1b4c586ee5598bd0ab1c8d1f3c17
 status: complete
 timesteps_done: 20004864
 config:
@@ -30,10 +30,15 @@ config:
     norm_reward: true
   env_kwargs:
     dt: 0.1
+    episode_params:
+      excuse_full_throttle: true
   train_cycles:
   - wltc_3b
   - udds
   micro_trips: true
+  time_scales:
+  - 1.0
+  - 2.0
   eval_cycle: nedc
   eval_freq: 1000000
   checkpoint_freq: 1000000
@@ -68,6 +73,29 @@ environment:
   - udds#13
   - udds#14
   - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
   params:
     engine:
       inertia_kg_m2: 0.16
@@ -148,10 +176,11 @@ environment:
     band_speed_kmh: 2.0
     band_time_s: 1.0
     full_throttle: 0.98
+    excuse_full_throttle: true
     brake_time_constant_s: 0.5
     hold_brake_n: 3000.0
     terminate_on_stall: true
     terminate_on_overheat: true
-wall_time_s: 807.1421716213226
-env_time_s: 140.1396636960735
-env_share_of_wall_time: 0.17362450956387543
+wall_time_s: 1281.7432296276093
+env_time_s: 262.2287362201887
+env_share_of_wall_time: 0.2045875727359022
