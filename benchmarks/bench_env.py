@@ -20,6 +20,7 @@ and writes the table into ``docs/performance.md`` with the command, commit and m
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import platform
 import subprocess
@@ -100,12 +101,26 @@ def whole_drive(cycle: str) -> tuple[float, int]:
     return time.perf_counter() - start, ep.summary["steps"]
 
 
-def per_call_us(fn, calls: int) -> float:
-    """Mean wall time of ``fn()`` in microseconds over ``calls`` calls."""
-    start = time.perf_counter()
-    for _ in range(calls):
-        fn()
-    return (time.perf_counter() - start) / calls * 1.0e6
+def per_call_us(fn, calls: int, repeats: int = 3) -> float:
+    """Wall time of ``fn()`` in microseconds: the best of ``repeats`` means over ``calls`` calls each."""
+    best = math.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        for _ in range(calls):
+            fn()
+        best = min(best, (time.perf_counter() - start) / calls * 1.0e6)
+    return best
+
+
+def env_step_us(env: gym.Env, action: np.ndarray, calls: int) -> float:
+    """Microseconds per ``env.step(action)``, resetting when the episode ends (best of three)."""
+    env.reset(seed=0)
+
+    def step() -> None:
+        if env.step(action)[2]:
+            env.reset()
+
+    return per_call_us(step, calls)
 
 
 def kernel_us(n_envs: int, calls: int) -> float:
@@ -125,18 +140,26 @@ def kernel_us(n_envs: int, calls: int) -> float:
     return (time.perf_counter() - start) / calls * 1.0e6
 
 
-def profile(made_rate: float, unwrapped_rate: float) -> list[str]:
-    """Where one step of the single env goes, and the compiled step's cost per env-substep."""
+def profile() -> list[str]:
+    """Where one step of the single env goes, and the compiled step's cost per env-substep.
+
+    Each piece is timed alone, back to back, with one fixed action (throttle 0.6, valve 17 open:
+    the engine revs in neutral and nothing ends the episode before the cycle does), best of three.
+    """
     calls = 20_000
-    action = np.array([0.2, -1.0], dtype=np.float32)
+    action = np.array([0.2, 1.0], dtype=np.float32)
     parse = per_call_us(lambda: parse_action(action), calls)
-    step = kernel_us(1, calls)
     b = DriveBatch(1)
     b.reset()
+    thr, valve, active = np.full(1, 0.6), np.ones(1), np.ones(1, dtype=np.bool_)
+    b.step(thr, valve, active)  # the first call loads the compiled kernel
+    step = per_call_us(lambda: b.step(thr, valve, active), calls)
     info = per_call_us(lambda: b.step_info(0), calls)
-    made, unwrapped = 1.0e6 / made_rate, 1.0e6 / unwrapped_rate
+    made = env_step_us(gym.make("HMVariator-v0"), action, calls)
+    unwrapped = env_step_us(gym.make("HMVariator-v0").unwrapped, action, calls)
     lines = [
-        f"Where the single env's step goes (µs per step, each piece timed alone over {calls:,} calls; random actions):",
+        f"Where the single env's step goes (µs per step; each piece timed alone, back to back, over {calls:,} "
+        "calls, best of three, one fixed action):",
         "",
         "| piece | µs per step |",
         "|---|---:|",
@@ -147,7 +170,10 @@ def profile(made_rate: float, unwrapped_rate: float) -> list[str]:
         f"| gymnasium's wrappers added by `gym.make` | {made - unwrapped:.2f} |",
         f"| **one step through `gym.make`** | **{made:.2f}** |",
         "",
-        "| compiled step, batch of N | µs per call | ns per env-step | ns per env-substep |",
+        "The compiled step alone over a batch (random inputs; the vector env's rate above adds the",
+        "Python around it):",
+        "",
+        "| batch of N | µs per call | ns per env-step | ns per env-substep |",
         "|---|---:|---:|---:|",
     ]
     for n in (1, 64, 1024):
@@ -221,7 +247,7 @@ def main(argv: list[str] | None = None) -> int:
     ]
     for cycle, (wall, steps) in drives.items():
         lines.append(f"| {cycle} | {steps} | {wall:.2f} s | {steps * 0.1 / wall:,.0f} |")
-    lines += ["", *profile(made, unwrapped), ""]
+    lines += ["", *profile(), ""]
     text = "\n".join(lines)
     print(text)
     write_atomic(args.out, text)
