@@ -34,10 +34,10 @@ import numpy as np
 
 import hmv_gym  # noqa: F401
 from hmv_gym.baselines import PassiveDriver
-from hmv_gym.cli import write_atomic
 from hmv_gym.envs.batch import DriveBatch
 from hmv_gym.envs.hmvariator import parse_action
 from hmv_gym.evaluation import run_episode
+from hmv_gym.fileio import write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
 VECTOR_SIZES = (1, 64, 1024, 4096)

@@ -20,21 +20,17 @@ import numpy as np
 
 import hmv_gym  # noqa: F401
 from hmv_gym.cli import make_policy
+from hmv_gym.envs.kernel import trace_range
 from hmv_gym.evaluation import run_episode
 from hmv_gym.units import RAD_S_TO_RPM
 
 
 def band_edges(cycle, t: np.ndarray, band_time_s: float, band_kmh: float) -> tuple[np.ndarray, np.ndarray]:
-    """Lower and upper edge (m/s) of the band at times ``t``: the trace's range over +-band_time_s, +-band_kmh."""
-    lo = np.minimum(cycle.speed_at(t - band_time_s), cycle.speed_at(t + band_time_s))
-    hi = np.maximum(cycle.speed_at(t - band_time_s), cycle.speed_at(t + band_time_s))
-    ct, cv = cycle.time_s, cycle.speed_mps
-    first = np.searchsorted(ct, t - band_time_s, side="left")
-    last = np.searchsorted(ct, t + band_time_s, side="right")
-    for k in range(t.size):
-        if last[k] > first[k]:
-            lo[k] = min(lo[k], cv[first[k] : last[k]].min())
-            hi[k] = max(hi[k], cv[first[k] : last[k]].max())
+    """Lower and upper edge (m/s) of the band at times ``t``, by the env's own ``trace_range``."""
+    n = cycle.time_s.size
+    lo, hi = np.array(
+        [trace_range(cycle.time_s, cycle.speed_mps, 0, n, tk - band_time_s, tk + band_time_s) for tk in t.tolist()]
+    ).T
     return lo - band_kmh / 3.6, hi + band_kmh / 3.6
 
 

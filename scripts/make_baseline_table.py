@@ -16,8 +16,9 @@ import gymnasium as gym
 
 import hmv_gym  # noqa: F401
 from hmv_gym.baselines import PassiveDriver
-from hmv_gym.cli import ENERGY_LABELS, write_atomic
+from hmv_gym.cli import ENERGY_LABELS
 from hmv_gym.evaluation import run_episode
+from hmv_gym.fileio import write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
 CYCLES = ("wltc_3b", "wltc_3a", "udds", "ftp75", "hwfet", "nedc", "us06")

@@ -8,12 +8,12 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from hmv_gym.fileio import write_atomic
 from hmv_gym.physics.energy import SINK_TERMS
 
 ENERGY_LABELS = {
@@ -34,14 +34,6 @@ ENERGY_LABELS = {
     "hydraulic_j": "hydraulic storage left",
     "numerical_j": "numerical damping",
 }
-
-
-def write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file, so no half-written file is ever left."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(path)
 
 
 def replace_section(path: Path, heading: str, text: str) -> None:

@@ -28,11 +28,13 @@ from pathlib import Path
 import numpy as np
 
 from hmv_gym.csvio import read_numeric_csv
+from hmv_gym.fileio import write_atomic
 from hmv_gym.units import KMH_TO_M_S, M_S_TO_KMH, MPH_TO_M_S
 
 MAX_SPEED_KMH = 300.0
 MAX_GRADE = 0.35
 MAX_GAP_S = 10.0
+TIME_SCALE_RANGE = (0.25, 4.0)  # what time_scaled accepts
 
 _FILES = {
     "wltc_3b": "wltc_3b.csv",
@@ -251,21 +253,28 @@ def repeat(cycle: Cycle, repeats: int, gap_s: float = 1.0) -> Cycle:
     )
 
 
+def is_time_scale(factor: object) -> bool:
+    """Whether ``factor`` is a time scale :func:`time_scaled` accepts (a number in :data:`TIME_SCALE_RANGE`)."""
+    lo, hi = TIME_SCALE_RANGE
+    return isinstance(factor, (int, float)) and not isinstance(factor, bool) and lo <= factor <= hi
+
+
 def time_scaled(cycle: Cycle, factor: float) -> Cycle:
     """The same speeds reached ``factor`` times sooner: every acceleration times ``factor``.
 
     Used to train on harder driving than the training cycles hold (``time_scales`` in
     ``configs/ppo``) without touching a test cycle. ``factor`` = 1 returns the cycle itself.
     """
-    if not (isinstance(factor, (int, float)) and not isinstance(factor, bool) and 0.25 <= factor <= 4.0):
-        raise ValueError(f"time_scaled: factor = {factor!r}, expected a number in [0.25, 4]")
+    if not is_time_scale(factor):
+        raise ValueError(f"time_scaled: factor = {factor!r}, expected a number in [{TIME_SCALE_RANGE[0]:g}, "
+                         f"{TIME_SCALE_RANGE[1]:g}]")  # fmt: skip
     if factor == 1.0:
         return cycle
-    return Cycle(
+    return Cycle(  # the speed and grade arrays are read-only, so the new cycle shares them
         f"{cycle.name}/{factor:g}",
         cycle.time_s / factor,
-        cycle.speed_mps.copy(),
-        cycle.grade.copy(),
+        cycle.speed_mps,
+        cycle.grade,
         source=f"{cycle.name} with time compressed {factor:g} times",
     )
 
@@ -273,7 +282,7 @@ def time_scaled(cycle: Cycle, factor: float) -> Cycle:
 def write_csv(cycle: Cycle, path: str | os.PathLike[str]) -> Path:
     """Write a cycle as a CSV file that :func:`read_csv` reads back to the same arrays.
 
-    The file is written through a temporary file and renamed, so it is never left half-written.
+    Written with :func:`hmv_gym.fileio.write_atomic`, so it is never left half-written.
     """
     path = Path(path)
     rows = ["time_s,speed_mps,grade"]
@@ -281,9 +290,7 @@ def write_csv(cycle: Cycle, path: str | os.PathLike[str]) -> Path:
         f"{t!r},{v!r},{g!r}"
         for t, v, g in zip(cycle.time_s.tolist(), cycle.speed_mps.tolist(), cycle.grade.tolist(), strict=True)
     ]
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    tmp.write_text("\n".join(rows) + "\n", encoding="utf-8")
-    tmp.replace(path)
+    write_atomic(path, "\n".join(rows) + "\n")
     return path
 
 

@@ -34,8 +34,8 @@ import gymnasium as gym
 import numpy as np
 
 import hmv_gym  # noqa: F401  (registers the env)
-from hmv_gym.cli import write_atomic
 from hmv_gym.evaluation import run_episode
+from hmv_gym.fileio import write_atomic
 
 PROTOCOL_CYCLES = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a")
 TRAIN_CYCLES = ("wltc_3b", "udds")

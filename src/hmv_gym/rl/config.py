@@ -22,6 +22,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from hmv_gym import cycles
 from hmv_gym.yamlio import load_yaml
 
 ENV_ID = "HMVariator-v0"
@@ -81,10 +82,11 @@ class PPOConfig:
                 raise ValueError(f"ppo config: residual has unknown key(s) {sorted(unknown)}")
         if not self.train_cycles:
             raise ValueError("ppo config: train_cycles is empty")
-        if not self.time_scales or not all(
-            isinstance(f, (int, float)) and not isinstance(f, bool) and 0.25 <= f <= 4.0 for f in self.time_scales
-        ):
-            raise ValueError(f"ppo config: time_scales = {self.time_scales!r}, expected a list of numbers in [0.25, 4]")
+        if not self.time_scales or not all(cycles.is_time_scale(f) for f in self.time_scales):
+            lo, hi = cycles.TIME_SCALE_RANGE
+            raise ValueError(
+                f"ppo config: time_scales = {self.time_scales!r}, expected a list of numbers in [{lo:g}, {hi:g}]"
+            )
 
     def to_dict(self) -> dict[str, Any]:
         """Plain dict, for the run folder."""

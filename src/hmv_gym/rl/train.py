@@ -29,7 +29,7 @@ from stable_baselines3.common.callbacks import BaseCallback, CallbackList, EvalC
 from stable_baselines3.common.vec_env import VecNormalize
 
 from hmv_gym import cycles as cycles_mod
-from hmv_gym.cli import write_atomic
+from hmv_gym.fileio import write_atomic
 from hmv_gym.rl.config import PPOConfig, lr_schedule
 from hmv_gym.rl.residual import Residual
 from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
