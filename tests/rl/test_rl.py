@@ -173,3 +173,9 @@ def test_time_scales_add_compressed_copies_of_the_training_pieces() -> None:
         assert fast.duration_s == pytest.approx(plain.duration_s / 1.5)
         np.testing.assert_array_equal(fast.speed_mps, plain.speed_mps)
         assert fast.name == f"{plain.name}/1.5"
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "configs" / "ppo").rglob("*.yaml")), ids=lambda p: p.name)
+def test_every_committed_ppo_config_loads(path: Path) -> None:
+    cfg = load_ppo_config(path)
+    HMVariatorSB3VecEnv(1, ["wltc_low_3"], **cfg.env_kwargs).close()  # its env_kwargs are ones the env takes
