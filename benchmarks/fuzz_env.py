@@ -27,6 +27,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from numpy.lib.recfunctions import structured_to_unstructured
 
 import hmv_gym  # noqa: F401
 from hmv_gym import cycles
@@ -89,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
             for k in range(max(1, steps_here)):
                 obs, rew, term, trunc, info = env.step(actions(pattern, rng, n_envs, k, obs, driver))
                 book = env.batch.pt.book
-                flat = env.batch.pt._book_flat
+                flat = structured_to_unstructured(book)
                 finite = np.isfinite(obs).all() and np.isfinite(rew).all() and np.isfinite(flat).all()
                 nonfinite += int(not finite)
                 outside_space += int(np.any(obs < OBS_LOW) or np.any(obs > OBS_HIGH))

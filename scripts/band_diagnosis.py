@@ -20,17 +20,15 @@ import numpy as np
 
 import hmv_gym  # noqa: F401
 from hmv_gym.cli import make_policy
-from hmv_gym.envs.kernel import trace_range
+from hmv_gym.envs.kernel import cycle_table, trace_range
 from hmv_gym.evaluation import run_episode
 from hmv_gym.units import RAD_S_TO_RPM
 
 
 def band_edges(cycle, t: np.ndarray, band_time_s: float, band_kmh: float) -> tuple[np.ndarray, np.ndarray]:
     """Lower and upper edge (m/s) of the band at times ``t``, by the env's own ``trace_range``."""
-    n = cycle.time_s.size
-    lo, hi = np.array(
-        [trace_range(cycle.time_s, cycle.speed_mps, 0, n, tk - band_time_s, tk + band_time_s) for tk in t.tolist()]
-    ).T
+    table, index = cycle_table([cycle], [np.zeros(cycle.time_s.size)])
+    lo, hi = np.array([trace_range(table, index, 0, tk - band_time_s, tk + band_time_s) for tk in t.tolist()]).T
     return lo - band_kmh / 3.6, hi + band_kmh / 3.6
 
 

@@ -42,7 +42,7 @@ from pathlib import Path
 
 import numpy as np
 
-LHV_J_KG = 43.0e6  # gasoline, MODEL.md §4
+LHV_J_KG = 43.0e6  # gasoline (docs/physics.md §5)
 DISPLACEMENT_M3 = 2.0e-3
 TORQUE_PER_MEP = DISPLACEMENT_M3 / (4.0 * math.pi)  # N·m per Pa, four-stroke
 

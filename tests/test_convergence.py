@@ -1,4 +1,4 @@
-"""MODEL.md §7: the cycle fuel converges in the substep, and the numerical damping stays small."""
+"""docs/physics.md §6: the cycle fuel converges in the substep, and the numerical damping stays small."""
 
 from __future__ import annotations
 

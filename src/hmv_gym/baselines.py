@@ -21,23 +21,24 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from hmv_gym.envs.spec import GRADE_SCALE, SPEED_SCALE_M_S
+from hmv_gym.envs.driver import DRIVER_DTYPE, passive_actions
 from hmv_gym.physics.engine import EngineMap, load_engine_map
 from hmv_gym.physics.params import PowertrainParams, load_params
-from hmv_gym.units import GRAVITY_M_S2
-
-# Observation indices (hmv_gym.envs.spec.OBSERVATION).
-_SPEED, _REF_NOW, _REF_1S, _ENGINE, _GRADE = 0, 1, 2, 7, 15
 
 
 @dataclass
 class PassiveDriver:
-    """Driver model on the throttle, valve 17 on a fixed speed ramp; works on one obs or a batch."""
+    """Driver model on the throttle, valve 17 on a fixed speed ramp; works on one obs or a batch.
+
+    The policy itself is the compiled :func:`hmv_gym.envs.driver.passive_action`, which the whole-drive kernel
+    (:meth:`hmv_gym.envs.batch.DriveBatch.drive_passive`) runs too.
+    """
 
     params: PowertrainParams = field(default_factory=PowertrainParams)
     dt: float = 0.1
@@ -53,12 +54,41 @@ class PassiveDriver:
     def __post_init__(self) -> None:
         """Derive the constants the policy needs from the physical parameters."""
         self.params = load_params(self.params)
+        for name in ("dt", "torque_efficiency", "mass_factor", "lookahead_s", "shut_speed_factor"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not (0.0 < value < math.inf):
+                raise ValueError(f"PassiveDriver.{name} = {value!r}: expected a finite number > 0")
+        for name in ("integral_gain", "integral_limit", "launch_opening"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not (0.0 <= value < math.inf):
+                raise ValueError(f"PassiveDriver.{name} = {value!r}: expected a finite number >= 0")
         if self.engine_map is None:
             self.engine_map = load_engine_map(self.params.engine.fuel_map_csv, self.params.engine.curves_csv)
         p = self.params
         self._ratio = p.overall_ratio / p.vehicle.wheel_radius_m  # engine rad/s per m/s, carrier held
         self.shut_speed_m_s = self.shut_speed_factor * p.engine.idle_speed_rad_s / self._ratio
+        self._curves = self.engine_map.tables()[0]
+        self._kernel = self.kernel()
         self._integral: np.ndarray | None = None
+
+    def kernel(self) -> np.ndarray:
+        """The compiled policy's view of this driver (a one-element ``DRIVER_DTYPE`` record array)."""
+        p = self.params
+        v = p.vehicle
+        values = {
+            "mass_kg": v.mass_kg,
+            "coast_a_n": v.coast_a_n,
+            "coast_b_n_s_m": v.coast_b_n_s_m,
+            "coast_c_n_s2_m2": v.coast_c_n_s2_m2,
+            "wheel_radius_m": v.wheel_radius_m,
+            "overall_ratio": p.overall_ratio,
+            "max_engine_speed_rad_s": p.engine.max_speed_rad_s,
+            "shut_speed_m_s": self.shut_speed_m_s,
+        }
+        rec = np.zeros(1, dtype=DRIVER_DTYPE)
+        for name in DRIVER_DTYPE.names or ():
+            rec[name] = values[name] if name in values else getattr(self, name)
+        return rec
 
     @classmethod
     def for_env(cls, env: Any, **kwargs: Any) -> PassiveDriver:
@@ -73,54 +103,14 @@ class PassiveDriver:
         else:
             self._integral[np.asarray(mask, dtype=bool)] = 0.0
 
-    def valve(self, speed_m_s: np.ndarray, ref_now: np.ndarray, ref_ahead: np.ndarray) -> np.ndarray:
-        """Valve 17 opening in [0, 1] for the given speeds."""
-        ramp = self.launch_opening * np.clip(1.0 - speed_m_s / self.shut_speed_m_s, 0.0, 1.0)
-        standing = (ref_now <= 0.0) & (ref_ahead <= 0.0) & (speed_m_s < 0.3)
-        return np.where(standing, 1.0, ramp)
-
-    def throttle(self, obs: np.ndarray) -> np.ndarray:
-        """Throttle in [0, 1] from a batch of observations."""
-        p = self.params
-        v = obs[:, _SPEED] * SPEED_SCALE_M_S
-        target = obs[:, _REF_1S] * SPEED_SCALE_M_S
-        w1 = obs[:, _ENGINE] * p.engine.max_speed_rad_s
-        grade = obs[:, _GRADE] * GRADE_SCALE
-        veh = p.vehicle
-        accel = (target - v) / self.lookahead_s
-        force = (
-            self.mass_factor * veh.mass_kg * accel
-            + veh.coast_a_n * (v > 0.05)
-            + veh.coast_b_n_s_m * v
-            + veh.coast_c_n_s2_m2 * v * v
-            + veh.mass_kg * GRAVITY_M_S2 * np.sin(np.arctan(grade))
-        )
-        torque = force * veh.wheel_radius_m / (p.overall_ratio * self.torque_efficiency)
-        assert self.engine_map is not None
-        t_wot = self.engine_map.wot(w1)
-        t_mot = self.engine_map.motoring(w1)
-        ff = (torque - t_mot) / (t_wot - t_mot)
-        if self._integral is None or self._integral.shape != v.shape:
-            self._integral = np.zeros_like(v)
-        error = obs[:, _REF_NOW] * SPEED_SCALE_M_S - v
-        u = ff + self._integral
-        # Anti-windup: integrate only while the throttle is not saturated in the error's direction.
-        free = ~(((u >= 1.0) & (error > 0.0)) | ((u <= 0.0) & (error < 0.0)))
-        self._integral = np.clip(
-            self._integral + np.where(free, self.integral_gain * error * self.dt, 0.0),
-            -self.integral_limit,
-            self.integral_limit,
-        )
-        return np.where(force > 0.0, np.clip(u, 0.0, 1.0), 0.0)
-
     def __call__(self, obs: np.ndarray) -> np.ndarray:
-        """Action(s) in the env's space: float32 ``[throttle, valve]`` mapped onto [-1, 1]."""
-        o = np.asarray(obs, dtype=np.float64)
+        """Action(s) in the env's space: float32 ``[throttle, valve]`` in [-1, 1]."""
+        o = np.asarray(obs, dtype=np.float32)
         batch = o.reshape(-1, o.shape[-1])
-        v = batch[:, _SPEED] * SPEED_SCALE_M_S
-        u = self.throttle(batch)
-        valve = self.valve(v, batch[:, _REF_NOW] * SPEED_SCALE_M_S, batch[:, _REF_1S] * SPEED_SCALE_M_S)
-        action = np.stack([2.0 * u - 1.0, 2.0 * valve - 1.0], axis=-1).astype(np.float32)
+        if self._integral is None or self._integral.shape != (batch.shape[0],):
+            self._integral = np.zeros(batch.shape[0])
+        action = np.empty((batch.shape[0], 2), dtype=np.float32)
+        passive_actions(batch, self._integral, self._kernel, self._curves, action)
         return action.reshape(o.shape[:-1] + (2,))
 
 

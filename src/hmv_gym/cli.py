@@ -7,13 +7,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from hmv_gym.fileio import write_atomic
+from hmv_gym.fileio import json_default, write_atomic
 from hmv_gym.physics.energy import SINK_TERMS
 
 ENERGY_LABELS = {
@@ -53,18 +52,9 @@ def replace_section(path: Path, heading: str, text: str) -> None:
 
 def make_policy(name: str, env: Any, seed: int = 0) -> Any:
     """A policy by name: ``passive``, ``random``, or a path to a saved PPO run."""
-    from hmv_gym.baselines import PassiveDriver, RandomPolicy
+    from hmv_gym.evaluation import policy_by_name
 
-    if name == "passive":
-        return PassiveDriver.for_env(env)
-    if name == "random":
-        return RandomPolicy(seed=seed)
-    path = Path(name)
-    if path.exists():
-        from hmv_gym.rl.policy import load_policy
-
-        return load_policy(path)
-    raise ValueError(f"--policy {name!r}: expected passive, random or the path of a saved PPO run")
+    return policy_by_name(name, env, seed, what="--policy")
 
 
 def format_summary(s: dict[str, Any]) -> str:
@@ -134,19 +124,13 @@ def _simulate(args: argparse.Namespace) -> int:
     print(format_summary(s))
     if args.json is not None:
         write_atomic(Path(args.json), json.dumps({"policy": args.policy, "seed": args.seed, **s}, indent=2,
-                                                 default=_json_default) + "\n")  # fmt: skip
+                                                 default=json_default) + "\n")  # fmt: skip
         print(f"summary written to {args.json}")
     if args.plot is not None:
         title = f"{args.policy} on {env.cycle.name}: {s['fuel_l_per_100km']:.2f} L/100 km"
         episode_figure({args.policy: episode.trace}, env.batch.pt.engine_map, title, args.plot)
         print(f"figure written to {args.plot}")
     return 0
-
-
-def _json_default(value: Any) -> Any:
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    raise TypeError(f"not JSON serialisable: {value!r}")
 
 
 def _cycles(args: argparse.Namespace) -> int:
@@ -189,7 +173,7 @@ def _evaluate(args: argparse.Namespace) -> int:
               f"{s['time_outside_band_s']:>9.1f} {s['j2951']['IWR']:>+7.2f} {s['j2951']['RMSSE_kmh']:>6.2f}  "
               f"{'yes' if ok else 'NO: ' + why}")  # fmt: skip
     if args.json is not None:
-        write_atomic(Path(args.json), json.dumps(summaries, indent=2, default=_json_default) + "\n")
+        write_atomic(Path(args.json), json.dumps(summaries, indent=2, default=json_default) + "\n")
         print(f"summaries written to {args.json}")
     return 0
 

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
+from hmv_gym.baselines import PassiveDriver, RandomPolicy
 from hmv_gym.envs.hmvariator import HMVariatorEnv
 
 TRACE_FIELDS = (
@@ -44,10 +46,20 @@ def run_episode(
     about every 1 %. With ``record`` the per-step values of
     :data:`TRACE_FIELDS` are kept (memory grows with the trip: about 100 bytes
     per step).
+
+    A :class:`~hmv_gym.baselines.PassiveDriver` on an unwrapped env, not
+    recording, drives in one compiled call (``DriveBatch.drive_passive``):
+    the same episode, bit for bit, as stepping the env with it.
     """
     if hasattr(policy, "reset"):
         policy.reset()
     obs, _ = env.reset(seed=seed)
+    if type(policy) is PassiveDriver and not record and env is env.unwrapped and isinstance(env, HMVariatorEnv):
+        env.drive_passive(policy)
+        if progress is not None:
+            progress(1.0)
+        b = env.batch
+        return Episode(summary=b.summary(0), total_reward=float(b.episodes["episode_return"][0]))
     rows: list[tuple[float, ...]] = []
     total = 0.0
     base: Any = env.unwrapped
@@ -72,3 +84,16 @@ def run_episode(
         arr = np.array(rows)
         trace = {name: arr[:, k] for k, name in enumerate(TRACE_FIELDS)}
     return Episode(summary=summary, trace=trace, total_reward=total)
+
+
+def policy_by_name(name: str, env: Any, seed: int = 0, what: str = "policy") -> Any:
+    """A policy by name: ``passive``, ``random`` (seeded), or the path of a saved PPO run folder."""
+    if name == "passive":
+        return PassiveDriver.for_env(env)
+    if name == "random":
+        return RandomPolicy(seed=seed)
+    if Path(name).exists():
+        from hmv_gym.rl.policy import load_policy
+
+        return load_policy(name)
+    raise ValueError(f"{what} {name!r}: expected passive, random or the path of a saved PPO run folder")

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from datetime import datetime, timezone
@@ -35,7 +34,7 @@ import numpy as np
 
 import hmv_gym  # noqa: F401  (registers the env)
 from hmv_gym.evaluation import run_episode
-from hmv_gym.fileio import write_atomic
+from hmv_gym.fileio import json_default, write_atomic
 
 PROTOCOL_CYCLES = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a")
 TRAIN_CYCLES = ("wltc_3b", "udds")
@@ -103,18 +102,13 @@ class Agent:
 
     def policy(self, env: Any, seed: int) -> tuple[Any, dict[str, Any]]:
         """The policy for ``env`` and the env arguments the agent needs."""
-        from hmv_gym.baselines import PassiveDriver, RandomPolicy
+        from hmv_gym.evaluation import policy_by_name
 
-        if self.source == "passive":
-            return PassiveDriver.for_env(env), {}
-        if self.source == "random":
-            return RandomPolicy(seed=seed), {}
         if callable(self.source):
             return self.source(), {}
-        from hmv_gym.rl.policy import load_policy
-
-        pol = load_policy(self._path())
-        return pol, pol.env_kwargs
+        pol = policy_by_name(self.source if self.source in ("passive", "random") else str(self._path()), env, seed,
+                             what=f"agent {self.name!r}")  # fmt: skip
+        return pol, getattr(pol, "env_kwargs", {})
 
 
 def evaluate(agent: Agent, cycles: Sequence[str], seeds: Sequence[int] | None = None) -> list[dict[str, Any]]:
@@ -210,8 +204,8 @@ def run_leaderboard(
                 if progress is not None:
                     progress(f"{agent.name} on {cycle}, seed {seed}")
                 s = _episode(agent, cycle, seed)
-                write_atomic(cache, json.dumps({"key": key, "summary": s}, default=_json_default))
-                summaries.append(json.loads(json.dumps(s, default=_json_default)))
+                write_atomic(cache, json.dumps({"key": key, "summary": s}, default=json_default))
+                summaries.append(json.loads(json.dumps(s, default=json_default)))
             results[agent.name]["cycles"][cycle] = aggregate(summaries)
     for res in results.values():
         for cycle, cell in res["cycles"].items():
@@ -231,17 +225,9 @@ def run_leaderboard(
         },
         "results": results,
     }
-    write_atomic(out / "leaderboard.json", json.dumps(board, indent=2, default=_json_default) + "\n")
+    write_atomic(out / "leaderboard.json", json.dumps(board, indent=2, default=json_default) + "\n")
     write_atomic(out / "LEADERBOARD.md", render_markdown(board))
     return board
-
-
-def _json_default(value: Any) -> Any:
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, (np.floating, np.integer)):
-        return value.item()
-    raise TypeError(f"not JSON serialisable: {value!r}")
 
 
 def _pm(stat: Mapping[str, float], fmt: str) -> str:

@@ -49,7 +49,6 @@ J2951_DTYPE = [
     ("j_sse", np.float64),
     ("j_n", np.int64),  # samples accumulated
 ]
-METRIC_NAMES = ("ER", "DR", "EER", "ASCR", "IWR", "RMSSE_kmh")
 
 
 def _ratings(dd, dt_, iwd, iwt, ced, cet, ascd, asct, sse, n) -> dict[str, float]:

@@ -12,7 +12,7 @@ import math
 GRAVITY_M_S2 = 9.80665
 ZERO_CELSIUS_K = 273.15
 
-# Gasoline (MODEL.md §4).
+# Gasoline (docs/physics.md §5).
 GASOLINE_DENSITY_KG_L = 0.745
 GASOLINE_LHV_J_KG = 43.0e6
 # Carbon mass fraction ~0.866 (CH1.86): 0.866 * 44.01 / 12.011 kg CO2 per kg fuel.
@@ -24,9 +24,7 @@ RAD_S_TO_RPM = 1.0 / RPM_TO_RAD_S
 KMH_TO_M_S = 1.0 / 3.6
 M_S_TO_KMH = 3.6
 MPH_TO_M_S = 0.44704
-BAR_TO_PA = 1.0e5
 MPA_TO_PA = 1.0e6
-CC_TO_M3 = 1.0e-6
 G_S_TO_KG_S = 1.0e-3
 
 

@@ -29,7 +29,8 @@ def test_both_make_forms_work_and_give_the_env() -> None:
         env.close()
 
 
-def test_check_env_passes_without_warnings() -> None:
+def test_check_env_passes_without_warnings(tmp_path, monkeypatch) -> None:
+    monkeypatch.chdir(tmp_path)  # the render check's "human" frames are saved to the current directory
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         check_env(gym.make("HMVariator-v0", cycle="wltc_low_3").unwrapped, skip_render_check=False)

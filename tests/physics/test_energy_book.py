@@ -1,4 +1,4 @@
-"""The energy book closes and the freewheel does no work (MODEL.md §8)."""
+"""The energy book closes and the freewheel does no work (docs/physics.md §7)."""
 
 from __future__ import annotations
 

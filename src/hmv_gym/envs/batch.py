@@ -17,25 +17,24 @@ import numpy as np
 
 from hmv_gym import cycles as cycles_mod
 from hmv_gym.cycles import Cycle
+from hmv_gym.envs.info import step_info
 from hmv_gym.envs.kernel import (
     EPISODE_DTYPE,
+    cycle_table,
+    drive_kernel,
     episode_kernel,
     episode_step_kernel,
     episode_step_kernel_parallel,
     start_kernel,
 )
-from hmv_gym.envs.spec import OBS_DIM, OBS_HIGH, OBS_LOW, REWARD_PARTS, EpisodeParams
+from hmv_gym.envs.spec import OBS_DIM, EpisodeParams
 from hmv_gym.metrics import j2951_from_record
 from hmv_gym.physics import base
-from hmv_gym.physics.energy import BOOK_DTYPE, BOOK_FIELDS, shares
+from hmv_gym.physics.energy import BOOK_NAMES, shares
 from hmv_gym.physics.model import Powertrain
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 from hmv_gym.physics.params import PowertrainParams, load_params
-from hmv_gym.physics.powertrain import STATE_DTYPE
 from hmv_gym.units import ZERO_CELSIUS_K, co2_g_per_km, fuel_l_per_100km
-
-BOOK_NAMES = tuple(name for name, _ in BOOK_FIELDS)
-_STATE_NAMES: tuple[str, ...] = tuple(STATE_DTYPE.names or ())
 
 CycleLike = str | Cycle
 
@@ -72,28 +71,47 @@ class DriveBatch:
         self.n_envs = self.pt.n_envs
         self.n_sub = self.pt.substeps(self.dt)
         self._r_over_i = self.params.vehicle.speed_per_output_rad_s
-        self._k_ep = episode_kernel(self.episode_params, self.params)
+        self._k_ep = episode_kernel(self.episode_params, self.params, self.dt, self.n_sub)
         self.episodes = np.zeros(self.n_envs, dtype=EPISODE_DTYPE)
-        self.totals = np.zeros(self.n_envs, dtype=BOOK_DTYPE)
-        self._totals_flat = self.totals.view(np.float64).reshape(self.n_envs, -1)
         self.obs = np.zeros((self.n_envs, OBS_DIM), dtype=np.float32)
-        self.reward = np.zeros(self.n_envs)
-        self.parts = np.zeros((self.n_envs, len(REWARD_PARTS)))
-        self.terminated = np.zeros(self.n_envs, dtype=np.bool_)
-        self.brake_n = np.zeros(self.n_envs)
+        self.controls = np.zeros((self.n_envs, 2))  # throttle, valve-17 command of the next step
         self.set_cycles(cycles)
 
     def __getstate__(self) -> dict[str, Any]:
         state = self.__dict__.copy()
-        del state["_totals_flat"]  # a view of totals: rebuilt on unpickling
         del state["_step_args"]
         del state["_kernel"]
         return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
         self.__dict__.update(state)
-        self._totals_flat = self.totals.view(np.float64).reshape(self.n_envs, -1)
         self._bind()
+
+    # Views of the episode records (fields of ``episodes``).
+    @property
+    def totals(self) -> np.ndarray:
+        """The energy book of every env's episode so far."""
+        return self.episodes["total"]
+
+    @property
+    def reward(self) -> np.ndarray:
+        """Reward of every env's last step."""
+        return self.episodes["reward"]
+
+    @property
+    def parts(self) -> np.ndarray:
+        """Reward parts of every env's last step, shape (n_envs, len(REWARD_PARTS))."""
+        return self.episodes["parts"]
+
+    @property
+    def terminated(self) -> np.ndarray:
+        """Whether every env's last step ended its episode."""
+        return self.episodes["terminated"]
+
+    @property
+    def brake_n(self) -> np.ndarray:
+        """Friction brake force of every env's last step (N)."""
+        return self.episodes["brake_n"]
 
     # --- cycles ---------------------------------------------------------------------------
     def set_cycles(self, cycles: CycleLike | Sequence[CycleLike]) -> None:
@@ -103,13 +121,7 @@ class DriveBatch:
             raise ValueError("cycle: expected a cycle or a non-empty list of cycles")
         self.cycles = [cycles_mod.load(c) for c in items]
         self.env_cycle = np.arange(self.n_envs) % len(self.cycles)
-        self._cyc_t = np.concatenate([c.time_s for c in self.cycles])
-        self._cyc_v = np.concatenate([c.speed_mps for c in self.cycles])
-        self._cyc_g = np.concatenate([c.grade for c in self.cycles])
-        self._cyc_len = np.array([c.time_s.size for c in self.cycles], dtype=np.int64)
-        self._cyc_off = np.concatenate([[0], np.cumsum(self._cyc_len)[:-1]]).astype(np.int64)
-        self._cyc_dur = np.array([c.duration_s for c in self.cycles])
-        self._cyc_rest = np.concatenate([self._standing_cost(c) for c in self.cycles])
+        self._table, self._index = cycle_table(self.cycles, [self._standing_cost(c) for c in self.cycles])
         self._bind()
 
     def _standing_cost(self, cycle: Cycle) -> np.ndarray:
@@ -134,27 +146,45 @@ class DriveBatch:
         self.episodes["cycle"][idx] = self.env_cycle[idx]
         v0 = np.array([self.cycles[c].speed_mps[0] for c in self.env_cycle])
         self.pt.reset(mask, speed_m_s=v0)
-        self._totals_flat[idx] = 0.0
-        self.terminated[idx] = False
-        start_kernel(
-            mask, self.episodes, self.pt.state, self._cyc_t, self._cyc_v, self._cyc_g, self._cyc_off,
-            self._cyc_len, self._cyc_dur, self.dt, self._k_ep, OBS_LOW, OBS_HIGH, self.obs,
-        )  # fmt: skip
+        start_kernel(mask, self.episodes, self.pt.rows, self._table, self._index, self._k_ep, self.obs)
 
     def _bind(self) -> None:
-        """Collect the kernel's persistent arguments once (the per-step call then costs ~7 us)."""
+        """Collect the kernel's persistent arguments once."""
         pt = self.pt
+        k = pt.kernel
         self._kernel = episode_step_kernel_parallel if self.n_envs >= PARALLEL_MIN_ENVS else episode_step_kernel
         self._step_args = (
-            self.episodes, pt.state, pt.book, pt._book_flat, pt.out, self._totals_flat,
-            self._cyc_t, self._cyc_v, self._cyc_g, self._cyc_off, self._cyc_len, self._cyc_dur, self._cyc_rest,
-            self.dt, self.n_sub, pt._kernels, self.params.solver.max_active_set_passes, *pt._maps, self._k_ep,
-            OBS_LOW, OBS_HIGH, self.obs, self.reward, self.parts, self.terminated, self.brake_n,
+            self.controls, pt.rows, self.episodes, k.params, k.curves, k.fuel, self._table, self._index,
+            self._k_ep, self.obs,
         )  # fmt: skip
 
     def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:
         """One control step of the active envs; inputs are float64 arrays in [0, 1], shape (n_envs,)."""
-        self._kernel(active, throttle, valve, *self._step_args)
+        self.controls[:, 0] = throttle
+        self.controls[:, 1] = valve
+        self._kernel(active, *self._step_args)
+
+    def step_controls(self, active: np.ndarray) -> None:
+        """One control step of the active envs with the controls already written into ``self.controls``."""
+        self._kernel(active, *self._step_args)
+
+    def drive_passive(self, driver: Any = None, mask: np.ndarray | None = None) -> None:
+        """Reset the envs in ``mask`` (all by default) and drive each whole episode with the passive driver.
+
+        One compiled call; the episodes are those that stepping with
+        :class:`~hmv_gym.baselines.PassiveDriver` ``driver`` (by default one matched to this batch) gives.
+        """
+        from hmv_gym.baselines import PassiveDriver
+
+        driver = driver if driver is not None else PassiveDriver(params=self.params, dt=self.dt,
+                                                                  engine_map=self.pt.engine_map)  # fmt: skip
+        if driver.dt != self.dt:
+            raise ValueError(f"drive_passive: driver.dt = {driver.dt!r}, expected the batch's dt = {self.dt!r}")
+        mask = np.ones(self.n_envs, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
+        self.reset(mask)
+        k = self.pt.kernel
+        drive_kernel(mask, self.pt.rows, self.episodes, k.params, k.curves, k.fuel, self._table, self._index,
+                     self._k_ep, self.obs, driver.kernel())  # fmt: skip
 
     # --- reporting ------------------------------------------------------------------------
     def ref_speed(self, i: int) -> float:
@@ -163,26 +193,7 @@ class DriveBatch:
 
     def step_info(self, i: int) -> dict[str, Any]:
         """The per-step ``info`` of env ``i`` (SI units; see the env docstring)."""
-        s = dict(zip(_STATE_NAMES, self.pt.state[i].tolist(), strict=True))
-        ep = self.episodes[i]
-        return {
-            "fuel_g": float(self.pt.book["fuel_kg"][i]) * 1.0e3,
-            "energy": dict(zip(BOOK_NAMES, self.pt.book[i].tolist(), strict=True)),
-            "speed_mps": s["w8"] * self._r_over_i,
-            "ref_speed_mps": float(ep["ref_mps"]),
-            "engine_speed_rad_s": s["w1"],
-            "carrier_speed_rad_s": s["wc"],
-            "output_speed_rad_s": s["w8"],
-            "p1_pa": s["p1"],
-            "p2_pa": s["p2"],
-            "oil_temp_c": s["oil_temp_k"] - ZERO_CELSIUS_K,
-            "throttle": float(ep["last_throttle"]),
-            "valve": s["valve"],
-            "brake_n": float(self.brake_n[i]),
-            "engine_torque_nm": float(self.pt.out["engine_torque_nm"][i]),
-            "stalled": s["stalled"],
-            "reward_parts": dict(zip(REWARD_PARTS, self.parts[i].tolist(), strict=True)),
-        }
+        return step_info(self.pt.rows[i].copy(), self.episodes[i].copy(), self._r_over_i)
 
     def summary(self, i: int) -> dict[str, Any]:
         """The episode summary of env ``i`` (complete once its episode has ended)."""

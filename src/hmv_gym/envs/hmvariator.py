@@ -2,54 +2,21 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
+from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch
-from hmv_gym.envs.spec import OBS_HIGH, OBS_LOW, EpisodeParams
+from hmv_gym.envs.spec import EpisodeParams
 
 ENV_ID = "HMVariator-v0"
 
 
-def action_error(action: Any, problem: str) -> ValueError:
-    """The one error every bad action gets: the action, the problem and the expected space."""
-    text = repr(action)
-    if len(text) > 120:
-        text = text[:117] + "..."
-    return ValueError(
-        f"{ENV_ID}: action {text} {problem}; expected finite numbers in Box(-1.0, 1.0, (2,), float32) "
-        "[throttle, valve 17 command]"
-    )
-
-
 def parse_action(action: Any) -> tuple[float, float, int]:
-    """Validate one action; returns ``(throttle, valve)`` in [0, 1] and how many entries were clipped."""
-    if type(action) is np.ndarray and action.shape == (2,) and action.dtype.kind == "f":
-        a0 = float(action[0])
-        a1 = float(action[1])
-    else:
-        if isinstance(action, (str, bytes)):
-            raise action_error(action, "is a string")
-        arr = np.asarray(action)
-        if arr.dtype.kind not in "fiu":
-            raise action_error(action, f"has dtype {arr.dtype}")
-        if arr.shape != (2,):
-            raise action_error(action, f"has shape {arr.shape}")
-        a0 = float(arr[0])
-        a1 = float(arr[1])
-    if not (math.isfinite(a0) and math.isfinite(a1)):
-        raise action_error(action, "contains NaN or inf")
-    clipped = 0
-    if not -1.0 <= a0 <= 1.0:
-        a0 = min(max(a0, -1.0), 1.0)
-        clipped += 1
-    if not -1.0 <= a1 <= 1.0:
-        a1 = min(max(a1, -1.0), 1.0)
-        clipped += 1
-    return 0.5 * (a0 + 1.0), 0.5 * (a1 + 1.0), clipped
+    """Validate one action of HMVariator-v0 (see :func:`hmv_gym.envs.spec.parse_action`)."""
+    return spec.parse_action(action, ENV_ID)
 
 
 class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
@@ -185,10 +152,9 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
             raise ValueError(f"render_mode = {render_mode!r}: expected one of {self.metadata['render_modes']} or None")
         self.render_mode = render_mode
         self.batch = DriveBatch(1, cycle, dt=dt, config=config, episode=episode_params)
-        self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
-        self.observation_space = gym.spaces.Box(OBS_LOW, OBS_HIGH, dtype=np.float32)
-        self._thr = np.zeros(1)
-        self._valve = np.ones(1)
+        self.action_space = spec.action_space()
+        self.observation_space = spec.observation_space()
+        self._controls = self.batch.controls
         self._active = np.ones(1, dtype=np.bool_)
         self._clipped = 0
         self._needs_reset = True
@@ -223,10 +189,10 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         if self._needs_reset:
             raise RuntimeError(f"{ENV_ID}: step() called before reset() or after the episode ended; call reset()")
         self._clipped += clipped
-        self._thr[0] = throttle
-        self._valve[0] = valve
+        self._controls[0, 0] = throttle
+        self._controls[0, 1] = valve
         b = self.batch
-        b.step(self._thr, self._valve, self._active)
+        b.step_controls(self._active)
         terminated = bool(b.terminated[0])
         info = b.step_info(0)
         info["valve_command"] = valve
@@ -239,6 +205,19 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
             if self.render_mode == "human":
                 self.render()
         return b.obs[0].copy(), float(b.reward[0]), terminated, False, info
+
+    def drive_passive(self, driver: Any = None) -> dict[str, Any]:
+        """Reset and drive the whole episode with the passive driver in one compiled call; returns its summary.
+
+        The episode is the one ``reset()`` and stepping with ``driver`` (a
+        :class:`~hmv_gym.baselines.PassiveDriver`, by default one matched to this env) would give;
+        afterwards the env needs a ``reset()`` like after any last step.
+        """
+        self.batch.drive_passive(driver)
+        self._needs_reset = True
+        self._clipped = 0
+        self._history.clear()
+        return self.batch.summary(0)
 
     def _record(self) -> None:
         b = self.batch

@@ -1,8 +1,21 @@
-"""The compiled episode step: brake controller, physics, trace band, reward, metrics, observation.
+"""The compiled episode step: brake controller, physics, trace band, reward, episode end, observation.
 
 One call advances every active env by one control step, so the single env
-(``n_envs = 1``) and the vector env pay one compiled call per step. The
+(``n_envs = 1``) and the vector env pay one compiled call per step; one call
+of :func:`drive_kernel` drives whole cycles with the passive driver. The
 physics inside is :func:`hmv_gym.physics.powertrain.step_env`, unchanged.
+
+The data, each defined once here or in the physics core:
+
+* ``rows``: the physics rows (:data:`~hmv_gym.physics.powertrain.ROW_DTYPE`);
+* ``episodes``: one :data:`EPISODE_DTYPE` record per env (time, fuel, band,
+  J2951, the episode's energy book ``total``, the step's ``reward`` and its
+  ``parts``, ``brake_n``, ``terminated``);
+* a :class:`~hmv_gym.physics.model.KernelView` (parameters and engine map);
+* the cycle table: ``table`` (points, 4) with time, speed, grade and the
+  standing-still penalty to the end, ``index`` (cycles, 2) with each cycle's
+  first row and row count (see :func:`cycle_table`);
+* ``k_ep``: the episode rules and the car they act on (:func:`episode_kernel`).
 """
 
 from __future__ import annotations
@@ -10,12 +23,25 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from hmv_gym.envs.spec import GRADE_SCALE, PREVIEW_S, SPEED_SCALE_M_S, EpisodeParams
+from hmv_gym.envs.driver import passive_action
+from hmv_gym.envs.spec import (
+    GRADE_SCALE,
+    OBS_HIGH,
+    OBS_LOW,
+    PREVIEW_S,
+    REWARD_PARTS,
+    SPEED_SCALE_M_S,
+    EpisodeParams,
+    Obs,
+    action_to_control,
+)
 from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, j2951_flush, j2951_push
 from hmv_gym.physics import base
-from hmv_gym.physics.numerics import jit, jit_parallel
+from hmv_gym.physics.base import Kernel
+from hmv_gym.physics.energy import BOOK_DTYPE, add_book
+from hmv_gym.physics.numerics import interp1, jit, jit_parallel, locate
 from hmv_gym.physics.params import PowertrainParams
-from hmv_gym.physics.powertrain import step_env
+from hmv_gym.physics.powertrain import params_of, step_env
 
 EPISODE_DTYPE = np.dtype(
     [
@@ -33,21 +59,29 @@ EPISODE_DTYPE = np.dtype(
         ("stalled", np.bool_),
         ("overheated", np.bool_),
         ("done", np.bool_),
+        ("total", BOOK_DTYPE),  # the episode's energy book
+        ("reward", np.float64),  # reward of the last step ...
+        ("episode_return", np.float64),  # ... and the sum of the rewards so far
+        ("parts", np.float64, (len(REWARD_PARTS),)),  # ... and its parts, in REWARD_PARTS order
+        ("brake_n", np.float64),  # friction brake force of the last step
+        ("terminated", np.bool_),  # the last step ended the episode
+        ("driver_integral", np.float64),  # the passive driver's integral term (whole-drive kernel)
         *J2951_DTYPE,
     ]
 )
 
 PREVIEW = np.array(PREVIEW_S)
+_FUEL, _BAND, _STALL, _OIL, _OVERSPEED = range(len(REWARD_PARTS))
 
 EpisodeKernel = base.kernel_type(
     EpisodeParams,
     ("mass_kg", "me_kg", "r_over_i", "coast_a", "coast_b", "coast_c", "max_brake_n", "w_max", "k", "p_max",
-     "t_amb", "t_max"),
+     "t_amb", "t_max", "dt", "n_sub"),
 )  # fmt: skip
 
 
-def episode_kernel(ep: EpisodeParams, p: PowertrainParams) -> base.Kernel:
-    """The compiled kernel's view of the episode rules and the car they act on."""
+def episode_kernel(ep: EpisodeParams, p: PowertrainParams, dt: float, n_sub: int) -> Kernel:
+    """The compiled kernel's view of the episode rules, the car they act on and the control step."""
     v = p.vehicle
     derived = {
         "mass_kg": v.mass_kg,
@@ -62,193 +96,303 @@ def episode_kernel(ep: EpisodeParams, p: PowertrainParams) -> base.Kernel:
         "p_max": p.hydraulics.relief_pressure_pa,
         "t_amb": p.thermal.ambient_temp_k,
         "t_max": p.thermal.max_temp_k,
+        "dt": dt,
+        "n_sub": float(n_sub),
     }
     return base.to_kernel(ep, EpisodeKernel, derived)
 
 
-@jit
-def trace_at(ct: np.ndarray, cv: np.ndarray, off: int, n: int, t: float) -> float:
-    """Value of cycle column ``cv`` (rows ``off .. off + n``) at time ``t``, held at the ends."""
-    if t <= ct[off]:
-        return cv[off]
-    if t >= ct[off + n - 1]:
-        return cv[off + n - 1]
-    j = off + int(np.searchsorted(ct[off : off + n], t)) - 1
-    return cv[j] + (t - ct[j]) / (ct[j + 1] - ct[j]) * (cv[j + 1] - cv[j])
+def cycle_table(cycles: list, rest: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The kernels' cycle table: ``table`` (points, 4) [time, speed, grade, rest] and ``index`` (cycles, 2).
+
+    ``rest[c]`` is the band penalty a car standing still collects from each point of cycle ``c``
+    to its end.
+    """
+    table = np.concatenate(
+        [np.stack([c.time_s, c.speed_mps, c.grade, r], axis=1) for c, r in zip(cycles, rest, strict=True)]
+    )
+    lengths = np.array([c.time_s.size for c in cycles], dtype=np.int64)
+    offsets = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+    return np.ascontiguousarray(table), np.ascontiguousarray(np.stack([offsets, lengths], axis=1))
+
+
+# --- the cycle trace ---------------------------------------------------------------------------
 
 
 @jit
-def trace_range(ct: np.ndarray, cv: np.ndarray, off: int, n: int, t0: float, t1: float) -> tuple[float, float]:
-    """Lowest and highest trace speed over the time window [t0, t1]."""
-    a = trace_at(ct, cv, off, n, t0)
-    b = trace_at(ct, cv, off, n, t1)
+def trace_at(table: np.ndarray, index: np.ndarray, c: int, col: int, t: float) -> float:
+    """Column ``col`` of cycle ``c`` at time ``t`` (linear, held at the ends)."""
+    off, n = index[c, 0], index[c, 1]
+    return interp1(table[off : off + n, 0], table[off : off + n, col], t)
+
+
+@jit
+def cycle_duration(table: np.ndarray, index: np.ndarray, c: int) -> float:
+    """Time from the first to the last point of cycle ``c``."""
+    off, n = index[c, 0], index[c, 1]
+    return table[off + n - 1, 0] - table[off, 0]
+
+
+@jit
+def trace_range(table: np.ndarray, index: np.ndarray, c: int, t0: float, t1: float) -> tuple[float, float]:
+    """Lowest and highest trace speed of cycle ``c`` over the time window [t0, t1]."""
+    a = trace_at(table, index, c, 1, t0)
+    b = trace_at(table, index, c, 1, t1)
     lo = min(a, b)
     hi = max(a, b)
-    j = off + int(np.searchsorted(ct[off : off + n], t0))
-    while j < off + n and ct[j] <= t1:
-        lo = min(lo, cv[j])
-        hi = max(hi, cv[j])
+    off, n = index[c, 0], index[c, 1]
+    times = table[off : off + n, 0]
+    if t0 <= times[0]:
+        j = 0
+    elif t0 > times[n - 1]:
+        j = n
+    else:
+        j = locate(times, t0)[0] + 1  # the first point at or after t0
+    while j < n and times[j] <= t1:
+        lo = min(lo, table[off + j, 1])
+        hi = max(hi, table[off + j, 1])
         j += 1
     return lo, hi
 
 
+# --- the pieces of one control step -------------------------------------------------------------
+
+
 @jit
-def observe(obs, ep, s, ct, cv, cg, off, n, duration, k_ep, low, high) -> None:
-    """Write the normalised observation of one env into the float32 row ``obs``."""
+def auto_brake(k: Kernel, v0: float, v_now: float, v_next: float) -> float:
+    """Friction brake force (N) of the automatic brake.
+
+    Holds the car while the trace stands still; when the car is faster than the next trace
+    point, closes the gap in ``brake_time_constant_s`` and follows the trace's deceleration
+    beyond what the road load gives.
+    """
+    brake = 0.0
+    if v_next <= 0.0 and v0 < 0.5:
+        brake = k.hold_brake_n
+    elif v0 > v_next:
+        road = k.coast_a + k.coast_b * v0 + k.coast_c * v0 * v0
+        decel = k.mass_kg * (v_now - v_next) / k.dt - road
+        brake = k.mass_kg * (v0 - v_next) / k.brake_time_constant_s + max(decel, 0.0)
+    return min(brake, k.max_brake_n)
+
+
+@jit
+def band_check(k: Kernel, v: float, lo: float, hi: float, throttle: float) -> tuple[float, bool, bool]:
+    """``(violation_m_s, outside, excused)`` of speed ``v`` against the band around [lo, hi].
+
+    Excused: behind the trace with the throttle at its stop (the regulations do not count it).
+    """
+    band_v = k.band_speed_kmh / 3.6
+    below = lo - band_v - v
+    above = v - hi - band_v
+    violation = max(below, above, 0.0)
+    return violation, violation > 0.0, below > 0.0 and throttle >= k.full_throttle
+
+
+@jit
+def reward_parts(
+    k: Kernel, parts: np.ndarray, fuel_kg: float, violation: float, charged: bool, stall_event: bool,
+    oil_k: float, w1: float,
+) -> float:  # fmt: skip
+    """Write the step's reward parts (REWARD_PARTS order) into ``parts``; returns their sum."""
+    dt = k.dt
+    parts[_FUEL] = -k.fuel_weight_per_g * fuel_kg * 1.0e3
+    parts[_BAND] = -(k.band_weight_per_kmh_s * violation * 3.6 + k.outside_weight_per_s) * dt if charged else 0.0
+    parts[_STALL] = -k.stall_penalty if stall_event else 0.0
+    parts[_OIL] = -k.oil_weight_per_k_s * max(oil_k - k.t_max, 0.0) * dt
+    parts[_OVERSPEED] = -k.overspeed_weight_per_s * dt if w1 > k.w_max else 0.0
+    return parts[_FUEL] + parts[_BAND] + parts[_STALL] + parts[_OIL] + parts[_OVERSPEED]
+
+
+@jit
+def episode_end(k: Kernel, ep: Kernel, s: Kernel, duration: float, rest: float) -> bool:
+    """Whether the episode ends now; an early end is charged the rest of the cycle's band penalty.
+
+    Ending early must not pay: a stall or overheating adds the penalty a car standing still would
+    collect over the rest of the cycle to the stall or oil part.
+    """
+    finished = ep.t_s >= duration - 1.0e-9
+    failed_stall = k.terminate_on_stall and s.stalled
+    failed_oil = k.terminate_on_overheat and s.oil_temp_k > k.t_max
+    done = finished or failed_stall or failed_oil
+    if done and not finished:
+        if failed_stall:
+            ep.parts[_STALL] -= rest
+        else:
+            ep.parts[_OIL] -= rest
+        ep.reward -= rest
+    return done
+
+
+@jit
+def observe(obs: np.ndarray, ep: Kernel, s: Kernel, table: np.ndarray, index: np.ndarray, k: Kernel) -> None:
+    """Write the normalised observation of one env into the float32 row ``obs`` (layout: ``spec.Obs``)."""
+    c = ep.cycle
     t = ep.t_s
-    obs[0] = s.w8 * k_ep.r_over_i / SPEED_SCALE_M_S
-    obs[1] = trace_at(ct, cv, off, n, t) / SPEED_SCALE_M_S
+    duration = cycle_duration(table, index, c)
+    obs[Obs.speed] = s.w8 * k.r_over_i / SPEED_SCALE_M_S
+    obs[Obs.ref_speed_now] = trace_at(table, index, c, 1, t) / SPEED_SCALE_M_S
     for m in range(PREVIEW.shape[0]):
-        obs[2 + m] = trace_at(ct, cv, off, n, t + PREVIEW[m]) / SPEED_SCALE_M_S
-    j = 2 + PREVIEW.shape[0]
-    obs[j] = s.w1 / k_ep.w_max
-    obs[j + 1] = s.wc / k_ep.w_max
-    obs[j + 2] = s.w8 * k_ep.k / k_ep.w_max
-    obs[j + 3] = s.p1 / k_ep.p_max
-    obs[j + 4] = s.p2 / k_ep.p_max
-    obs[j + 5] = (s.oil_temp_k - k_ep.t_amb) / (k_ep.t_max - k_ep.t_amb)
-    obs[j + 6] = s.valve
-    obs[j + 7] = ep.last_throttle
-    obs[j + 8] = trace_at(ct, cg, off, n, t) / GRADE_SCALE
-    obs[j + 9] = t / duration if duration > 0.0 else 1.0
+        obs[Obs.ref_speed_plus_1s + m] = trace_at(table, index, c, 1, t + PREVIEW[m]) / SPEED_SCALE_M_S
+    obs[Obs.engine_speed] = s.w1 / k.w_max
+    obs[Obs.carrier_speed] = s.wc / k.w_max
+    obs[Obs.output_speed] = s.w8 * k.k / k.w_max
+    obs[Obs.p1] = s.p1 / k.p_max
+    obs[Obs.p2] = s.p2 / k.p_max
+    obs[Obs.oil_temp] = (s.oil_temp_k - k.t_amb) / (k.t_max - k.t_amb)
+    obs[Obs.valve_position] = s.valve
+    obs[Obs.last_throttle] = ep.last_throttle
+    obs[Obs.grade] = trace_at(table, index, c, 2, t) / GRADE_SCALE
+    obs[Obs.cycle_fraction] = t / duration if duration > 0.0 else 1.0
     for m in range(obs.shape[0]):
-        obs[m] = min(max(obs[m], low[m]), high[m])
+        obs[m] = min(max(obs[m], OBS_LOW[m]), OBS_HIGH[m])
+
+
+# --- episodes -----------------------------------------------------------------------------------
 
 
 @jit
-def start_kernel(mask, episodes, state, cyc_t, cyc_v, cyc_g, cyc_off, cyc_len, cyc_dur, dt, k_rec, low, high, obs):
+def start_kernel(
+    mask: np.ndarray, episodes: np.ndarray, rows: np.ndarray, table: np.ndarray, index: np.ndarray,
+    k_rec: np.ndarray, obs: np.ndarray,
+) -> None:  # fmt: skip
     """Finish the reset of the envs in ``mask``: first J2951 sample and first observation."""
-    k_ep = k_rec[0]
+    k = k_rec[0]
     for i in range(episodes.shape[0]):
         if not mask[i]:
             continue
         ep = episodes[i]
-        s = state[i]
-        c = ep.cycle
-        off, n = cyc_off[c], cyc_len[c]
-        v = s.w8 * k_ep.r_over_i
+        s = rows[i].state
+        v = s.w8 * k.r_over_i
         ep.max_oil_k = s.oil_temp_k
         ep.max_engine_rad_s = s.w1
-        ep.ref_mps = trace_at(cyc_t, cyc_v, off, n, 0.0)
-        j2951_push(ep, v, ep.ref_mps, dt, k_ep.coast_a, k_ep.coast_b, k_ep.coast_c, k_ep.me_kg)
-        observe(obs[i], ep, s, cyc_t, cyc_v, cyc_g, off, n, cyc_dur[c], k_ep, low, high)
+        ep.ref_mps = trace_at(table, index, ep.cycle, 1, 0.0)
+        j2951_push(ep, v, ep.ref_mps, k.dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
+        observe(obs[i], ep, s, table, index, k)
 
 
 @jit
 def episode_env_step(
-    i, w, throttle, valve, episodes, state, book, book_flat, out, totals_flat,
-    cyc_t, cyc_v, cyc_g, cyc_off, cyc_len, cyc_dur, cyc_rest,
-    dt, n_sub, params, max_passes, cw, cwot, cmot, mw, mt, mf, k_rec, low, high,
-    obs, reward, parts, terminated, brake_out,
-):  # fmt: skip
-    """Advance env ``i`` by one control step ``dt`` (see the env docstring for the rules); ``w`` is scratch.
+    r: Kernel, ep: Kernel, throttle: float, valve: float, p: Kernel, curves: np.ndarray, fuel: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k: Kernel, obs: np.ndarray, ws: np.ndarray,
+) -> None:  # fmt: skip
+    """Advance one env (physics row ``r``, episode record ``ep``) by one control step; ``ws`` is scratch."""
+    s = r.state
+    c = ep.cycle
+    dt = k.dt
+    t = ep.t_s
+    v0 = s.w8 * k.r_over_i
+    brake = auto_brake(k, v0, trace_at(table, index, c, 1, t), trace_at(table, index, c, 1, t + dt))
+    ep.brake_n = brake
+    grade = trace_at(table, index, c, 2, t + 0.5 * dt)
+    step_env(r, throttle, valve, brake, grade, dt, int(k.n_sub), p, curves, fuel, ws)
 
-    The engine map comes as six arrays (a tuple cannot cross into a parallel loop).
-    """
-    maps = (cw, cwot, cmot, mw, mt, mf)
-    if True:  # one indentation level for the body, kept from the loop it came from
-        k_ep = k_rec[0]
-        p = params[0]
-        band_v = k_ep.band_speed_kmh / 3.6
-        ep = episodes[i]
-        s = state[i]
-        c = ep.cycle
-        off, n, duration = cyc_off[c], cyc_len[c], cyc_dur[c]
-        t = ep.t_s
-        v0 = s.w8 * k_ep.r_over_i
-        v_now = trace_at(cyc_t, cyc_v, off, n, t)
-        v_next = trace_at(cyc_t, cyc_v, off, n, t + dt)
+    t1 = t + dt
+    ep.t_s = t1
+    ep.steps += 1
+    v1 = s.w8 * k.r_over_i
+    ref = trace_at(table, index, c, 1, t1)
+    ep.ref_mps = ref
+    lo, hi = trace_range(table, index, c, t1 - k.band_time_s, t1 + k.band_time_s)
+    violation, outside, excused = band_check(k, v1, lo, hi, throttle)
+    if outside:
+        ep.outside_s += dt
+        if not excused:
+            ep.outside_counted_s += dt
+    charged = outside and not (excused and k.excuse_full_throttle)
+    b = r.book
+    ep.reward = reward_parts(k, ep.parts, b.fuel_kg, violation, charged, r.out.stall_event, s.oil_temp_k, s.w1)
 
-        # Automatic friction brake: hold the car while the trace stands still; when the car is
-        # faster than the trace, close the gap in brake_time_constant_s and follow the trace's
-        # deceleration beyond what the road load gives.
-        brake = 0.0
-        if v_next <= 0.0 and v0 < 0.5:
-            brake = k_ep.hold_brake_n
-        elif v0 > v_next:
-            road = k_ep.coast_a + k_ep.coast_b * v0 + k_ep.coast_c * v0 * v0
-            decel = k_ep.mass_kg * (v_now - v_next) / dt - road
-            brake = k_ep.mass_kg * (v0 - v_next) / k_ep.brake_time_constant_s + max(decel, 0.0)
-        brake = min(brake, k_ep.max_brake_n)
-        brake_out[i] = brake
+    ep.fuel_kg += b.fuel_kg
+    ep.distance_m += 0.5 * (v0 + v1) * dt
+    ep.max_oil_k = max(ep.max_oil_k, s.oil_temp_k)
+    ep.max_engine_rad_s = max(ep.max_engine_rad_s, s.w1)
+    ep.stalled = ep.stalled or s.stalled
+    ep.overheated = ep.overheated or s.oil_temp_k > k.t_max
+    ep.last_throttle = throttle
+    add_book(ep.total, b)
+    j2951_push(ep, v1, ref, dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
 
-        grade = trace_at(cyc_t, cyc_g, off, n, t + 0.5 * dt)
-        step_env(s, book[i], book_flat[i], out[i], throttle[i], valve[i], brake, grade, dt, n_sub, p, max_passes,
-                 maps, w[:5], w[5], w[6])  # fmt: skip
-        b = book[i]
-        t1 = t + dt
-        ep.t_s = t1
-        ep.steps += 1
-        v1 = s.w8 * k_ep.r_over_i
-        ref = trace_at(cyc_t, cyc_v, off, n, t1)
-        ep.ref_mps = ref
-        lo, hi = trace_range(cyc_t, cyc_v, off, n, t1 - k_ep.band_time_s, t1 + k_ep.band_time_s)
-        below = lo - band_v - v1
-        above = v1 - hi - band_v
-        violation = max(below, above, 0.0)
-        outside = violation > 0.0
-        excused = below > 0.0 and throttle[i] >= k_ep.full_throttle  # behind at full throttle
-        if outside:
-            ep.outside_s += dt
-            if not excused:
-                ep.outside_counted_s += dt
-        charged = outside and not (excused and k_ep.excuse_full_throttle)
+    done = episode_end(k, ep, s, cycle_duration(table, index, c), trace_at(table, index, c, 3, t1))
+    ep.terminated = done
+    ep.episode_return += ep.reward
+    if done:
+        j2951_flush(ep, dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
+        ep.done = True
+    observe(obs, ep, s, table, index, k)
 
-        parts[i, 0] = -k_ep.fuel_weight_per_g * b.fuel_kg * 1.0e3
-        parts[i, 1] = (
-            -(k_ep.band_weight_per_kmh_s * violation * 3.6 + k_ep.outside_weight_per_s) * dt if charged else 0.0
-        )
-        parts[i, 2] = -k_ep.stall_penalty if out[i].stall_event else 0.0
-        parts[i, 3] = -k_ep.oil_weight_per_k_s * max(s.oil_temp_k - k_ep.t_max, 0.0) * dt
-        parts[i, 4] = -k_ep.overspeed_weight_per_s * dt if s.w1 > k_ep.w_max else 0.0
-        reward[i] = parts[i, 0] + parts[i, 1] + parts[i, 2] + parts[i, 3] + parts[i, 4]
 
-        ep.fuel_kg += b.fuel_kg
-        ep.distance_m += 0.5 * (v0 + v1) * dt
-        ep.max_oil_k = max(ep.max_oil_k, s.oil_temp_k)
-        ep.max_engine_rad_s = max(ep.max_engine_rad_s, s.w1)
-        ep.stalled = ep.stalled or s.stalled
-        ep.overheated = ep.overheated or s.oil_temp_k > k_ep.t_max
-        ep.last_throttle = throttle[i]
-        for m in range(totals_flat.shape[1]):
-            totals_flat[i, m] += book_flat[i, m]
-        j2951_push(ep, v1, ref, dt, k_ep.coast_a, k_ep.coast_b, k_ep.coast_c, k_ep.me_kg)
-
-        finished = t1 >= duration - 1.0e-9
-        failed_stall = k_ep.terminate_on_stall and s.stalled
-        failed_oil = k_ep.terminate_on_overheat and s.oil_temp_k > k_ep.t_max
-        done = finished or failed_stall or failed_oil
-        if done and not finished:
-            # Ending early must not pay: charge the band penalty that a car standing still would
-            # collect over the rest of the cycle.
-            rest = trace_at(cyc_t, cyc_rest, off, n, t1)
-            if failed_stall:
-                parts[i, 2] -= rest
-            else:
-                parts[i, 3] -= rest
-            reward[i] -= rest
-        terminated[i] = done
-        if done:
-            j2951_flush(ep, dt, k_ep.coast_a, k_ep.coast_b, k_ep.coast_c, k_ep.me_kg)
-            ep.done = True
-        observe(obs[i], ep, s, cyc_t, cyc_v, cyc_g, off, n, duration, k_ep, low, high)
+@jit
+def _step_env_i(
+    i: int, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray,
+    fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, ws: np.ndarray,
+) -> None:  # fmt: skip
+    """:func:`episode_env_step` of env ``i`` (records are taken inside: a parallel loop cannot take them)."""
+    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params_of(params, i), curves, fuel,
+                     table, index, k_rec[0], obs[i], ws[i])  # fmt: skip
 
 
 # Two loops over the envs with distinct names (numba's disk cache is keyed by the function's name,
 # so one function compiled twice would load the serial build for both).
 @jit
-def episode_step_kernel(active, *args):
-    """Advance every active env by one control step (serial loop; small batches)."""
-    work = np.empty((active.shape[0], 7, 5))  # per env: the 5 x 5 matrix, rhs, solution
-    for i in range(active.shape[0]):
+def episode_step_kernel(
+    active: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
+    curves: np.ndarray, fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
+) -> None:  # fmt: skip
+    """Advance every active env by one control step (serial loop; small batches).
+
+    ``controls`` (n_envs, 2): throttle and valve-17 command in [0, 1].
+    """
+    ws = np.empty((rows.shape[0], 7, 5))  # per env: the 5 x 5 matrix, rhs, solution
+    for i in range(rows.shape[0]):
         if active[i]:
-            episode_env_step(i, work[i], *args)
+            _step_env_i(i, controls, rows, episodes, params, curves, fuel, table, index, k_rec, obs, ws)
 
 
 @jit_parallel
-def episode_step_kernel_parallel(active, *args):
+def episode_step_kernel_parallel(
+    active: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
+    curves: np.ndarray, fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
+) -> None:  # fmt: skip
     """Advance every active env by one control step (parallel loop over the cores; large batches)."""
-    work = np.empty((active.shape[0], 7, 5))
-    for i in numba.prange(active.shape[0]):
+    ws = np.empty((rows.shape[0], 7, 5))
+    for i in numba.prange(rows.shape[0]):
         if active[i]:
-            episode_env_step(i, work[i], *args)
+            _step_env_i(i, controls, rows, episodes, params, curves, fuel, table, index, k_rec, obs, ws)
+
+
+@jit
+def _drive_env_i(
+    i: int, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray, fuel: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, drivers: np.ndarray, ws: np.ndarray,
+) -> None:  # fmt: skip
+    """Drive env ``i`` to the end of its episode with the passive driver."""
+    ep = episodes[i]
+    drv = params_of(drivers, i)
+    p = params_of(params, i)
+    k = k_rec[0]
+    ep.driver_integral = 0.0
+    while not ep.done:
+        a0, a1, ep.driver_integral = passive_action(obs[i], ep.driver_integral, drv, curves)
+        throttle, _ = action_to_control(a0)
+        valve, _ = action_to_control(a1)
+        episode_env_step(rows[i], ep, throttle, valve, p, curves, fuel, table, index, k, obs[i], ws[i])
+
+
+@jit_parallel
+def drive_kernel(
+    mask: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray,
+    fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
+    drivers: np.ndarray,
+) -> None:  # fmt: skip
+    """Drive the envs in ``mask`` to the end of their episodes with the passive driver, all in one call.
+
+    Env ``i`` uses the passive driver record ``drivers[i]`` (or ``drivers[0]`` for all): exactly
+    the actions :class:`~hmv_gym.baselines.PassiveDriver` gives, through the same float32 action
+    and the same mapping onto [0, 1], so the episode is the one stepping the env would give.
+    The envs are spread over the cores.
+    """
+    ws = np.empty((rows.shape[0], 7, 5))
+    for i in numba.prange(rows.shape[0]):
+        if mask[i]:
+            _drive_env_i(i, rows, episodes, params, curves, fuel, table, index, k_rec, obs, drivers, ws)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import sys
 from typing import Any
 
 import numpy as np
@@ -84,13 +86,20 @@ def dashboard(history: np.ndarray, engine_map: Any, params: Any, cycle: Any) -> 
     return image
 
 
+_SAVED_TO: set[str] = set()
+
+
 def show(image: np.ndarray, path: str = "hmvariator.png") -> None:
-    """Show the image in a window, or save it to ``path`` where there is no display."""
+    """Show the image in a window, or save it to ``path`` where there is no display (saying so once)."""
     plt = _pyplot()
     import matplotlib
 
     if matplotlib.get_backend().lower() == "agg":
         plt.imsave(path, image)
+        where = os.path.abspath(path)
+        if where not in _SAVED_TO:
+            _SAVED_TO.add(where)
+            print(f"HMVariator-v0: no display; render_mode='human' saves each frame to {where}", file=sys.stderr)
         return
     plt.figure("HMVariator-v0")
     plt.clf()

@@ -1,16 +1,22 @@
-"""What the environments expose: the observation layout, the reward weights, the brake controller.
+"""The environments' contract: spaces, action mapping, observation layout, reward parts, episode rules.
 
-Kept apart from the env classes so that the single env, the vector env, the
-compiled episode kernel and the baselines read the same definitions.
+Defined once here and read by the single env, the vector env, the SB3
+adapter, the compiled episode kernel, the passive driver and the residual
+policy.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from enum import IntEnum
+from typing import Any
 
+import gymnasium as gym
 import numpy as np
 
 from hmv_gym.physics import base
+from hmv_gym.physics.numerics import jit
 
 PREVIEW_S = (1.0, 2.0, 3.0, 5.0, 10.0)
 SPEED_SCALE_M_S = 40.0  # 144 km/h
@@ -32,12 +38,132 @@ OBSERVATION: tuple[tuple[str, str, str, float, float], ...] = (
     ("cycle_fraction", "-", "time / cycle duration", 0.0, 1.0),
 )
 OBS_NAMES = tuple(o[0] for o in OBSERVATION)
+
+
+class Obs(IntEnum):
+    """Named indices into the observation (the rows of :data:`OBSERVATION`, in order)."""
+
+    speed = 0
+    ref_speed_now = 1
+    ref_speed_plus_1s = 2
+    ref_speed_plus_2s = 3
+    ref_speed_plus_3s = 4
+    ref_speed_plus_5s = 5
+    ref_speed_plus_10s = 6
+    engine_speed = 7
+    carrier_speed = 8
+    output_speed = 9
+    p1 = 10
+    p2 = 11
+    oil_temp = 12
+    valve_position = 13
+    last_throttle = 14
+    grade = 15
+    cycle_fraction = 16
+
+
+if tuple(o.name for o in Obs) != OBS_NAMES:  # pragma: no cover - a definition error, caught on import
+    raise RuntimeError(f"spec.Obs {[o.name for o in Obs]} does not follow OBSERVATION {OBS_NAMES}")
+
 OBS_LOW = np.array([o[3] for o in OBSERVATION], dtype=np.float32)
 OBS_HIGH = np.array([o[4] for o in OBSERVATION], dtype=np.float32)
 OBS_DIM = len(OBSERVATION)
 GRADE_SCALE = 0.35
 
 REWARD_PARTS = ("fuel", "band", "stall", "oil", "overspeed")
+
+# --- actions ------------------------------------------------------------------------------------
+ACTION_NAMES = ("throttle", "valve 17 command")
+ACTION_DIM = len(ACTION_NAMES)
+ACTION_LOW, ACTION_HIGH = -1.0, 1.0
+
+
+def action_space() -> gym.spaces.Box:
+    """The action space of one env: ``Box(-1, 1, (2,), float32)``, [throttle, valve 17 command]."""
+    return gym.spaces.Box(ACTION_LOW, ACTION_HIGH, shape=(ACTION_DIM,), dtype=np.float32)
+
+
+def observation_space() -> gym.spaces.Box:
+    """The observation space of one env (bounds from :data:`OBSERVATION`)."""
+    return gym.spaces.Box(OBS_LOW, OBS_HIGH, dtype=np.float32)
+
+
+@jit
+def action_to_control(a: float) -> tuple[float, int]:
+    """One finite action entry in [-1, 1] (clipped if outside) onto its control in [0, 1]; and 1 if clipped."""
+    clipped = 0
+    if not ACTION_LOW <= a <= ACTION_HIGH:
+        a = min(max(a, ACTION_LOW), ACTION_HIGH)
+        clipped = 1
+    return 0.5 * (a + 1.0), clipped
+
+
+def actions_to_controls(actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A batch of finite actions, shape (n, 2), onto ``(throttle, valve, n_clipped)``, each shape (n,).
+
+    Entries outside [-1, 1] are clipped and counted per row; the controls are float64 in [0, 1].
+    """
+    arr = np.asarray(actions, dtype=np.float64)
+    out = (arr < ACTION_LOW) | (arr > ACTION_HIGH)
+    arr = np.clip(arr, ACTION_LOW, ACTION_HIGH)
+    return 0.5 * (arr[:, 0] + 1.0), 0.5 * (arr[:, 1] + 1.0), out.sum(axis=1)
+
+
+def controls_to_actions(throttle: np.ndarray, valve: np.ndarray) -> np.ndarray:
+    """Controls in [0, 1] onto actions in the action box, float32, shape (n, 2)."""
+    return np.stack([2.0 * np.asarray(throttle) - 1.0, 2.0 * np.asarray(valve) - 1.0], axis=-1).astype(np.float32)
+
+
+def action_error(env_id: str, action: Any, problem: str) -> ValueError:
+    """The one error every bad action gets: the action, the problem and the expected space."""
+    text = repr(action)
+    if len(text) > 120:
+        text = text[:117] + "..."
+    return ValueError(
+        f"{env_id}: action {text} {problem}; expected finite numbers in Box(-1.0, 1.0, (2,), float32) "
+        "[throttle, valve 17 command]"
+    )
+
+
+def parse_action(action: Any, env_id: str = "HMVariator-v0") -> tuple[float, float, int]:
+    """Validate one action; returns ``(throttle, valve)`` in [0, 1] and how many entries were clipped."""
+    if type(action) is np.ndarray and action.shape == (ACTION_DIM,) and action.dtype.kind == "f":
+        a0 = float(action[0])
+        a1 = float(action[1])
+    else:
+        if isinstance(action, (str, bytes)):
+            raise action_error(env_id, action, "is a string")
+        arr = np.asarray(action)
+        if arr.dtype.kind not in "fiu":
+            raise action_error(env_id, action, f"has dtype {arr.dtype}")
+        if arr.shape != (ACTION_DIM,):
+            raise action_error(env_id, action, f"has shape {arr.shape}")
+        a0 = float(arr[0])
+        a1 = float(arr[1])
+    if not (math.isfinite(a0) and math.isfinite(a1)):
+        raise action_error(env_id, action, "contains NaN or inf")
+    throttle, c0 = action_to_control(a0)
+    valve, c1 = action_to_control(a1)
+    return throttle, valve, c0 + c1
+
+
+def check_actions(env_id: str, actions: Any, n: int) -> np.ndarray:
+    """Validate a batch of actions, shape (n, 2) and finite; returns them as float64."""
+    if isinstance(actions, (str, bytes)):
+        raise ValueError(f"{env_id}: actions {actions!r} is a string; expected shape ({n}, 2)")
+    arr = np.asarray(actions)
+    if arr.dtype.kind not in "fiu" or arr.shape != (n, ACTION_DIM):
+        raise ValueError(
+            f"{env_id}: actions with shape {arr.shape} and dtype {arr.dtype}; expected finite numbers "
+            f"of shape ({n}, 2) in [-1, 1] [throttle, valve 17 command]"
+        )
+    arr = arr.astype(np.float64)
+    if not np.all(np.isfinite(arr)):
+        bad = np.argwhere(~np.isfinite(arr))[0]
+        raise ValueError(
+            f"{env_id}: actions[{bad[0]}, {bad[1]}] = {float(arr[bad[0], bad[1]])}; expected finite numbers"
+        )
+    return arr
 
 
 @dataclass(frozen=True)

@@ -5,14 +5,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-import gymnasium as gym
 import numpy as np
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch
 from hmv_gym.envs.hmvariator import ENV_ID, HMVariatorEnv
-from hmv_gym.envs.spec import OBS_HIGH, OBS_LOW, EpisodeParams
+from hmv_gym.envs.spec import EpisodeParams
 
 
 class HMVariatorVectorEnv(VectorEnv):
@@ -47,8 +47,8 @@ class HMVariatorVectorEnv(VectorEnv):
             raise ValueError(f"num_envs = {num_envs!r}: expected an integer >= 1")
         self.num_envs = int(num_envs)
         self.batch = DriveBatch(self.num_envs, cycle, dt=dt, config=config, episode=episode_params)
-        self.single_action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
-        self.single_observation_space = gym.spaces.Box(OBS_LOW, OBS_HIGH, dtype=np.float32)
+        self.single_action_space = spec.action_space()
+        self.single_observation_space = spec.observation_space()
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.render_mode = None
@@ -81,25 +81,10 @@ class HMVariatorVectorEnv(VectorEnv):
         return self.batch.obs.copy(), {}
 
     def _actions(self, actions: Any) -> tuple[np.ndarray, np.ndarray]:
-        if isinstance(actions, (str, bytes)):
-            raise ValueError(
-                f"{ENV_ID} vector env: actions {actions!r} is a string; expected shape ({self.num_envs}, 2)"
-            )
-        arr = np.asarray(actions)
-        if arr.dtype.kind not in "fiu" or arr.shape != (self.num_envs, 2):
-            raise ValueError(
-                f"{ENV_ID} vector env: actions with shape {arr.shape} and dtype {arr.dtype}; expected finite numbers "
-                f"of shape ({self.num_envs}, 2) in [-1, 1] [throttle, valve 17 command]"
-            )
-        arr = arr.astype(np.float64)
-        if not np.all(np.isfinite(arr)):
-            bad = np.argwhere(~np.isfinite(arr))[0]
-            value = float(arr[bad[0], bad[1]])
-            raise ValueError(f"{ENV_ID} vector env: actions[{bad[0]}, {bad[1]}] = {value}; expected finite numbers")
-        out = (arr < -1.0) | (arr > 1.0)
-        self._clipped += out.sum(axis=1)
-        arr = np.clip(arr, -1.0, 1.0)
-        return 0.5 * (arr[:, 0] + 1.0), 0.5 * (arr[:, 1] + 1.0)
+        arr = spec.check_actions(f"{ENV_ID} vector env", actions, self.num_envs)
+        throttle, valve, clipped = spec.actions_to_controls(arr)
+        self._clipped += clipped
+        return throttle, valve
 
     def step(self, actions: Any):
         """Step every env; envs whose episode ended last step are reset instead."""

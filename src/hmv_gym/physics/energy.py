@@ -1,4 +1,4 @@
-"""The energy book (MODEL.md §8): where every joule of engine work went, per env per step.
+"""The energy book (docs/physics.md §7): where every joule of engine work went, per env per step.
 
 Multiplying each equation of the implicit substep by its own new unknown and
 adding them up gives, exactly (the coupling terms are skew and cancel, the
@@ -16,6 +16,10 @@ the engine's own loss, ``fuel_j - engine_work_j``, completes the picture.
 from __future__ import annotations
 
 import numpy as np
+from numba import literal_unroll
+
+from hmv_gym.physics.base import Kernel
+from hmv_gym.physics.numerics import jit
 
 # (field, meaning); every field is J per step, per env, unless its name says otherwise.
 BOOK_FIELDS: tuple[tuple[str, str], ...] = (
@@ -43,7 +47,8 @@ BOOK_FIELDS: tuple[tuple[str, str], ...] = (
     ("oil_heat_j", "change of the oil's internal energy"),
 )
 
-BOOK_DTYPE = np.dtype([(name, np.float64) for name, _ in BOOK_FIELDS])
+BOOK_NAMES: tuple[str, ...] = tuple(name for name, _ in BOOK_FIELDS)
+BOOK_DTYPE = np.dtype([(name, np.float64) for name in BOOK_NAMES])
 
 # The terms on the right-hand side of the balance, in display order.
 SINK_TERMS: tuple[str, ...] = (
@@ -74,6 +79,29 @@ OIL_LOSS_TERMS: tuple[str, ...] = (
     "machine_friction_j",
     "carrier_drag_j",
 )
+
+
+@jit
+def clear_book(b: Kernel) -> None:
+    """Set every term of the book record ``b`` to zero."""
+    for name in literal_unroll(BOOK_NAMES):
+        b[name] = 0.0
+
+
+@jit
+def add_book(total: Kernel, b: Kernel) -> None:
+    """Add the book record ``b`` into ``total``, term by term."""
+    for name in literal_unroll(BOOK_NAMES):
+        total[name] += b[name]
+
+
+@jit
+def close_book(b: Kernel) -> None:
+    """Write the residual of the book record ``b``: engine work + freewheel work - every sink term."""
+    sinks = 0.0
+    for name in literal_unroll(SINK_TERMS):
+        sinks += b[name]
+    b.residual_j = b.engine_work_j + b.freewheel_j - sinks
 
 
 def residual(book: np.ndarray) -> np.ndarray:

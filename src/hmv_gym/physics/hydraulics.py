@@ -1,6 +1,6 @@
 """The two-node hydraulic network: channel 22, relief valve 16, valve 17, leakage, make-up.
 
-MODEL.md §2. Gauge pressures, the case at 0::
+docs/physics.md §3. Gauge pressures, the case at 0::
 
     C1 dp1/dt = a (w1 - wc) - Q12 - Q16 - Q17 - QLp + Qmu1
     C2 dp2/dt = Q12 - Dm (w8 - wc) - QLm + Qmu2

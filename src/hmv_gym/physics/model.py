@@ -8,14 +8,15 @@ steps all envs with one call of the compiled kernel
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from hmv_gym.physics.energy import BOOK_DTYPE
 from hmv_gym.physics.engine import EngineMap, engine_kernel, load_engine_map, zero_torque_load
 from hmv_gym.physics.hydraulics import hydraulic_kernel
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 from hmv_gym.physics.params import PowertrainParams, load_params
-from hmv_gym.physics.powertrain import OUT_DTYPE, PARAMS_DTYPE, STATE_DTYPE, step_kernel, step_kernel_parallel
+from hmv_gym.physics.powertrain import OUT_DTYPE, PARAMS_DTYPE, ROW_DTYPE, step_kernel, step_kernel_parallel
 from hmv_gym.physics.thermal import thermal_kernel
 from hmv_gym.physics.variator import variator_kernel
 from hmv_gym.physics.vehicle import vehicle_kernel
@@ -32,10 +33,44 @@ def _inputs(name: str, value: np.ndarray | float, n: int, low: float, high: floa
     return np.clip(arr, low, high)
 
 
+@dataclass(frozen=True)
+class KernelView:
+    """Everything the compiled kernels read besides the env rows, built in one place.
+
+    ``params``: the parameter records (one, or one per env; :data:`PARAMS_DTYPE`);
+    ``curves`` and ``fuel``: the engine map (:meth:`EngineMap.tables`).
+    """
+
+    params: np.ndarray
+    curves: np.ndarray
+    fuel: np.ndarray
+
+
+def kernel_view(params: PowertrainParams | list[PowertrainParams], engine_map: EngineMap) -> KernelView:
+    """The kernels' view of one parameter set, or of one per env (a list) sharing ``engine_map``."""
+    designs = params if isinstance(params, list) else [params]
+    curves, fuel = engine_map.tables()
+    return KernelView(np.concatenate([kernel_params(p) for p in designs]), curves, fuel)
+
+
+def kernel_params(params: PowertrainParams) -> np.ndarray:
+    """The kernels' view of ``params``: a one-element record array of ``PARAMS_DTYPE``."""
+    rec = np.zeros(1, dtype=PARAMS_DTYPE)
+    rec["engine"] = engine_kernel(params.engine)
+    rec["variator"] = variator_kernel(params.variator)
+    rec["hydraulics"] = hydraulic_kernel(params.hydraulics)
+    rec["thermal"] = thermal_kernel(params.thermal)
+    rec["vehicle"] = vehicle_kernel(params.vehicle)
+    rec["solver"]["max_passes"] = params.solver.max_active_set_passes
+    return rec
+
+
 class Powertrain:
     """Engine, variator and vehicle for ``n_envs`` independent envs.
 
-    ``state``, ``book`` and ``out`` are structured arrays (see
+    ``rows`` is the structured array the kernels advance (one row per env,
+    :data:`~hmv_gym.physics.powertrain.ROW_DTYPE`); ``state``, ``book`` and
+    ``out`` are views of its fields (see
     :data:`~hmv_gym.physics.powertrain.STATE_DTYPE`,
     :data:`~hmv_gym.physics.energy.BOOK_DTYPE`,
     :data:`~hmv_gym.physics.powertrain.OUT_DTYPE`). ``book`` and ``out`` are
@@ -55,31 +90,25 @@ class Powertrain:
         self.n_envs = int(n_envs)
         p = self.params
         self.engine_map = engine_map or load_engine_map(p.engine.fuel_map_csv, p.engine.curves_csv)
-        m = self.engine_map
-        self._maps = (
-            m.curve_speed_rad_s, m.wot_torque_nm, m.motoring_torque_nm,
-            m.map_speed_rad_s, m.map_torque_nm, m.fuel_kg_s,
-        )  # fmt: skip
-        self._kernels = np.zeros(1, dtype=PARAMS_DTYPE)
-        self._kernels["engine"] = engine_kernel(p.engine)
-        self._kernels["variator"] = variator_kernel(p.variator)
-        self._kernels["hydraulics"] = hydraulic_kernel(p.hydraulics)
-        self._kernels["thermal"] = thermal_kernel(p.thermal)
-        self._kernels["vehicle"] = vehicle_kernel(p.vehicle)
-        self.state = np.zeros(self.n_envs, dtype=STATE_DTYPE)
-        self.book = np.zeros(self.n_envs, dtype=BOOK_DTYPE)
-        self.out = np.zeros(self.n_envs, dtype=OUT_DTYPE)
-        self._book_flat = self.book.view(np.float64).reshape(self.n_envs, -1)
+        self.kernel = kernel_view(self.params, self.engine_map)
+        self.rows = np.zeros(self.n_envs, dtype=ROW_DTYPE)
+        self._inputs = np.zeros((self.n_envs, 4))
         self.reset()
 
-    def __getstate__(self) -> dict:
-        state = self.__dict__.copy()
-        del state["_book_flat"]  # a view of book: rebuilt on unpickling, or it would be a copy
-        return state
+    @property
+    def state(self) -> np.ndarray:
+        """The state of every env (a view of ``rows``)."""
+        return self.rows["state"]
 
-    def __setstate__(self, state: dict) -> None:
-        self.__dict__.update(state)
-        self._book_flat = self.book.view(np.float64).reshape(self.n_envs, -1)
+    @property
+    def book(self) -> np.ndarray:
+        """The energy book of every env's last step (a view of ``rows``)."""
+        return self.rows["book"]
+
+    @property
+    def out(self) -> np.ndarray:
+        """The outputs of every env's last step (a view of ``rows``)."""
+        return self.rows["out"]
 
     def reset(self, mask: np.ndarray | None = None, speed_m_s: np.ndarray | float = 0.0) -> None:
         """Put the envs in ``mask`` (all by default) at idle, valve 17 open, car at ``speed_m_s``.
@@ -95,7 +124,7 @@ class Powertrain:
             raise ValueError(f"Powertrain.reset: speed_m_s = {speed_m_s!r}, expected finite values >= 0")
         w8 = v0 / p.vehicle.speed_per_output_rad_s
         w1 = np.maximum(p.engine.idle_speed_rad_s, p.variator.k * w8)
-        m = self.engine_map
+        curves = self.kernel.curves
         s = self.state
         s["w1"][idx] = w1
         s["wc"][idx] = 0.0
@@ -104,9 +133,7 @@ class Powertrain:
         s["p2"][idx] = 0.0
         s["q12"][idx] = 0.0
         s["t8"][idx] = 0.0
-        s["load"][idx] = [
-            zero_torque_load(m.curve_speed_rad_s, m.wot_torque_nm, m.motoring_torque_nm, float(w)) for w in w1
-        ]
+        s["load"][idx] = [zero_torque_load(curves, float(w)) for w in w1]
         s["valve"][idx] = np.where(v0 > 0.0, 0.0, 1.0)
         s["oil_temp_k"][idx] = p.thermal.initial_temp_k
         s["stalled"][idx] = False
@@ -141,11 +168,14 @@ class Powertrain:
             grade = _inputs("grade", grade, n, -1.0, 1.0)
             if not (isinstance(dt, (int, float)) and 1.0e-4 <= dt <= 10.0):
                 raise ValueError(f"Powertrain.step: dt = {dt!r}, expected seconds in [1e-4, 10]")
+        u = self._inputs
+        u[:, 0] = throttle
+        u[:, 1] = valve
+        u[:, 2] = brake_n
+        u[:, 3] = grade
         kernel = step_kernel_parallel if self.n_envs >= PARALLEL_MIN_ENVS else step_kernel
-        kernel(
-            self.state, self.book, self._book_flat, self.out, throttle, valve, brake_n, grade,
-            float(dt), self.substeps(dt), self._kernels, self.params.solver.max_active_set_passes, *self._maps,
-        )  # fmt: skip
+        k = self.kernel
+        kernel(self.rows, u, k.params, k.curves, k.fuel, float(dt), self.substeps(dt))
         return self.book
 
     def substeps(self, dt: float) -> int:

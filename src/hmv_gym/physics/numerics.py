@@ -35,6 +35,28 @@ def secant_tanh(x: float, scale: float) -> float:
 
 
 @jit
+def locate(axis: np.ndarray, x: float) -> tuple[int, float]:
+    """Interval ``j`` with ``axis[j] < x <= axis[j + 1]`` and the fraction of ``x`` in it, clamped at the ends.
+
+    The first guess is where ``x`` would sit on a uniform grid; a short walk corrects it, so a
+    uniform axis (the generated engine maps, 1 Hz cycles) costs no search, and any increasing
+    axis gives the same interval as ``np.searchsorted(axis, x) - 1``.
+    """
+    n = axis.shape[0]
+    if x <= axis[0]:
+        return 0, 0.0
+    if x >= axis[n - 1]:
+        return n - 2, 1.0
+    j = int((x - axis[0]) / (axis[n - 1] - axis[0]) * (n - 1))
+    j = min(max(j, 0), n - 2)
+    while j > 0 and x <= axis[j]:
+        j -= 1
+    while x > axis[j + 1]:
+        j += 1
+    return j, (x - axis[j]) / (axis[j + 1] - axis[j])
+
+
+@jit
 def interp1(axis: np.ndarray, values: np.ndarray, x: float) -> float:
     """Piecewise-linear interpolation on an increasing axis, clamped at the ends."""
     n = axis.shape[0]
@@ -42,27 +64,15 @@ def interp1(axis: np.ndarray, values: np.ndarray, x: float) -> float:
         return values[0]
     if x >= axis[n - 1]:
         return values[n - 1]
-    j = int(np.searchsorted(axis, x)) - 1
-    t = (x - axis[j]) / (axis[j + 1] - axis[j])
+    j, t = locate(axis, x)
     return values[j] + t * (values[j + 1] - values[j])
-
-
-@jit
-def _bracket(axis: np.ndarray, x: float) -> tuple[int, float]:
-    n = axis.shape[0]
-    if x <= axis[0]:
-        return 0, 0.0
-    if x >= axis[n - 1]:
-        return n - 2, 1.0
-    j = int(np.searchsorted(axis, x)) - 1
-    return j, (x - axis[j]) / (axis[j + 1] - axis[j])
 
 
 @jit
 def interp2(x_axis: np.ndarray, y_axis: np.ndarray, grid: np.ndarray, x: float, y: float) -> float:
     """Bilinear interpolation of ``grid[x, y]``, clamped at the edges of the axes."""
-    i, tx = _bracket(x_axis, x)
-    j, ty = _bracket(y_axis, y)
+    i, tx = locate(x_axis, x)
+    j, ty = locate(y_axis, y)
     g00 = grid[i, j]
     g01 = grid[i, j + 1]
     g10 = grid[i + 1, j]

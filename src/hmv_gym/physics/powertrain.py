@@ -1,4 +1,4 @@
-"""The coupled powertrain step: engine, variator, hydraulics, oil and vehicle (MODEL.md §7).
+"""The coupled powertrain step: engine, variator, hydraulics, oil and vehicle (docs/physics.md §6).
 
 State per env: ``x = [w1, wc, w8, p1, p2]`` and the slow states (engine load,
 valve 17 position, oil temperature). One control step ``dt`` is cut into
@@ -29,7 +29,11 @@ The solved system uses the sum of the two node rows (the total flow balance,
 free of the channel terms) in place of node 1's, which keeps a stiff channel
 well conditioned; the rigid channel replaces node 2's row by p2 = p1.
 
-One compiled kernel loops over the envs; the single env is ``n_envs = 1``.
+The kernels' data, each defined once here: ``ROW_DTYPE`` is one env's row
+(``state``, this step's energy ``book``, this step's outputs ``out``),
+``PARAMS_DTYPE`` the parameters (one record, or one per env), and the
+engine map comes as the two arrays of :meth:`EngineMap.tables`. One compiled
+kernel loops over the envs; the single env is ``n_envs = 1``.
 """
 
 from __future__ import annotations
@@ -38,6 +42,8 @@ import numba
 import numpy as np
 
 from hmv_gym.physics import engine, hydraulics, thermal, variator, vehicle
+from hmv_gym.physics.base import Kernel
+from hmv_gym.physics.energy import BOOK_DTYPE, clear_book, close_book
 from hmv_gym.physics.numerics import jit, jit_parallel, lag_factor, solve_dense
 from hmv_gym.units import GASOLINE_LHV_J_KG
 
@@ -63,6 +69,8 @@ STATE_DTYPE = np.dtype(
     ]
 )
 
+SOLVER_DTYPE = np.dtype([("max_passes", np.int64)])
+
 PARAMS_DTYPE = np.dtype(
     [
         ("engine", engine.EngineKernel),
@@ -70,6 +78,7 @@ PARAMS_DTYPE = np.dtype(
         ("hydraulics", hydraulics.HydraulicKernel),
         ("thermal", thermal.ThermalKernel),
         ("vehicle", vehicle.VehicleKernel),
+        ("solver", SOLVER_DTYPE),
     ]
 )
 """The kernels' view of every parameter: one record, a nested record per subsystem."""
@@ -92,15 +101,24 @@ OUT_DTYPE = np.dtype(
     ]
 )
 
+ROW_DTYPE = np.dtype([("state", STATE_DTYPE), ("book", BOOK_DTYPE), ("out", OUT_DTYPE)])
+"""One env's row of the physics core: its state, the energy book of its last step, its last outputs."""
+
 
 @jit
-def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, am, rhs, x):
-    """One implicit substep of one env: ``s`` state, ``b`` book and ``o`` outputs (records), ``p`` parameters.
+def _substep(
+    r: Kernel, thr: float, vcmd: float, brake_n: float, t_grade: float, h: float, gains: tuple[float, float],
+    p: Kernel, curves: np.ndarray, fuel: np.ndarray, ws: np.ndarray,
+) -> None:  # fmt: skip
+    """One implicit substep of the env row ``r`` (state, book, outputs) with parameters ``p``.
 
-    ``gains`` are the discrete gains of the engine-load and valve-17 lags over ``h``.
+    ``gains`` are the discrete gains of the engine-load and valve-17 lags over ``h``; ``t_grade``
+    is the grade torque at sun 8 (explicit); ``ws`` a (7, 5) scratch array (matrix, rhs, solution).
     """
+    s, b, o = r.state, r.book, r.out
+    am, rhs, x = ws[:5], ws[5], ws[6]
     ek, vk, hk, tk, wk = p.engine, p.variator, p.hydraulics, p.thermal, p.vehicle
-    cw, cwot, cmot, mw, mt, mf = maps
+    max_passes = p.solver.max_passes
     a = vk.a_m3_rad
     dm = vk.dm_m3_rad
     ps = P_SCALE
@@ -108,7 +126,7 @@ def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, 
     w1o, wco, w8o, p1o, p2o = s.w1, s.wc, s.w8, s.p1, s.p2
 
     # --- explicit parts and lagged coefficients --------------------------------------
-    load, t_drive, c_e, cut = engine.drive_torque(ek, cw, cwot, cmot, w1o, s.load, thr, s.stalled, gains[0])
+    load, t_drive, c_e, cut = engine.drive_torque(ek, curves, w1o, s.load, thr, s.stalled, gains[0])
     s.load = load
     s.valve += (vcmd - s.valve) * gains[1]
     visc = thermal.viscosity_factor(tk, s.oil_temp_k)
@@ -131,7 +149,6 @@ def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, 
     f_roll, f_aero, f_brake = vehicle.road_coeffs(wk, w8o * ri, brake_n)
     c_fd = vehicle.final_drive_coeff(wk, s.t8, w8o)
     c_o = c_fd + ri * ri * (f_roll + f_aero + f_brake)
-    t_grade = vehicle.grade_force(wk, grade) * ri
     j1 = ek.inertia_kg_m2
     jc = vk.carrier_inertia_kg_m2
     j8 = vk.output_inertia_kg_m2 + vehicle.reflected_inertia(wk)
@@ -186,11 +203,13 @@ def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, 
             am[:, 1] = 0.0
             am[1, 1] = -1.0
         if m1:  # p1 = p_min is known; its column carries q1 (node 1, so the total balance)
-            rhs[:] -= am[:, 3] * (pmin / ps)
+            for k in range(5):
+                rhs[k] -= am[k, 3] * (pmin / ps)
             am[:, 3] = 0.0
             am[3, 3] = -ps
         if m2:  # p2 = p_min is known; its column carries q2 (node 2 and the total balance)
-            rhs[:] -= am[:, 4] * (pmin / ps)
+            for k in range(5):
+                rhs[k] -= am[k, 4] * (pmin / ps)
             am[:, 4] = 0.0
             am[3, 4] = -ps
             am[4, 4] = -ps
@@ -262,7 +281,7 @@ def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, 
     s.oil_temp_k, heat_out = thermal.oil_step(tk, t_old, heat_in, h)
     b.heat_to_ambient_j += heat_out
     b.oil_heat_j += tk.heat_capacity_j_k * (s.oil_temp_k - t_old)
-    rate = engine.fuel_rate(mw, mt, mf, w1, t_e, cut)
+    rate = engine.fuel_rate(fuel, w1, t_e, cut)
     b.fuel_kg += rate * h
     b.fuel_j += rate * h * GASOLINE_LHV_J_KG
     if not s.stalled and w1 < ek.stall_speed_rad_s:
@@ -284,49 +303,56 @@ def _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, 
 
 
 @jit
-def step_env(s, b, b_flat, o, thr, vcmd, brake_n, grade, dt, n_sub, p, max_passes, maps, am, rhs, x):
-    """Advance one env by ``dt`` in ``n_sub`` substeps; ``b`` is rewritten with the step's book."""
-    b_flat[:] = 0.0
+def step_env(
+    r: Kernel, thr: float, vcmd: float, brake_n: float, grade: float, dt: float, n_sub: int,
+    p: Kernel, curves: np.ndarray, fuel: np.ndarray, ws: np.ndarray,
+) -> None:  # fmt: skip
+    """Advance the env row ``r`` by ``dt`` in ``n_sub`` substeps; its book is rewritten with the step's."""
+    b, o = r.book, r.out
+    clear_book(b)
     o.balance_max_nm = 0.0
     o.passes_max = 0
     o.unconverged = 0
     o.stall_event = False
     h = dt / n_sub
     gains = (lag_factor(h, p.engine.torque_lag_s), lag_factor(h, p.hydraulics.valve17_lag_s))
+    t_grade = vehicle.grade_force(p.vehicle, grade) * p.vehicle.r_over_i
     for _ in range(n_sub):
-        _substep(s, thr, vcmd, brake_n, grade, h, gains, p, max_passes, maps, b, o, am, rhs, x)
-    b.residual_j = b.engine_work_j + b.freewheel_j - (
-        b.relief_j + b.valve17_j + b.channel_j + b.leakage_j + b.makeup_j + b.machine_friction_j
-        + b.carrier_drag_j + b.final_drive_j + b.rolling_j + b.aero_j + b.grade_j + b.brake_j
-        + b.kinetic_j + b.hydraulic_j + b.numerical_j
-    )  # fmt: skip
+        _substep(r, thr, vcmd, brake_n, t_grade, h, gains, p, curves, fuel, ws)
+    close_book(b)
 
 
 @jit
-def _step_one(i, w, state, book, book_flat, out, throttle, valve_cmd, brake_n, grade, dt, n_sub, params, max_passes,
-              cw, cwot, cmot, mw, mt, mf):  # fmt: skip
-    step_env(
-        state[i], book[i], book_flat[i], out[i], throttle[i], valve_cmd[i], brake_n[i], grade[i],
-        dt, n_sub, params[0], max_passes, (cw, cwot, cmot, mw, mt, mf), w[:5], w[5], w[6],
-    )  # fmt: skip
+def params_of(params: np.ndarray, i: int) -> Kernel:
+    """The record of env ``i`` in ``params``: one record shared by the batch, or one per env."""
+    if params.shape[0] > 1:
+        return params[i]
+    return params[0]
 
 
 # Two loops with distinct names: numba's disk cache is keyed by the function's name.
 @jit
-def step_kernel(state, *args):
-    """Advance every env by ``dt``: the batched physics core (serial loop; small batches).
+def step_kernel(
+    rows: np.ndarray, inputs: np.ndarray, params: np.ndarray, curves: np.ndarray, fuel: np.ndarray,
+    dt: float, n_sub: int,
+) -> None:  # fmt: skip
+    """Advance every env row by ``dt``: the batched physics core (serial loop; small batches).
 
-    Arguments after ``state``: book, book_flat, out, throttle, valve_cmd, brake_n, grade, dt, n_sub,
-    params, max_passes and the six engine-map arrays (see :class:`hmv_gym.physics.model.Powertrain`).
+    ``inputs`` has shape (n_envs, 4): throttle, valve-17 command, brake force (N), grade.
     """
-    work = np.empty((state.shape[0], 7, 5))  # per env: the 5 x 5 matrix, rhs, solution
-    for i in range(state.shape[0]):
-        _step_one(i, work[i], state, *args)
+    ws = np.empty((rows.shape[0], 7, 5))
+    for i in range(rows.shape[0]):
+        u = inputs[i]
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params_of(params, i), curves, fuel, ws[i])
 
 
 @jit_parallel
-def step_kernel_parallel(state, *args):
+def step_kernel_parallel(
+    rows: np.ndarray, inputs: np.ndarray, params: np.ndarray, curves: np.ndarray, fuel: np.ndarray,
+    dt: float, n_sub: int,
+) -> None:  # fmt: skip
     """The same as :func:`step_kernel`, its loop over the envs spread over the cores."""
-    work = np.empty((state.shape[0], 7, 5))
-    for i in numba.prange(state.shape[0]):
-        _step_one(i, work[i], state, *args)
+    ws = np.empty((rows.shape[0], 7, 5))
+    for i in numba.prange(rows.shape[0]):
+        u = inputs[i]
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params_of(params, i), curves, fuel, ws[i])

@@ -1,6 +1,6 @@
 """Oil temperature: one lumped heat capacity with heat exchanger 23 and the case.
 
-MODEL.md §6::
+docs/physics.md §5 (oil)::
 
     C_th dT/dt = P_loss - (UA_hx + UA_case) (T - T_ambient)
 

@@ -1,6 +1,6 @@
 """The variator's mechanism: kinematics, statics, machine losses, carrier and freewheel.
 
-MODEL.md §1 and §3. Three shafts (engine ``w1``, common carrier ``wc``, output
+docs/physics.md §1 and §4. Three shafts (engine ``w1``, common carrier ``wc``, output
 sun 8 ``w8``) and one fluid loop. Stage A1 and the gear pump deliver
 ``Qp = a (w1 - wc)`` at node 1, with ``a = V_GH / (2 pi i14)`` the pump
 displacement referred to shaft 1; the gear motor swallows
@@ -19,7 +19,7 @@ pressure-proportional Coulomb part ``eps a |p| tanh(dw / s)``, written as a
 lagged secant coefficient so that each loss is ``c dw**2 >= 0`` in every
 regime (see :func:`hmv_gym.physics.numerics.secant_tanh`).
 
-The consequence MODEL.md asks us to keep visible: while the unit transmits
+The consequence docs/physics.md §2 keeps visible: while the unit transmits
 drive torque, ``T8 ~ K T1 > T1``, the carrier is pushed backwards onto the
 freewheel and the unit runs at the fixed ratio K. It does not vary its ratio
 by itself under load.
@@ -53,7 +53,7 @@ class VariatorParams:
     loss_smoothing_rad_s: float = 1.0  # tanh scale of the Coulomb losses
 
     def __post_init__(self) -> None:
-        """Validate; K = i14 * i_g * i7'8 must exceed 1 (MODEL.md §1)."""
+        """Validate; K = i14 * i_g * i7'8 must exceed 1 (docs/physics.md §1)."""
         base.positive(
             self,
             "i14",

@@ -1,6 +1,6 @@
 """Longitudinal vehicle: one mass, coast-down road load, grade, final drive, brakes.
 
-MODEL.md §5::
+docs/physics.md §5::
 
     m_eff dv/dt = F_wheel - (A + B v + C v**2) - m g sin(theta) - F_brake
 
@@ -80,16 +80,6 @@ class VehicleParams:
     def speed_per_output_rad_s(self) -> float:
         """Vehicle speed (m/s) per rad/s of sun 8: r / i_fd."""
         return self.wheel_radius_m / self.final_drive_ratio
-
-    def road_load_n(self, speed_m_s: float, grade: float = 0.0) -> float:
-        """Steady road load (N) at ``speed_m_s`` on ``grade`` (rise over run)."""
-        theta = math.atan(grade)
-        return (
-            self.coast_a_n
-            + self.coast_b_n_s_m * speed_m_s
-            + self.coast_c_n_s2_m2 * speed_m_s**2
-            + self.mass_kg * GRAVITY_M_S2 * math.sin(theta)
-        )
 
 
 VehicleKernel = base.kernel_type(VehicleParams, ("r_over_i",))

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from hmv_gym.envs import spec
 from hmv_gym.rl.residual import Residual
 
 
@@ -80,9 +81,9 @@ class PPOPolicy:
         o = np.asarray(obs, dtype=np.float32)
         batch = o.reshape(-1, o.shape[-1])
         action, _ = self.model.predict(self._normalize(batch), deterministic=True)
-        action = np.clip(np.asarray(action, dtype=np.float64).reshape(-1, 2), -1.0, 1.0)
+        action = np.clip(np.asarray(action, dtype=np.float64).reshape(-1, 2), spec.ACTION_LOW, spec.ACTION_HIGH)
         if self.residual is not None:
-            action = self.residual.combine(batch, action)
+            action = spec.controls_to_actions(*self.residual.combine(batch, action))
         return action.astype(np.float32).reshape(o.shape[:-1] + (2,))
 
 

@@ -1,8 +1,9 @@
 """Residual control: the agent's action corrects the passive driver's instead of replacing it.
 
 ``throttle = clip(u_passive + throttle_scale * a0, 0, 1)`` and
-``valve = clip(v_passive + valve_scale * a1, 0, 1)``, both then mapped back
-onto the env's [-1, 1] action box. With ``a = 0`` the car drives exactly as
+``valve = clip(v_passive + valve_scale * a1, 0, 1)``, where ``a`` is the
+agent's action clipped to the action box and ``u_passive``, ``v_passive``
+the passive driver's action mapped onto [0, 1] (``hmv_gym.envs.spec``). With ``a = 0`` the car drives exactly as
 the passive baseline; the agent learns only where to depart from it (for
 instance opening valve 17 to glide, or pulsing the engine at better load).
 
@@ -19,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from hmv_gym.baselines import PassiveDriver
+from hmv_gym.envs import spec
 
 
 @dataclass
@@ -46,11 +48,15 @@ class Residual:
         assert self._driver is not None, "Residual.bind() first"
         self._driver.reset(mask)
 
-    def combine(self, obs: np.ndarray, agent_action: np.ndarray) -> np.ndarray:
-        """The env action (batch, shape (n, 2), in [-1, 1]) from the observations and the agent's action."""
+    def combine(self, obs: np.ndarray, agent_action: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The controls ``(throttle, valve)`` (each shape (n,), in [0, 1]) from the observations and the agent's action.
+
+        ``agent_action`` (n, 2) is the agent's action already clipped to the action box.
+        """
         assert self._driver is not None, "Residual.bind() first"
-        passive = self._driver(obs).reshape(-1, 2).astype(np.float64)
+        u, v, _ = spec.actions_to_controls(self._driver(obs).reshape(-1, 2))
         a = np.asarray(agent_action, dtype=np.float64).reshape(-1, 2)
-        throttle = np.clip(0.5 * (passive[:, 0] + 1.0) + self.throttle_scale * a[:, 0], 0.0, 1.0)
-        valve = np.clip(0.5 * (passive[:, 1] + 1.0) + self.valve_scale * a[:, 1], 0.0, 1.0)
-        return np.stack([2.0 * throttle - 1.0, 2.0 * valve - 1.0], axis=-1)
+        return (
+            np.clip(u + self.throttle_scale * a[:, 0], 0.0, 1.0),
+            np.clip(v + self.valve_scale * a[:, 1], 0.0, 1.0),
+        )

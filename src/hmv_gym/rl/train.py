@@ -34,16 +34,19 @@ from hmv_gym.rl.config import PPOConfig, lr_schedule
 from hmv_gym.rl.residual import Residual
 from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
 
-ROOT = Path(__file__).resolve().parents[3]
-
 
 def git_commit() -> str:
-    """The commit of the working tree (with ``+dirty`` if it has uncommitted changes), or ``unknown``."""
+    """The commit of the source checkout hmv_gym runs from (``+dirty`` if changed), or ``unknown``.
+
+    An installed (non-editable) package has no checkout: ``unknown``; the package version and the
+    reproducibility hash (``hmv_gym.versioning``) still identify what produced a run.
+    """
+    here = Path(__file__).resolve().parent
     try:
-        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, timeout=10)
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10)
         if head.returncode != 0:
             return "unknown"
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True,
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here, capture_output=True,
                                text=True, timeout=10).stdout.strip()  # fmt: skip
         return head.stdout.strip() + ("+dirty" if dirty else "")
     except (OSError, subprocess.SubprocessError):
@@ -126,19 +129,26 @@ class ProgressBar(BaseCallback):
         self.bar.close()
 
 
-def save_checkpoint(model: Any, folder: Path, steps: int) -> Path:
-    """Write ``step_<steps>.zip`` and its VecNormalize statistics through temporary files."""
-    folder.mkdir(parents=True, exist_ok=True)
-    target = folder / f"step_{steps}.zip"
-    tmp = folder / f".step_{steps}.{os.getpid()}.tmp.zip"
+def save_model(model: Any, zip_path: Path, norm_path: Path) -> Path:
+    """Write the model to ``zip_path`` and its VecNormalize statistics to ``norm_path``, through temporary files.
+
+    The zip is put in place last: a saved model counts only once both files are there.
+    """
+    zip_path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = zip_path.with_name(f".{zip_path.stem}.{os.getpid()}.tmp.zip")
     model.save(tmp)
     norm = model.get_vec_normalize_env()
     if norm is not None:
-        ntmp = folder / f".step_{steps}_vecnormalize.{os.getpid()}.tmp"
+        ntmp = norm_path.with_name(f".{norm_path.name}.{os.getpid()}.tmp")
         norm.save(str(ntmp))
-        ntmp.replace(folder / f"step_{steps}_vecnormalize.pkl")
-    tmp.replace(target)  # the zip last: a checkpoint counts only once both files are in place
-    return target
+        ntmp.replace(norm_path)
+    tmp.replace(zip_path)
+    return zip_path
+
+
+def save_checkpoint(model: Any, folder: Path, steps: int) -> Path:
+    """Write ``step_<steps>.zip`` and ``step_<steps>_vecnormalize.pkl`` (see :func:`save_model`)."""
+    return save_model(model, folder / f"step_{steps}.zip", folder / f"step_{steps}_vecnormalize.pkl")
 
 
 def last_checkpoint(folder: Path) -> tuple[int, Path] | None:
@@ -239,14 +249,7 @@ def train(
     if remaining:
         model.learn(total_timesteps=remaining, callback=CallbackList(callbacks), reset_num_timesteps=not resume,
                     tb_log_name="PPO")  # fmt: skip
-    tmp = run / f".model.{os.getpid()}.tmp.zip"
-    model.save(tmp)
-    norm = model.get_vec_normalize_env()
-    assert norm is not None
-    ntmp = run / f".vecnormalize.{os.getpid()}.tmp"
-    norm.save(str(ntmp))
-    ntmp.replace(run / "vecnormalize.pkl")
-    tmp.replace(run / "model.zip")
+    save_model(model, run / "model.zip", run / "vecnormalize.pkl")
     record.update(
         status="complete",
         timesteps_done=int(model.num_timesteps),
@@ -258,9 +261,4 @@ def train(
     return run
 
 
-def steps_per_second(record: dict[str, Any]) -> float:
-    """Training throughput of a finished run record."""
-    return float(record["timesteps_done"]) / max(float(record["wall_time_s"]), 1e-9)
-
-
-__all__ = ["train", "save_checkpoint", "last_checkpoint", "git_commit", "steps_per_second", "np"]
+__all__ = ["train", "save_checkpoint", "save_model", "last_checkpoint", "git_commit", "np"]

@@ -16,12 +16,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
-import gymnasium as gym
 import numpy as np
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 
+from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch
-from hmv_gym.envs.spec import OBS_HIGH, OBS_LOW, EpisodeParams
+from hmv_gym.envs.spec import EpisodeParams
 from hmv_gym.rl.residual import Residual
 
 
@@ -48,13 +48,12 @@ class HMVariatorSB3VecEnv(VecEnv):
         self.shuffle = shuffle
         self.render_mode = None
         self._rng = np.random.default_rng(0)
-        observation_space = gym.spaces.Box(OBS_LOW, OBS_HIGH, dtype=np.float32)
-        action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
-        super().__init__(num_envs, observation_space, action_space)
+        super().__init__(num_envs, spec.observation_space(), spec.action_space())
         self._actions = np.zeros((num_envs, 2), dtype=np.float32)
         self._active = np.ones(num_envs, dtype=np.bool_)
         self._returns = np.zeros(num_envs)
         self._lengths = np.zeros(num_envs, dtype=np.int64)
+        self.clipped_actions = np.zeros(num_envs, dtype=np.int64)  # per env, since its episode started
 
     def seed(self, seed: int | None = None) -> Sequence[None | int]:
         """Seed the cycle draw (the physics is deterministic)."""
@@ -74,6 +73,7 @@ class HMVariatorSB3VecEnv(VecEnv):
             self.residual.reset(everyone)
         self._returns[:] = 0.0
         self._lengths[:] = 0
+        self.clipped_actions[:] = 0
         return self.batch.obs.copy()
 
     def step_async(self, actions: np.ndarray) -> None:
@@ -83,12 +83,12 @@ class HMVariatorSB3VecEnv(VecEnv):
     def step_wait(self):
         """Step every env; ended episodes are reset in the same step, as SB3 expects."""
         b = self.batch
-        action = np.clip(self._actions.astype(np.float64), -1.0, 1.0)
-        if not np.all(np.isfinite(action)):
-            raise ValueError(f"HMVariatorSB3VecEnv: actions contain NaN or inf: {self._actions!r}")
+        action = spec.check_actions("HMVariatorSB3VecEnv", self._actions, self.num_envs)
+        throttle, valve, clipped = spec.actions_to_controls(action)
+        self.clipped_actions += clipped
         if self.residual is not None:
-            action = self.residual.combine(b.obs, action)
-        b.step(0.5 * (action[:, 0] + 1.0), 0.5 * (action[:, 1] + 1.0), self._active)
+            throttle, valve = self.residual.combine(b.obs, np.clip(action, spec.ACTION_LOW, spec.ACTION_HIGH))
+        b.step(throttle, valve, self._active)
         obs = b.obs.copy()
         rewards = b.reward.astype(np.float32)
         dones = b.terminated.copy()
@@ -101,6 +101,7 @@ class HMVariatorSB3VecEnv(VecEnv):
                     "terminal_observation": obs[i].copy(),
                     "episode": {"r": float(self._returns[i]), "l": int(self._lengths[i])},
                     "episode_summary": b.summary(int(i)),
+                    "clipped_actions": int(self.clipped_actions[i]),
                     "TimeLimit.truncated": False,
                 }
             self._draw_cycles(dones)
@@ -110,6 +111,7 @@ class HMVariatorSB3VecEnv(VecEnv):
             obs[dones] = b.obs[dones]
             self._returns[dones] = 0.0
             self._lengths[dones] = 0
+            self.clipped_actions[dones] = 0
         return obs, rewards, dones, infos
 
     def close(self) -> None:
