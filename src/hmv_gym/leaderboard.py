@@ -33,14 +33,22 @@ import gymnasium as gym
 import numpy as np
 
 import hmv_gym  # noqa: F401  (registers the env)
+from hmv_gym import __version__
 from hmv_gym.evaluation import run_episode
 from hmv_gym.fileio import json_default, write_atomic
+from hmv_gym.versioning import stamp
 
 PROTOCOL_CYCLES = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a")
 TRAIN_CYCLES = ("wltc_3b", "udds")
 RANDOM_SEEDS = (0, 1, 2)
 FEASIBILITY_LIMIT = 0.01
 REFERENCE = "passive"
+PROTOCOL = {
+    "dt_s": 0.1,
+    "random_seeds": list(RANDOM_SEEDS),
+    "feasibility_limit_fraction_of_cycle": FEASIBILITY_LIMIT,
+}
+"""The parts of the evaluation protocol that shape each episode's numbers (hashed into every row)."""
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_AGENTS = {
     "passive": "passive",
@@ -128,7 +136,8 @@ def _episode(agent: Agent, cycle: str, seed: int) -> dict[str, Any]:
     if hasattr(policy, "bind"):
         policy.bind(env)
     summary = run_episode(env, policy, seed=seed).summary
-    return {"agent": agent.name, "seed": seed, **summary}
+    b: Any = getattr(env, "batch")  # noqa: B009 - the unwrapped HMVariatorEnv
+    return {"agent": agent.name, "seed": seed, **stamp(b.episode_params, b.params, PROTOCOL), **summary}
 
 
 def feasible(summary: Mapping[str, Any]) -> tuple[bool, str]:
@@ -195,7 +204,7 @@ def run_leaderboard(
             summaries = []
             for seed in seeds:
                 cache = work / f"{agent.name}__{cycle}__{seed}.json"
-                key = f"{fp}:{code}"
+                key = f"{fp}:{code}:{__version__}"
                 if cache.is_file():
                     cached = json.loads(cache.read_text())
                     if cached.get("key") == key:
@@ -207,6 +216,21 @@ def run_leaderboard(
                 write_atomic(cache, json.dumps({"key": key, "summary": s}, default=json_default))
                 summaries.append(json.loads(json.dumps(s, default=json_default)))
             results[agent.name]["cycles"][cycle] = aggregate(summaries)
+            hashes = {str(s.get("results_hash")) for s in summaries}
+            results[agent.name].setdefault("results_hash", set()).update(hashes)
+    for name, res in results.items():
+        hashes = res.pop("results_hash")
+        if len(hashes) != 1:
+            raise ValueError(f"leaderboard: agent {name!r} was evaluated under different rules or physics {hashes}")
+        res["results_hash"] = hashes.pop()
+        res["package_version"] = __version__
+    ref_hash = results[REFERENCE]["results_hash"]
+    differ = {n: r["results_hash"] for n, r in results.items() if r["results_hash"] != ref_hash}
+    if differ:
+        raise ValueError(
+            f"leaderboard: refusing to rank rows with results hashes {differ} against the reference's {ref_hash}: "
+            "they were evaluated under other episode rules, physics or protocol (hmv_gym.versioning)"
+        )
     for res in results.values():
         for cycle, cell in res["cycles"].items():
             ref = results[REFERENCE]["cycles"][cycle]["fuel_l_per_100km"]["mean"]
@@ -214,6 +238,8 @@ def run_leaderboard(
     board = {
         "generated_by": "hmv-gym leaderboard",
         "commit": commit,
+        "package_version": __version__,
+        "results_hash": ref_hash,
         "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
         "protocol": {
             "cycles": list(cycles),

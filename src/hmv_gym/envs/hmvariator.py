@@ -134,7 +134,18 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ## Version History
 
-    * v0: initial version.
+    The id stays `HMVariator-v0` (the id users call); a change of the rules
+    is listed here and changes the results hash (`hmv_gym.versioning`) that
+    every PPO run folder and leaderboard row carries, so results under other
+    rules are never ranked together.
+
+    * v0 (0.1.0): initial version.
+    * v0, `excuse_full_throttle` (0.1.0, after the first leaderboard): time
+      behind the trace at full throttle is no longer charged by the band
+      penalty (default true), as the summary and the gate already did not
+      count it. Rewards of earlier runs are not comparable.
+    * v0, the compiled whole-drive path and the record kernels: no change of
+      any result (bit-identical).
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 10}

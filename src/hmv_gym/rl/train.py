@@ -33,6 +33,7 @@ from hmv_gym.fileio import write_atomic
 from hmv_gym.rl.config import PPOConfig, lr_schedule
 from hmv_gym.rl.residual import Residual
 from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
+from hmv_gym.versioning import stamp
 
 
 def git_commit() -> str:
@@ -209,6 +210,7 @@ def train(
     env_before = float(previous.get("env_time_s", 0.0))
     record: dict[str, Any] = {
         "env_id": "HMVariator-v0",
+        **stamp(raw.batch.episode_params, raw.batch.params),
         "algorithm": "PPO (stable-baselines3)",
         "seed": seed,
         "command": " ".join(argv) if argv is not None else " ".join(sys.argv),

@@ -1,0 +1,35 @@
+"""What makes two results comparable: the package version and a hash of the rules and the physics.
+
+A fuel figure depends on the episode rules (``EpisodeParams``: the band, the
+reward, the brake), the evaluation protocol (cycles, seeds, gate) and the
+physical parameters. :func:`results_hash` digests all three; every PPO run
+folder and every leaderboard row carries it, and the leaderboard refuses to
+rank rows whose hashes differ (``HMVariator-v0``'s Version History lists the
+changes of the rules).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+from collections.abc import Mapping
+from typing import Any
+
+from hmv_gym import __version__
+
+
+def results_hash(episode_params: Any, params: Any, protocol: Mapping[str, Any] | None = None) -> str:
+    """A 16-hex-digit digest of the episode rules, the physical parameters and the protocol."""
+    payload = {
+        "episode_params": dataclasses.asdict(episode_params),
+        "params": params.to_dict(),
+        "protocol": dict(protocol or {}),
+    }
+    text = json.dumps(payload, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def stamp(episode_params: Any, params: Any, protocol: Mapping[str, Any] | None = None) -> dict[str, str]:
+    """``{"package_version", "results_hash"}`` for a run folder or a leaderboard row."""
+    return {"package_version": __version__, "results_hash": results_hash(episode_params, params, protocol)}

@@ -1,0 +1,142 @@
+"""One env contract: spec.py against the env docstring, EpisodeParams and the defaults; the compiled paths."""
+
+from __future__ import annotations
+
+import re
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import hmv_gym  # noqa: F401
+from hmv_gym import cycles
+from hmv_gym.baselines import PassiveDriver
+from hmv_gym.envs import spec
+from hmv_gym.envs.batch import DriveBatch
+from hmv_gym.envs.hmvariator import HMVariatorEnv
+from hmv_gym.envs.spec import OBSERVATION, EpisodeParams, Obs
+from hmv_gym.evaluation import run_episode
+from hmv_gym.metrics import j2951
+from hmv_gym.physics.params import PowertrainParams
+from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
+from hmv_gym.units import RAD_S_TO_RPM, ZERO_CELSIUS_K
+
+DOC = HMVariatorEnv.__doc__ or ""
+
+
+def _table(heading: str) -> list[list[str]]:
+    section = DOC.split(f"## {heading}")[1].split("##")[0]
+    rows = [line.strip() for line in section.splitlines() if line.strip().startswith("|")]
+    return [[c.strip() for c in row.strip("|").split("|")] for row in rows[2:]]
+
+
+def _num(text: str) -> float:
+    return float(text.replace("−", "-"))
+
+
+def test_docstring_observation_table_is_the_spec() -> None:
+    rows = _table("Observation Space")
+    covered: list[int] = []
+    for num, _what, unit, _scale, low, high in rows:
+        first, _, last = num.partition("-")
+        idx = list(range(int(first), int(last or first) + 1))
+        covered += idx
+        for k in idx:
+            name, spec_unit, _desc, spec_low, spec_high = OBSERVATION[k]
+            assert (unit, _num(low), _num(high)) == (spec_unit, spec_low, spec_high), (num, name)
+    assert covered == list(range(len(OBSERVATION)))
+    assert f"({len(OBSERVATION)},)" in DOC
+    previews = ", ".join(f"+{p:g}" for p in spec.PREVIEW_S)
+    assert f"trace speed in {previews} s" in DOC
+
+
+def test_docstring_numbers_are_the_defaults() -> None:
+    ep = EpisodeParams()
+    p = PowertrainParams()
+    oil_limit_c = p.thermal.max_temp_k - ZERO_CELSIUS_K
+    max_rpm = p.engine.max_speed_rad_s * RAD_S_TO_RPM
+    expected = {
+        f"max engine speed ({p.engine.max_speed_rad_s:.1f})": True,
+        f"`-{ep.fuel_weight_per_g:g}` per gram": True,
+        f"`-{ep.band_weight_per_kmh_s:g}` per km/h": True,
+        f"`-{ep.outside_weight_per_s:g}` per\n      second outside": True,
+        f"`-{ep.stall_penalty:g}` once": True,
+        f"`-{ep.oil_weight_per_k_s:g}` per kelvin above the oil limit ({oil_limit_c:g} °C)": True,
+        f"`-{ep.overspeed_weight_per_s:g}` per second with the engine above {max_rpm:.0f} rpm": True,
+        f"+-{ep.band_time_s:g} s": True,
+        f"+-{ep.band_speed_kmh:g} km/h": True,
+        f"(>= {ep.full_throttle:g})": True,
+        f"closes the gap in {ep.brake_time_constant_s:g} s": True,
+        f"a {ep.hold_brake_n:g} N hold brake": True,
+        f"idling at {p.engine.idle_speed_rad_s * RAD_S_TO_RPM:.0f} rpm": True,
+        f"oil at {p.thermal.initial_temp_k - ZERO_CELSIUS_K:g} °C": True,
+        f"{p.hydraulics.valve17_lag_s * 1e3:g} ms\n    actuator lag": True,
+        f"{p.engine.torque_lag_s * 1e3:g} ms lag": True,
+    }
+    flat = re.sub(r"[ \t]+", " ", DOC)
+    for text in expected:
+        assert re.sub(r"[ \t]+", " ", text) in flat, text
+
+
+def test_obs_indices_follow_the_table() -> None:
+    assert [o.name for o in Obs] == [row[0] for row in OBSERVATION]
+    env = gym.make("HMVariator-v0", cycle="udds").unwrapped
+    obs, _ = env.reset()
+    obs, *_ = env.step(np.array([0.2, -1.0], dtype=np.float32))
+    s = env.batch.pt.state[0]
+    assert obs[Obs.engine_speed] == pytest.approx(s["w1"] / env.batch.params.engine.max_speed_rad_s, rel=1e-6)
+    assert obs[Obs.valve_position] == pytest.approx(s["valve"], rel=1e-6)
+
+
+def test_action_mapping_counts_clipped_entries() -> None:
+    thr, valve, clipped = spec.actions_to_controls(np.array([[2.0, -1.0], [0.0, 0.5], [-3.0, 7.0]]))
+    np.testing.assert_array_equal(thr, [1.0, 0.5, 0.0])
+    np.testing.assert_array_equal(valve, [0.0, 0.75, 1.0])
+    np.testing.assert_array_equal(clipped, [1, 0, 2])
+    assert spec.parse_action(np.array([2.0, 0.0], dtype=np.float32)) == (1.0, 0.5, 1)
+
+
+def test_sb3_adapter_counts_clipped_actions_like_the_env() -> None:
+    venv = HMVariatorSB3VecEnv(2, "wltc_low_3")
+    venv.reset()
+    venv.step_async(np.array([[1.5, -1.0], [0.0, -2.0]], dtype=np.float32))
+    venv.step_wait()
+    venv.step_async(np.array([[3.0, 3.0], [0.0, 0.0]], dtype=np.float32))
+    venv.step_wait()
+    np.testing.assert_array_equal(venv.clipped_actions, [3, 1])
+    with pytest.raises(ValueError, match="NaN|finite"):
+        venv.step_async(np.array([[np.nan, 0.0], [0.0, 0.0]], dtype=np.float32))
+        venv.step_wait()
+
+
+@pytest.mark.parametrize("cycle", ["udds", "us06", "wltc_low_3"])
+def test_whole_drive_kernel_equals_stepping_with_the_python_driver(cycle: str) -> None:
+    env = gym.make("HMVariator-v0", cycle=cycle)  # wrapped: run_episode steps it in Python
+    stepped = run_episode(env, PassiveDriver.for_env(env))
+    fast_env = gym.make("HMVariator-v0", cycle=cycle).unwrapped
+    fast = run_episode(fast_env, PassiveDriver.for_env(fast_env))
+    assert fast.summary == stepped.summary  # bit-identical: the same compiled policy, the same float32 action
+    assert fast.total_reward == stepped.total_reward
+
+
+def test_one_call_drives_a_batch_of_cycles_like_single_drives() -> None:
+    names = ["udds", "hwfet", "us06"]
+    batch = DriveBatch(len(names), names)
+    batch.drive_passive()
+    for i, name in enumerate(names):
+        single = DriveBatch(1, name)
+        single.drive_passive()
+        assert batch.summary(i) == single.summary(0)
+
+
+def test_streaming_j2951_equals_the_offline_one_on_a_recorded_trace() -> None:
+    env = gym.make("HMVariator-v0", cycle="udds")
+    ep = run_episode(env, PassiveDriver.for_env(env), record=True)
+    v = PowertrainParams().vehicle
+    # the offline metric takes the 10 Hz samples from t = 0: the start sample and every step's
+    start = cycles.load("udds").speed_mps[0]
+    driven = np.concatenate([[start], ep.trace["speed_mps"]])
+    target = np.concatenate([[start], ep.trace["ref_speed_mps"]])
+    offline = j2951(driven, target, 0.1, v.coast_a_n, v.coast_b_n_s_m, v.coast_c_n_s2_m2, v.mass_kg)
+    for key, value in ep.summary["j2951"].items():
+        assert value == pytest.approx(offline[key], rel=1e-9, abs=1e-9), key
