@@ -9,7 +9,10 @@ they end) of
 * the native vector env at N = 1, 64, 1024, 4096, against CartPole-v1's
   vector env (``vectorization_mode="vector_entry_point"``) at the same N;
 * the passive driver through ``gym.make`` (a load that drives the cycle);
-* one whole UDDS and WLTC 3b drive with the passive driver;
+* one whole UDDS and WLTC 3b drive with the passive driver, as ``hmv-gym simulate --policy passive``
+  runs it (in-process, warm: ``run_episode`` on the unwrapped env, the compiled whole-drive path),
+  against FASTSim 3.1 driving its 2012 Ford Fusion over UDDS (``pip install -e ".[bench]"``);
+* the env's share of PPO training wall time (two rollouts and updates of ``configs/ppo/hmvariator.yaml``);
 * where the single env's step time goes (action parsing, the compiled step,
   building ``info``, gymnasium's wrappers) and the compiled step's cost per
   env and substep in the vector env.
@@ -92,13 +95,52 @@ def vector_rate(env: gym.vector.VectorEnv, seconds: float) -> float:
             return steps / elapsed
 
 
-def whole_drive(cycle: str) -> tuple[float, int]:
+def whole_drive(cycle: str, repeats: int = 5) -> tuple[float, int]:
+    """Best wall time of ``run_episode`` with the passive driver on the unwrapped env (``hmv-gym simulate``'s path)."""
     env = gym.make("HMVariator-v0", cycle=cycle).unwrapped
     driver = PassiveDriver.for_env(env)
     run_episode(env, driver)  # warm-up (compilation is cached on disk, this only warms caches)
-    start = time.perf_counter()
-    ep = run_episode(env, driver)
-    return time.perf_counter() - start, ep.summary["steps"]
+    best = math.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        ep = run_episode(env, driver)
+        best = min(best, time.perf_counter() - start)
+    return best, ep.summary["steps"]
+
+
+def fastsim_udds(repeats: int = 5) -> float | None:
+    """Best wall time of FASTSim 3.1 driving its 2012 Ford Fusion over UDDS (None without fastsim)."""
+    try:
+        import fastsim
+    except ImportError:
+        return None
+    veh = fastsim.Vehicle.from_resource("2012_Ford_Fusion.yaml")
+    cyc = fastsim.Cycle.from_resource("udds.csv")
+    best = math.inf
+    for _ in range(repeats + 1):
+        start = time.perf_counter()
+        fastsim.SimDrive(veh, cyc).walk()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def ppo_env_share() -> tuple[float, float, int]:
+    """Env share of the wall time of two PPO rollouts and updates with the default config; (share, wall, steps)."""
+    import dataclasses
+    import tempfile
+
+    import yaml
+
+    from hmv_gym.rl.config import load_ppo_config
+    from hmv_gym.rl.train import train
+
+    cfg = load_ppo_config(ROOT / "configs" / "ppo" / "hmvariator.yaml")
+    steps = 2 * cfg.n_envs * cfg.n_steps
+    cfg = dataclasses.replace(cfg, n_timesteps=steps)
+    with tempfile.TemporaryDirectory() as tmp:
+        run = train(cfg, Path(tmp) / "run", seed=0, argv=["bench_env.py"], progress=False)
+        record = yaml.safe_load((run / "run.yaml").read_text())
+    return float(record["env_share_of_wall_time"]), float(record["wall_time_s"]), steps
 
 
 def per_call_us(fn, calls: int, repeats: int = 3) -> float:
@@ -217,6 +259,8 @@ def main(argv: list[str] | None = None) -> int:
         rows.append((f"vector env, N = {n}, random actions", ours, theirs))
         print(f"N = {n}: {ours:,.0f} vs CartPole {theirs:,.0f}", file=sys.stderr)
     drives = {c: whole_drive(c) for c in ("udds", "wltc_3b")}
+    fastsim_s = fastsim_udds()
+    share, ppo_wall, ppo_steps = ppo_env_share()
 
     threads = os.environ.get("NUMBA_NUM_THREADS", "-")
     lines = [
@@ -237,17 +281,33 @@ def main(argv: list[str] | None = None) -> int:
     for label, ours, theirs in rows:
         ratio = f"{ours / theirs:.2f}" if theirs else ""
         lines.append(f"| {label} | {ours:,.0f} | {theirs:,.0f} | {ratio} |")
+    udds_s = drives["udds"][0]
     lines += [
         "",
-        "Goals on this 2-core machine: the single env through `gym.make` at least half of CartPole-v1's rate;",
-        "the vector env at N = 1024 at least a fifth of CartPole-v1's vector rate.",
-        "",
-        "| whole drive, passive driver, `run_episode` | steps | wall time | simulated s per wall s |",
+        "| whole drive, passive driver (`hmv-gym simulate --policy passive`, in-process, warm) | steps | wall time "
+        "| simulated s per wall s |",
         "|---|---:|---:|---:|",
     ]
     for cycle, (wall, steps) in drives.items():
-        lines.append(f"| {cycle} | {steps} | {wall:.2f} s | {steps * 0.1 / wall:,.0f} |")
-    lines += ["", *profile(), ""]
+        lines.append(f"| {cycle} | {steps} | {wall * 1e3:.1f} ms | {steps * 0.1 / wall:,.0f} |")
+    fastsim_text = f"{fastsim_s * 1e3:.1f} ms" if fastsim_s is not None else "not installed"
+    lines += [
+        "",
+        "The targets of this machine (issue: the core's shape and speed), measured in this run:",
+        "",
+        "| figure | measured | target |",
+        "|---|---:|---:|",
+        f"| single env through `gym.make`, random actions, vs CartPole-v1 | {rows[0][1] / rows[0][2]:.2f}x | >= 1.0x |",
+        f"| native vector env N = 1024 vs CartPole-v1's vector env | "
+        f"{next(o / t for label, o, t in rows if 'N = 1024' in label and t):.2f}x | >= 0.3x |",
+        f"| passive UDDS drive vs FASTSim 3.1 2012 Ford Fusion over UDDS | {udds_s * 1e3:.1f} ms vs {fastsim_text}: "
+        f"{(fastsim_s / udds_s) if fastsim_s else float('nan'):.2f}x | >= 0.25x |",
+        f"| env share of PPO training wall time ({ppo_steps:,} steps of `configs/ppo/hmvariator.yaml`, "
+        f"{ppo_wall:.0f} s) | {100 * share:.1f} % | <= 10 % |",
+        "",
+        *profile(),
+        "",
+    ]
     text = "\n".join(lines)
     print(text)
     write_atomic(args.out, text)

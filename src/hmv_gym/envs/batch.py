@@ -193,7 +193,7 @@ class DriveBatch:
 
     def step_info(self, i: int) -> dict[str, Any]:
         """The per-step ``info`` of env ``i`` (SI units; see the env docstring)."""
-        return step_info(self.pt.rows[i].copy(), self.episodes[i].copy(), self._r_over_i)
+        return step_info(self.pt.rows, self.episodes, i, self._r_over_i)
 
     def summary(self, i: int) -> dict[str, Any]:
         """The episode summary of env ``i`` (complete once its episode has ended)."""
