@@ -19,9 +19,8 @@ import gymnasium as gym
 import numpy as np
 
 import hmv_gym  # noqa: F401
-from hmv_gym.cli import make_policy
 from hmv_gym.envs.kernel import cycle_table, trace_range
-from hmv_gym.evaluation import run_episode
+from hmv_gym.evaluation import policy_by_name, run_episode
 from hmv_gym.units import RAD_S_TO_RPM
 
 
@@ -37,7 +36,7 @@ def diagnose(policy_name: str, cycle: str) -> dict[str, float]:
     env = gym.make("HMVariator-v0", cycle=cycle)
     base = env.unwrapped
     e = base.batch.episode_params
-    policy = make_policy(policy_name, base)
+    policy = policy_by_name(policy_name, base)
     if hasattr(policy, "bind"):
         policy.bind(env)
     ep = run_episode(env, policy, record=True)

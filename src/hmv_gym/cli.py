@@ -50,13 +50,6 @@ def replace_section(path: Path, heading: str, text: str) -> None:
     write_atomic(path, body)
 
 
-def make_policy(name: str, env: Any, seed: int = 0) -> Any:
-    """A policy by name: ``passive``, ``random``, or a path to a saved PPO run."""
-    from hmv_gym.evaluation import policy_by_name
-
-    return policy_by_name(name, env, seed, what="--policy")
-
-
 def format_summary(s: dict[str, Any]) -> str:
     """The table ``hmv-gym simulate`` prints."""
     j = s["j2951"]
@@ -93,11 +86,11 @@ def _simulate(args: argparse.Namespace) -> int:
     import gymnasium as gym
 
     import hmv_gym  # noqa: F401  (registers the env)
-    from hmv_gym.evaluation import run_episode
+    from hmv_gym.evaluation import policy_by_name, run_episode
     from hmv_gym.plots import episode_figure
 
     env: Any = gym.make("HMVariator-v0", cycle=args.cycle, dt=args.dt, config=args.config).unwrapped
-    policy = make_policy(args.policy, env, seed=args.seed)
+    policy = policy_by_name(args.policy, env, seed=args.seed, what="--policy")
     bar = None
     progress = None
     if not args.quiet:

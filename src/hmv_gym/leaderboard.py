@@ -130,13 +130,13 @@ def evaluate(agent: Agent, cycles: Sequence[str], seeds: Sequence[int] | None = 
 
 
 def _episode(agent: Agent, cycle: str, seed: int) -> dict[str, Any]:
-    probe = gym.make("HMVariator-v0", cycle=cycle).unwrapped
+    probe: Any = gym.make("HMVariator-v0", cycle=cycle).unwrapped
     policy, env_kwargs = agent.policy(probe, seed)
-    env = gym.make("HMVariator-v0", cycle=cycle, **env_kwargs).unwrapped if env_kwargs else probe
+    env: Any = gym.make("HMVariator-v0", cycle=cycle, **env_kwargs).unwrapped if env_kwargs else probe
     if hasattr(policy, "bind"):
         policy.bind(env)
     summary = run_episode(env, policy, seed=seed).summary
-    b: Any = getattr(env, "batch")  # noqa: B009 - the unwrapped HMVariatorEnv
+    b = env.batch
     return {"agent": agent.name, "seed": seed, **stamp(b.episode_params, b.params, PROTOCOL), **summary}
 
 
@@ -196,6 +196,7 @@ def run_leaderboard(
     commit = commit or git_commit()
     code = commit.split("+")[0]
     results: dict[str, dict[str, Any]] = {}
+    hashes: dict[str, set[str]] = {}
     for agent in agents:
         fp = agent.fingerprint()
         seeds = list(RANDOM_SEEDS) if agent.stochastic else [0]
@@ -216,13 +217,13 @@ def run_leaderboard(
                 write_atomic(cache, json.dumps({"key": key, "summary": s}, default=json_default))
                 summaries.append(json.loads(json.dumps(s, default=json_default)))
             results[agent.name]["cycles"][cycle] = aggregate(summaries)
-            hashes = {str(s.get("results_hash")) for s in summaries}
-            results[agent.name].setdefault("results_hash", set()).update(hashes)
+            hashes.setdefault(agent.name, set()).update(str(s.get("results_hash")) for s in summaries)
     for name, res in results.items():
-        hashes = res.pop("results_hash")
-        if len(hashes) != 1:
-            raise ValueError(f"leaderboard: agent {name!r} was evaluated under different rules or physics {hashes}")
-        res["results_hash"] = hashes.pop()
+        if len(hashes[name]) != 1:
+            raise ValueError(
+                f"leaderboard: agent {name!r} was evaluated under different rules or physics {hashes[name]}"
+            )
+        res["results_hash"] = next(iter(hashes[name]))
         res["package_version"] = __version__
     ref_hash = results[REFERENCE]["results_hash"]
     differ = {n: r["results_hash"] for n, r in results.items() if r["results_hash"] != ref_hash}

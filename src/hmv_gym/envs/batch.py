@@ -30,6 +30,7 @@ from hmv_gym.envs.kernel import (
 from hmv_gym.envs.spec import OBS_DIM, EpisodeParams
 from hmv_gym.metrics import j2951_from_record
 from hmv_gym.physics import base
+from hmv_gym.physics.base import FieldView
 from hmv_gym.physics.energy import BOOK_NAMES, shares
 from hmv_gym.physics.model import Powertrain
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
@@ -88,30 +89,11 @@ class DriveBatch:
         self._bind()
 
     # Views of the episode records (fields of ``episodes``).
-    @property
-    def totals(self) -> np.ndarray:
-        """The energy book of every env's episode so far."""
-        return self.episodes["total"]
-
-    @property
-    def reward(self) -> np.ndarray:
-        """Reward of every env's last step."""
-        return self.episodes["reward"]
-
-    @property
-    def parts(self) -> np.ndarray:
-        """Reward parts of every env's last step, shape (n_envs, len(REWARD_PARTS))."""
-        return self.episodes["parts"]
-
-    @property
-    def terminated(self) -> np.ndarray:
-        """Whether every env's last step ended its episode."""
-        return self.episodes["terminated"]
-
-    @property
-    def brake_n(self) -> np.ndarray:
-        """Friction brake force of every env's last step (N)."""
-        return self.episodes["brake_n"]
+    totals = FieldView("episodes", "total", "The energy book of every env's episode so far.")
+    reward = FieldView("episodes", "reward", "Reward of every env's last step.")
+    parts = FieldView("episodes", "parts", "Reward parts of every env's last step, shape (n_envs, len(REWARD_PARTS)).")
+    terminated = FieldView("episodes", "terminated", "Whether every env's last step ended its episode.")
+    brake_n = FieldView("episodes", "brake_n", "Friction brake force of every env's last step (N).")
 
     # --- cycles ---------------------------------------------------------------------------
     def set_cycles(self, cycles: CycleLike | Sequence[CycleLike]) -> None:

@@ -33,7 +33,12 @@ DRIVER_DTYPE = np.dtype(
 
 @jit
 def np_interp(axis: np.ndarray, values: np.ndarray, x: float) -> float:
-    """``np.interp(x, axis, values)`` for one ``x``, with numpy's own formula (so the results agree bit for bit)."""
+    """``np.interp(x, axis, values)`` for one ``x``, with numpy's own formula.
+
+    Not :func:`hmv_gym.physics.numerics.interp1` (the physics' interpolation), whose formula
+    rounds differently: the driver was numpy code when the published passive numbers and the
+    pretrained agents' rows were made, and this keeps them bit for bit.
+    """
     n = axis.shape[0]
     if x <= axis[0]:
         return values[0]

@@ -41,7 +41,7 @@ from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_DTYPE, add_book
 from hmv_gym.physics.numerics import interp1, jit, jit_parallel, locate
 from hmv_gym.physics.params import PowertrainParams
-from hmv_gym.physics.powertrain import params_of, step_env
+from hmv_gym.physics.powertrain import step_env
 
 EPISODE_DTYPE = np.dtype(
     [
@@ -205,17 +205,18 @@ def reward_parts(
 
 
 @jit
-def episode_end(k: Kernel, ep: Kernel, s: Kernel, duration: float, rest: float) -> bool:
+def episode_end(k: Kernel, ep: Kernel, s: Kernel, table: np.ndarray, index: np.ndarray) -> bool:
     """Whether the episode ends now; an early end is charged the rest of the cycle's band penalty.
 
     Ending early must not pay: a stall or overheating adds the penalty a car standing still would
-    collect over the rest of the cycle to the stall or oil part.
+    collect over the rest of the cycle (column 3 of the cycle table) to the stall or oil part.
     """
-    finished = ep.t_s >= duration - 1.0e-9
+    finished = ep.t_s >= cycle_duration(table, index, ep.cycle) - 1.0e-9
     failed_stall = k.terminate_on_stall and s.stalled
     failed_oil = k.terminate_on_overheat and s.oil_temp_k > k.t_max
     done = finished or failed_stall or failed_oil
     if done and not finished:
+        rest = trace_at(table, index, ep.cycle, 3, ep.t_s)
         if failed_stall:
             ep.parts[_STALL] -= rest
         else:
@@ -313,7 +314,7 @@ def episode_env_step(
     add_book(ep.total, b)
     j2951_push(ep, v1, ref, dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
 
-    done = episode_end(k, ep, s, cycle_duration(table, index, c), trace_at(table, index, c, 3, t1))
+    done = episode_end(k, ep, s, table, index)
     ep.terminated = done
     ep.episode_return += ep.reward
     if done:
@@ -328,7 +329,7 @@ def _step_env_i(
     fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, ws: np.ndarray,
 ) -> None:  # fmt: skip
     """:func:`episode_env_step` of env ``i`` (records are taken inside: a parallel loop cannot take them)."""
-    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params_of(params, i), curves, fuel,
+    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params[0], curves, fuel,
                      table, index, k_rec[0], obs[i], ws[i])  # fmt: skip
 
 
@@ -364,12 +365,12 @@ def episode_step_kernel_parallel(
 @jit
 def _drive_env_i(
     i: int, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray, fuel: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, drivers: np.ndarray, ws: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, driver: np.ndarray, ws: np.ndarray,
 ) -> None:  # fmt: skip
     """Drive env ``i`` to the end of its episode with the passive driver."""
     ep = episodes[i]
-    drv = params_of(drivers, i)
-    p = params_of(params, i)
+    drv = driver[0]
+    p = params[0]
     k = k_rec[0]
     ep.driver_integral = 0.0
     while not ep.done:
@@ -383,11 +384,11 @@ def _drive_env_i(
 def drive_kernel(
     mask: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray,
     fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
-    drivers: np.ndarray,
+    driver: np.ndarray,
 ) -> None:  # fmt: skip
     """Drive the envs in ``mask`` to the end of their episodes with the passive driver, all in one call.
 
-    Env ``i`` uses the passive driver record ``drivers[i]`` (or ``drivers[0]`` for all): exactly
+    ``driver`` is the driver's record (:meth:`~hmv_gym.baselines.PassiveDriver.kernel`): exactly
     the actions :class:`~hmv_gym.baselines.PassiveDriver` gives, through the same float32 action
     and the same mapping onto [0, 1], so the episode is the one stepping the env would give.
     The envs are spread over the cores.
@@ -395,4 +396,4 @@ def drive_kernel(
     ws = np.empty((rows.shape[0], 7, 5))
     for i in numba.prange(rows.shape[0]):
         if mask[i]:
-            _drive_env_i(i, rows, episodes, params, curves, fuel, table, index, k_rec, obs, drivers, ws)
+            _drive_env_i(i, rows, episodes, params, curves, fuel, table, index, k_rec, obs, driver, ws)

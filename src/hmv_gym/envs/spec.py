@@ -98,15 +98,25 @@ def action_to_control(a: float) -> tuple[float, int]:
     return 0.5 * (a + 1.0), clipped
 
 
+@jit
+def _map_actions(actions: np.ndarray, throttle: np.ndarray, valve: np.ndarray, clipped: np.ndarray) -> None:
+    for i in range(actions.shape[0]):
+        throttle[i], c0 = action_to_control(actions[i, 0])
+        valve[i], c1 = action_to_control(actions[i, 1])
+        clipped[i] = c0 + c1
+
+
 def actions_to_controls(actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A batch of finite actions, shape (n, 2), onto ``(throttle, valve, n_clipped)``, each shape (n,).
 
-    Entries outside [-1, 1] are clipped and counted per row; the controls are float64 in [0, 1].
+    Entry by entry :func:`action_to_control`: outside [-1, 1] clipped and counted per row; the
+    controls are float64 in [0, 1].
     """
-    arr = np.asarray(actions, dtype=np.float64)
-    out = (arr < ACTION_LOW) | (arr > ACTION_HIGH)
-    arr = np.clip(arr, ACTION_LOW, ACTION_HIGH)
-    return 0.5 * (arr[:, 0] + 1.0), 0.5 * (arr[:, 1] + 1.0), out.sum(axis=1)
+    arr = np.ascontiguousarray(actions, dtype=np.float64)
+    n = arr.shape[0]
+    throttle, valve, clipped = np.empty(n), np.empty(n), np.empty(n, dtype=np.int64)
+    _map_actions(arr, throttle, valve, clipped)
+    return throttle, valve, clipped
 
 
 def controls_to_actions(throttle: np.ndarray, valve: np.ndarray) -> np.ndarray:
@@ -142,8 +152,9 @@ def parse_action(action: Any, env_id: str = "HMVariator-v0") -> tuple[float, flo
         a1 = float(arr[1])
     if not (math.isfinite(a0) and math.isfinite(a1)):
         raise action_error(env_id, action, "contains NaN or inf")
-    throttle, c0 = action_to_control(a0)
-    valve, c1 = action_to_control(a1)
+    # the same definition run as plain Python: a compiled call per entry would cost more than the mapping
+    throttle, c0 = action_to_control.py_func(a0)
+    valve, c1 = action_to_control.py_func(a1)
     return throttle, valve, c0 + c1
 
 

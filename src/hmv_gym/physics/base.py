@@ -93,6 +93,24 @@ def to_kernel(obj: Any, dtype: np.dtype, derived: Mapping[str, float] | None = N
     return rec
 
 
+class FieldView:
+    """A read-only attribute that is a view of one field of a structured-array attribute.
+
+    ``book = FieldView("rows", "book", "...")`` makes ``obj.book`` the array ``obj.rows["book"]``,
+    taken at each access, so it stays a view of the owner's array (also after unpickling).
+    """
+
+    def __init__(self, array: str, field: str, doc: str) -> None:
+        self.array = array
+        self.field = field
+        self.__doc__ = doc
+
+    def __get__(self, obj: object, objtype: type | None = None) -> Any:
+        if obj is None:
+            return self
+        return getattr(obj, self.array)[self.field]
+
+
 def from_mapping(cls: Callable[..., Any], data: Mapping[str, Any], where: str) -> Any:
     """Build dataclass ``cls`` from a mapping; an unknown key is an error naming it.
 

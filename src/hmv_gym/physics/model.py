@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hmv_gym.physics.base import FieldView
 from hmv_gym.physics.engine import EngineMap, engine_kernel, load_engine_map, zero_torque_load
 from hmv_gym.physics.hydraulics import hydraulic_kernel
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
@@ -37,7 +38,7 @@ def _inputs(name: str, value: np.ndarray | float, n: int, low: float, high: floa
 class KernelView:
     """Everything the compiled kernels read besides the env rows, built in one place.
 
-    ``params``: the parameter records (one, or one per env; :data:`PARAMS_DTYPE`);
+    ``params``: the parameter record (a one-element array of :data:`PARAMS_DTYPE`);
     ``curves`` and ``fuel``: the engine map (:meth:`EngineMap.tables`).
     """
 
@@ -46,11 +47,10 @@ class KernelView:
     fuel: np.ndarray
 
 
-def kernel_view(params: PowertrainParams | list[PowertrainParams], engine_map: EngineMap) -> KernelView:
-    """The kernels' view of one parameter set, or of one per env (a list) sharing ``engine_map``."""
-    designs = params if isinstance(params, list) else [params]
+def kernel_view(params: PowertrainParams, engine_map: EngineMap) -> KernelView:
+    """The kernels' view of ``params`` and ``engine_map``."""
     curves, fuel = engine_map.tables()
-    return KernelView(np.concatenate([kernel_params(p) for p in designs]), curves, fuel)
+    return KernelView(kernel_params(params), curves, fuel)
 
 
 def kernel_params(params: PowertrainParams) -> np.ndarray:
@@ -95,20 +95,9 @@ class Powertrain:
         self._inputs = np.zeros((self.n_envs, 4))
         self.reset()
 
-    @property
-    def state(self) -> np.ndarray:
-        """The state of every env (a view of ``rows``)."""
-        return self.rows["state"]
-
-    @property
-    def book(self) -> np.ndarray:
-        """The energy book of every env's last step (a view of ``rows``)."""
-        return self.rows["book"]
-
-    @property
-    def out(self) -> np.ndarray:
-        """The outputs of every env's last step (a view of ``rows``)."""
-        return self.rows["out"]
+    state = FieldView("rows", "state", "The state of every env (a view of ``rows``).")
+    book = FieldView("rows", "book", "The energy book of every env's last step (a view of ``rows``).")
+    out = FieldView("rows", "out", "The outputs of every env's last step (a view of ``rows``).")
 
     def reset(self, mask: np.ndarray | None = None, speed_m_s: np.ndarray | float = 0.0) -> None:
         """Put the envs in ``mask`` (all by default) at idle, valve 17 open, car at ``speed_m_s``.

@@ -31,7 +31,7 @@ well conditioned; the rigid channel replaces node 2's row by p2 = p1.
 
 The kernels' data, each defined once here: ``ROW_DTYPE`` is one env's row
 (``state``, this step's energy ``book``, this step's outputs ``out``),
-``PARAMS_DTYPE`` the parameters (one record, or one per env), and the
+``PARAMS_DTYPE`` the parameters (a one-element record array), and the
 engine map comes as the two arrays of :meth:`EngineMap.tables`. One compiled
 kernel loops over the envs; the single env is ``n_envs = 1``.
 """
@@ -108,15 +108,14 @@ ROW_DTYPE = np.dtype([("state", STATE_DTYPE), ("book", BOOK_DTYPE), ("out", OUT_
 @jit
 def _substep(
     r: Kernel, thr: float, vcmd: float, brake_n: float, t_grade: float, h: float, gains: tuple[float, float],
-    p: Kernel, curves: np.ndarray, fuel: np.ndarray, ws: np.ndarray,
+    p: Kernel, curves: np.ndarray, fuel: np.ndarray, am: np.ndarray, rhs: np.ndarray, x: np.ndarray,
 ) -> None:  # fmt: skip
     """One implicit substep of the env row ``r`` (state, book, outputs) with parameters ``p``.
 
     ``gains`` are the discrete gains of the engine-load and valve-17 lags over ``h``; ``t_grade``
-    is the grade torque at sun 8 (explicit); ``ws`` a (7, 5) scratch array (matrix, rhs, solution).
+    is the grade torque at sun 8 (explicit); ``am``, ``rhs``, ``x`` scratch for the 5 x 5 system.
     """
     s, b, o = r.state, r.book, r.out
-    am, rhs, x = ws[:5], ws[5], ws[6]
     ek, vk, hk, tk, wk = p.engine, p.variator, p.hydraulics, p.thermal, p.vehicle
     max_passes = p.solver.max_passes
     a = vk.a_m3_rad
@@ -317,17 +316,10 @@ def step_env(
     h = dt / n_sub
     gains = (lag_factor(h, p.engine.torque_lag_s), lag_factor(h, p.hydraulics.valve17_lag_s))
     t_grade = vehicle.grade_force(p.vehicle, grade) * p.vehicle.r_over_i
+    am, rhs, x = ws[:5], ws[5], ws[6]
     for _ in range(n_sub):
-        _substep(r, thr, vcmd, brake_n, t_grade, h, gains, p, curves, fuel, ws)
+        _substep(r, thr, vcmd, brake_n, t_grade, h, gains, p, curves, fuel, am, rhs, x)
     close_book(b)
-
-
-@jit
-def params_of(params: np.ndarray, i: int) -> Kernel:
-    """The record of env ``i`` in ``params``: one record shared by the batch, or one per env."""
-    if params.shape[0] > 1:
-        return params[i]
-    return params[0]
 
 
 # Two loops with distinct names: numba's disk cache is keyed by the function's name.
@@ -343,7 +335,7 @@ def step_kernel(
     ws = np.empty((rows.shape[0], 7, 5))
     for i in range(rows.shape[0]):
         u = inputs[i]
-        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params_of(params, i), curves, fuel, ws[i])
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0], curves, fuel, ws[i])
 
 
 @jit_parallel
@@ -355,4 +347,4 @@ def step_kernel_parallel(
     ws = np.empty((rows.shape[0], 7, 5))
     for i in numba.prange(rows.shape[0]):
         u = inputs[i]
-        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params_of(params, i), curves, fuel, ws[i])
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0], curves, fuel, ws[i])
