@@ -303,7 +303,7 @@ def main(argv: list[str] | None = None) -> int:
         f"| passive UDDS drive vs FASTSim 3.1 2012 Ford Fusion over UDDS | {udds_s * 1e3:.1f} ms vs {fastsim_text}: "
         f"{(fastsim_s / udds_s) if fastsim_s else float('nan'):.2f}x | >= 0.25x |",
         f"| env share of PPO training wall time ({ppo_steps:,} steps of `configs/ppo/hmvariator.yaml`, "
-        f"{ppo_wall:.0f} s) | {100 * share:.1f} % | <= 10 % |",
+        f"{ppo_wall:.1f} s wall) | {100 * share:.1f} % | <= 10 % |",
         "",
         *profile(),
         "",
