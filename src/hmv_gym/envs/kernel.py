@@ -39,7 +39,7 @@ from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, j2951_flush, j29
 from hmv_gym.physics import base
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_DTYPE, add_book
-from hmv_gym.physics.numerics import interp1, jit, jit_parallel, locate
+from hmv_gym.physics.numerics import interp_in, jit, jit_inline, jit_parallel, locate_in
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.physics.powertrain import step_env
 
@@ -121,11 +121,11 @@ def cycle_table(cycles: list, rest: list[np.ndarray]) -> tuple[np.ndarray, np.nd
 # --- the cycle trace ---------------------------------------------------------------------------
 
 
-@jit
+@jit_inline
 def trace_at(table: np.ndarray, index: np.ndarray, c: int, col: int, t: float) -> float:
     """Column ``col`` of cycle ``c`` at time ``t`` (linear, held at the ends)."""
     off, n = index[c, 0], index[c, 1]
-    return interp1(table[off : off + n, 0], table[off : off + n, col], t)
+    return interp_in(table, off, 0, False, n, off, col, t)
 
 
 @jit
@@ -143,14 +143,13 @@ def trace_range(table: np.ndarray, index: np.ndarray, c: int, t0: float, t1: flo
     lo = min(a, b)
     hi = max(a, b)
     off, n = index[c, 0], index[c, 1]
-    times = table[off : off + n, 0]
-    if t0 <= times[0]:
+    if t0 <= table[off, 0]:
         j = 0
-    elif t0 > times[n - 1]:
+    elif t0 > table[off + n - 1, 0]:
         j = n
     else:
-        j = locate(times, t0)[0] + 1  # the first point at or after t0
-    while j < n and times[j] <= t1:
+        j = locate_in(table, off, 0, False, n, t0)[0] + 1  # the first point at or after t0
+    while j < n and table[off + j, 0] <= t1:
         lo = min(lo, table[off + j, 1])
         hi = max(hi, table[off + j, 1])
         j += 1
@@ -277,9 +276,9 @@ def start_kernel(
 @jit
 def episode_env_step(
     r: Kernel, ep: Kernel, throttle: float, valve: float, p: Kernel, curves: np.ndarray, fuel: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k: Kernel, obs: np.ndarray, ws: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k: Kernel, obs: np.ndarray,
 ) -> None:  # fmt: skip
-    """Advance one env (physics row ``r``, episode record ``ep``) by one control step; ``ws`` is scratch."""
+    """Advance one env (physics row ``r``, episode record ``ep``) by one control step."""
     s = r.state
     c = ep.cycle
     dt = k.dt
@@ -288,7 +287,7 @@ def episode_env_step(
     brake = auto_brake(k, v0, trace_at(table, index, c, 1, t), trace_at(table, index, c, 1, t + dt))
     ep.brake_n = brake
     grade = trace_at(table, index, c, 2, t + 0.5 * dt)
-    step_env(r, throttle, valve, brake, grade, dt, int(k.n_sub), p, curves, fuel, ws)
+    step_env(r, throttle, valve, brake, grade, dt, int(k.n_sub), p, curves, fuel)
 
     t1 = t + dt
     ep.t_s = t1
@@ -329,11 +328,11 @@ def episode_env_step(
 @jit
 def _step_env_i(
     i: int, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray,
-    fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, ws: np.ndarray,
+    fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
 ) -> None:  # fmt: skip
     """:func:`episode_env_step` of env ``i`` (records are taken inside: a parallel loop cannot take them)."""
     episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params[0], curves, fuel,
-                     table, index, k_rec[0], obs[i], ws[i])  # fmt: skip
+                     table, index, k_rec[0], obs[i])  # fmt: skip
 
 
 # Two loops over the envs with distinct names (numba's disk cache is keyed by the function's name,
@@ -347,10 +346,9 @@ def episode_step_kernel(
 
     ``controls`` (n_envs, 2): throttle and valve-17 command in [0, 1].
     """
-    ws = np.empty((rows.shape[0], 7, 5))  # per env: the 5 x 5 matrix, rhs, solution
     for i in range(rows.shape[0]):
         if active[i]:
-            _step_env_i(i, controls, rows, episodes, params, curves, fuel, table, index, k_rec, obs, ws)
+            _step_env_i(i, controls, rows, episodes, params, curves, fuel, table, index, k_rec, obs)
 
 
 @jit_parallel
@@ -359,16 +357,15 @@ def episode_step_kernel_parallel(
     curves: np.ndarray, fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
 ) -> None:  # fmt: skip
     """Advance every active env by one control step (parallel loop over the cores; large batches)."""
-    ws = np.empty((rows.shape[0], 7, 5))
     for i in numba.prange(rows.shape[0]):
         if active[i]:
-            _step_env_i(i, controls, rows, episodes, params, curves, fuel, table, index, k_rec, obs, ws)
+            _step_env_i(i, controls, rows, episodes, params, curves, fuel, table, index, k_rec, obs)
 
 
 @jit
 def _drive_env_i(
     i: int, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray, fuel: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, driver: np.ndarray, ws: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, driver: np.ndarray,
 ) -> None:  # fmt: skip
     """Drive env ``i`` to the end of its episode with the passive driver."""
     ep = episodes[i]
@@ -383,7 +380,7 @@ def _drive_env_i(
         a0, a1, ep.driver_integral = passive_action(obs[i], ep.driver_integral, drv, curves, ratio, pedal_w)
         throttle, _ = action_to_control(a0)
         valve, _ = action_to_control(a1)
-        episode_env_step(rows[i], ep, throttle, valve, p, curves, fuel, table, index, k, obs[i], ws[i])
+        episode_env_step(rows[i], ep, throttle, valve, p, curves, fuel, table, index, k, obs[i])
 
 
 @jit_parallel
@@ -399,7 +396,6 @@ def drive_kernel(
     and the same mapping onto [0, 1], so the episode is the one stepping the env would give.
     The envs are spread over the cores.
     """
-    ws = np.empty((rows.shape[0], 7, 5))
     for i in numba.prange(rows.shape[0]):
         if mask[i]:
-            _drive_env_i(i, rows, episodes, params, curves, fuel, table, index, k_rec, obs, driver, ws)
+            _drive_env_i(i, rows, episodes, params, curves, fuel, table, index, k_rec, obs, driver)

@@ -45,8 +45,8 @@ from itertools import pairwise
 
 import numpy as np
 
-from hmv_gym.physics import base
-from hmv_gym.physics.numerics import interp1, jit
+from hmv_gym.physics import base, engine
+from hmv_gym.physics.numerics import jit
 from hmv_gym.units import RPM_TO_RAD_S
 
 MAX_GEARS = 12
@@ -157,13 +157,13 @@ def next_gear(
     w = w_out * a.ratio[gear - 1]
     if gear < a.n_gears:
         w_next = w_out * a.ratio[gear]
-        reserve = p <= a.up_max_load * interp1(curves[0], curves[1], w_next) * w_next
+        reserve = p <= a.up_max_load * engine.curve_torques(curves, w_next)[0] * w_next
         if w >= a.up_max_rad_s or (w_next >= a.up_min_rad_s and reserve):
             return gear + 1
     if gear > 1:
         w_low = w_out * a.ratio[gear - 2]
         w_e = max(w, w_engine)
-        lugging = max(down_w, 0.0) > a.down_load * interp1(curves[0], curves[1], w_e) * w_e
+        lugging = max(down_w, 0.0) > a.down_load * engine.curve_torques(curves, w_e)[0] * w_e
         if w < a.down_min_rad_s or (lugging and w_low < a.up_max_rad_s - a.hysteresis_rad_s):
             return gear - 1
     return gear

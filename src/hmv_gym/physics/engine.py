@@ -29,7 +29,7 @@ import numpy as np
 
 from hmv_gym.csvio import read_numeric_csv, require_columns
 from hmv_gym.physics import base
-from hmv_gym.physics.numerics import interp1, interp2, jit, secant_tanh
+from hmv_gym.physics.numerics import interp2, interp_grid, interp_in, jit, jit_inline, secant_tanh
 from hmv_gym.units import G_S_TO_KG_S, GASOLINE_LHV_J_KG, RPM_TO_RAD_S, rpm
 
 BUILTIN_FUEL_MAP = "engine_2l0_na_fuel.csv"
@@ -254,18 +254,19 @@ def drive_torque(
     return load_new, t_drive, c_friction, cut
 
 
-@jit
+@jit_inline
 def curve_torques(curves: np.ndarray, w1: float) -> tuple[float, float]:
     """Wide-open-throttle and motoring torque (N·m) at ``w1``, from ``curves`` (see :meth:`EngineMap.tables`)."""
-    return interp1(curves[0], curves[1], w1), interp1(curves[0], curves[2], w1)
+    n = curves.shape[1]
+    return interp_in(curves, 0, 0, True, n, 1, 0, w1), interp_in(curves, 0, 0, True, n, 2, 0, w1)
 
 
-@jit
+@jit_inline
 def fuel_rate(fuel: np.ndarray, w1: float, torque: float, cut: bool) -> float:
     """Fuel mass flow (kg/s) at speed ``w1`` and brake torque ``torque``; zero when cut."""
     if cut or w1 <= 0.0:
         return 0.0
-    return max(interp2(fuel[1:, 0], fuel[0, 1:], fuel[1:, 1:], w1, torque), 0.0)
+    return max(interp_grid(fuel, w1, torque), 0.0)
 
 
 @jit

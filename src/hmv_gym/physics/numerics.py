@@ -75,6 +75,8 @@ if _SourceHashedLocator not in caching.CacheImpl._locator_classes:
 jit = numba.njit(cache=True, nogil=True)
 jit_parallel = numba.njit(cache=True, nogil=True, parallel=True)
 """The same kernel body compiled to run its ``prange`` loop over the envs on every core."""
+jit_inline = numba.njit(cache=True, nogil=True, inline="always")
+"""A small helper compiled into each caller (the table lookups of the substep)."""
 
 PARALLEL_MIN_ENVS = 256
 """Batches this large use the parallel kernels; smaller ones the serial (thread start-up costs ~10 us)."""
@@ -117,6 +119,60 @@ def locate(axis: np.ndarray, x: float) -> tuple[int, float]:
     return j, (x - axis[j]) / (axis[j + 1] - axis[j])
 
 
+@jit_inline
+def _at(table: np.ndarray, i: int, j: int, k: int, along_row: bool) -> float:
+    """Element ``k`` of the line of ``table`` that starts at ``[i, j]``: along row ``i`` or down column ``j``."""
+    return table[i, j + k] if along_row else table[i + k, j]
+
+
+@jit_inline
+def locate_in(table: np.ndarray, i: int, j: int, along_row: bool, n: int, x: float) -> tuple[int, float]:
+    """:func:`locate` on the ``n`` axis points of ``table`` from ``[i, j]`` along row ``i`` or down column ``j``.
+
+    The same interval and fraction as ``locate`` on the slice, without making the slice: a view
+    made in the substep costs two atomic reference-count updates on the table, which the cores
+    contend for (docs/performance.md). The index ``k`` returned counts from ``[i, j]``.
+    """
+    x0 = _at(table, i, j, 0, along_row)
+    xn = _at(table, i, j, n - 1, along_row)
+    if x <= x0:
+        return 0, 0.0
+    if x >= xn:
+        return n - 2, 1.0
+    k = int((x - x0) / (xn - x0) * (n - 1))
+    k = min(max(k, 0), n - 2)
+    while k > 0 and x <= _at(table, i, j, k, along_row):
+        k -= 1
+    while x > _at(table, i, j, k + 1, along_row):
+        k += 1
+    lo = _at(table, i, j, k, along_row)
+    return k, (x - lo) / (_at(table, i, j, k + 1, along_row) - lo)
+
+
+@jit_inline
+def interp_in(table: np.ndarray, i: int, j: int, along_row: bool, n: int, vi: int, vj: int, x: float) -> float:
+    """:func:`interp1` on lines of ``table``: the axis as :func:`locate_in` takes it, the values from ``[vi, vj]``."""
+    if x <= _at(table, i, j, 0, along_row):
+        return _at(table, vi, vj, 0, along_row)
+    if x >= _at(table, i, j, n - 1, along_row):
+        return _at(table, vi, vj, n - 1, along_row)
+    k, t = locate_in(table, i, j, along_row, n, x)
+    lo = _at(table, vi, vj, k, along_row)
+    return lo + t * (_at(table, vi, vj, k + 1, along_row) - lo)
+
+
+@jit_inline
+def interp_grid(table: np.ndarray, x: float, y: float) -> float:
+    """:func:`interp2` on a bordered table: x axis ``table[1:, 0]``, y axis ``table[0, 1:]``, grid ``table[1:, 1:]``."""
+    i, tx = locate_in(table, 1, 0, False, table.shape[0] - 1, x)
+    j, ty = locate_in(table, 0, 1, True, table.shape[1] - 1, y)
+    g00 = table[i + 1, j + 1]
+    g01 = table[i + 1, j + 2]
+    g10 = table[i + 2, j + 1]
+    g11 = table[i + 2, j + 2]
+    return (1.0 - tx) * ((1.0 - ty) * g00 + ty * g01) + tx * ((1.0 - ty) * g10 + ty * g11)
+
+
 @jit
 def interp1(axis: np.ndarray, values: np.ndarray, x: float) -> float:
     """Piecewise-linear interpolation on an increasing axis, clamped at the ends."""
@@ -139,44 +195,6 @@ def interp2(x_axis: np.ndarray, y_axis: np.ndarray, grid: np.ndarray, x: float, 
     g10 = grid[i + 1, j]
     g11 = grid[i + 1, j + 1]
     return (1.0 - tx) * ((1.0 - ty) * g00 + ty * g01) + tx * ((1.0 - ty) * g10 + ty * g11)
-
-
-@jit
-def solve_dense(a: np.ndarray, b: np.ndarray, x: np.ndarray) -> None:
-    """Solve ``a @ x = b`` by Gaussian elimination with partial pivoting.
-
-    ``a`` and ``b`` are overwritten. The systems here are 5 x 5 and well
-    conditioned once scaled (see ``powertrain``), so this beats a LAPACK call
-    on overhead by far.
-    """
-    n = b.shape[0]
-    for k in range(n):
-        p = k
-        big = abs(a[k, k])
-        for r in range(k + 1, n):
-            if abs(a[r, k]) > big:
-                big = abs(a[r, k])
-                p = r
-        if p != k:
-            for c in range(n):
-                tmp = a[k, c]
-                a[k, c] = a[p, c]
-                a[p, c] = tmp
-            tmp = b[k]
-            b[k] = b[p]
-            b[p] = tmp
-        piv = a[k, k]
-        for r in range(k + 1, n):
-            f = a[r, k] / piv
-            if f != 0.0:
-                for c in range(k, n):
-                    a[r, c] -= f * a[k, c]
-                b[r] -= f * b[k]
-    for k in range(n - 1, -1, -1):
-        s = b[k]
-        for c in range(k + 1, n):
-            s -= a[k, c] * x[c]
-        x[k] = s / a[k, k]
 
 
 @jit

@@ -12,12 +12,11 @@ substeps ``h``; each substep is linearly implicit backward Euler:
   so every loss is ``coefficient * (new unknown)**2 >= 0``;
 * complementarity, by an active set inside the substep: freewheel 11
   (``wc >= 0``, ``tau_fw >= 0``, ``wc tau_fw = 0``), relief valve 16
-  (on above ``p_max``), make-up valves (``p >= p_min``, ``q >= 0``). A fixed
-  unknown's column is replaced by its multiplier's: solve, flip what is
-  inconsistent, solve again (warm-started from the last substep).
+  (on above ``p_max``), make-up valves (``p >= p_min``, ``q >= 0``). A held
+  unknown leaves its row to its multiplier: solve, flip what is
+  inconsistent, solve again (warm-started from the last substep's set).
 
-The five equations, the rows of the linear system (pressures scaled by
-``P_SCALE`` so that the matrix is well conditioned)::
+The five equations, the rows of the linear system::
 
     J1 dw1/dt = T_drive - c_e w1 - a p1 - c_p (w1 - wc)                    engine + input
     Jc dwc/dt = a p1 + c_p (w1 - wc) - Dm p2 + c_m (w8 - wc) - c_c wc + tau  carrier 12
@@ -25,9 +24,12 @@ The five equations, the rows of the linear system (pressures scaled by
     C1 dp1/dt = a (w1 - wc) - G12 (p1 - p2) - (G17 + kLp) p1 - Q16 + q1     node 1
     C2 dp2/dt = G12 (p1 - p2) - Dm (w8 - wc) - kLm p2 + q2                  node 2
 
-The solved system uses the sum of the two node rows (the total flow balance,
-free of the channel terms) in place of node 1's, which keeps a stiff channel
-well conditioned; the rigid channel replaces node 2's row by p2 = p1.
+:func:`solve_unit` solves them by their structure, not as a dense 5 x 5: the
+mechanical rows form a symmetric tridiagonal block, eliminated without
+pivoting, and the at most 2 x 2 system left for the pressures is solved in
+closed form with the total flow balance (free of the channel terms) as one of
+its rows, which keeps a stiff channel well conditioned; the rigid channel has
+one pressure, p2 = p1.
 
 The kernels' data, each defined once here: ``ROW_DTYPE`` is one env's row
 (``state``, this step's energy ``book``, this step's outputs ``out``),
@@ -47,9 +49,7 @@ from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.converter import ConverterKernel
 from hmv_gym.physics.cvt import CvtKernel
 from hmv_gym.physics.energy import BOOK_DTYPE, clear_book, close_book
-from hmv_gym.physics.numerics import jit, jit_parallel, lag_factor, solve_dense
-
-P_SCALE = 1.0e6  # Pa per unit of the scaled pressure unknowns
+from hmv_gym.physics.numerics import jit, jit_inline, jit_parallel, lag_factor
 
 STATE_DTYPE = np.dtype(
     [
@@ -121,24 +121,95 @@ ROW_DTYPE = np.dtype([("state", STATE_DTYPE), ("book", BOOK_DTYPE), ("out", OUT_
 """One env's row of the physics core: its state, the energy book of its last step, its last outputs."""
 
 
+@jit_inline
+def _mech_solve(
+    fw: bool, m00: float, m01: float, m11: float, m12: float, m22: float, d1: float, d2: float, l1: float,
+    l2: float, b0: float, b1: float, b2: float,
+) -> tuple[float, float, float]:  # fmt: skip
+    """Solve the mechanical block for the right side ``b``: by its LDL' factors, or with ``wc = 0`` held.
+
+    ``d1, d2, l1, l2`` are the factors :func:`solve_unit` computes; held (``fw``), the block is
+    diagonal in ``w1`` and ``w8``.
+    """
+    if fw:
+        return b0 / m00, 0.0, b2 / m22
+    y1 = b1 - l1 * b0
+    x2 = (b2 - l2 * y1) / d2
+    x1 = y1 / d1 - l2 * x2
+    return b0 / m00 - l1 * x1, x1, x2
+
+
+@jit_inline
+def solve_unit(
+    fw: bool, m1: bool, m2: bool, rigid: bool, m00: float, m01: float, m11: float, m12: float, m22: float,
+    r0: float, r1: float, r2: float, a: float, dm: float, n1: float, n2: float, g: float, rh1: float, rh2: float,
+    pmin: float,
+) -> tuple[float, float, float, float, float]:  # fmt: skip
+    """The substep's linear system for ``(w1, wc, w8, p1, p2)`` under the active set, by its structure.
+
+    Mechanical rows ``M m + c1 p1 + c2 p2 = r`` with ``M`` the symmetric tridiagonal block
+    ``[[m00, m01, 0], [m01, m11, m12], [0, m12, m22]]`` and the pressure columns
+    ``c1 = (a, -a, 0)``, ``c2 = (0, Dm, -Dm)``; node rows ``-ck' m + H p = rh`` with
+    ``H = [[n1 + g, -g], [-g, n2 + g]]``. Held unknowns (``fw``: ``wc = 0``; ``m1``, ``m2``: a node at
+    ``pmin``; ``rigid``: ``p2 = p1``) leave their rows to the multipliers, which the caller computes.
+
+    ``M`` is symmetric positive definite, so it is eliminated without pivoting (LDL'), and what
+    is left for the pressures, ``(H + E) p = rh + f`` with ``E = ck' M^-1 cl``, is symmetric
+    positive definite too: at most 2 x 2, solved in closed form. With both nodes free the first of
+    its rows is taken as the sum of the two (the total flow), in which the channel's ``g`` cancels
+    exactly, so that a stiff channel does not drown the rest in round-off.
+    """
+    l1 = m01 / m00
+    d1 = m11 - l1 * m01
+    l2 = m12 / d1
+    d2 = m22 - l2 * m12
+    u0 = _mech_solve(fw, m00, m01, m11, m12, m22, d1, d2, l1, l2, r0, r1, r2)
+    u1 = _mech_solve(fw, m00, m01, m11, m12, m22, d1, d2, l1, l2, a, -a, 0.0)
+    u2 = _mech_solve(fw, m00, m01, m11, m12, m22, d1, d2, l1, l2, 0.0, dm, -dm)
+    e11 = a * (u1[0] - u1[1])
+    e12 = a * (u2[0] - u2[1])
+    e21 = dm * (u1[1] - u1[2])
+    e22 = dm * (u2[1] - u2[2])
+    s1 = rh1 + a * (u0[0] - u0[1])
+    s2 = rh2 + dm * (u0[1] - u0[2])
+    if rigid:  # one node: p1 = p2, the two node rows summed (the channel carries no term)
+        p1 = pmin if m1 else (s1 + s2) / (n1 + n2 + e11 + e12 + e21 + e22)
+        p2 = p1
+    elif m1 and m2:
+        p1 = p2 = pmin
+    elif m1:
+        p1 = pmin
+        p2 = (s2 - (e21 - g) * pmin) / (n2 + g + e22)
+    elif m2:
+        p2 = pmin
+        p1 = (s1 - (e12 - g) * pmin) / (n1 + g + e11)
+    else:  # the total flow row (no g) and node 2's row, by Cramer's rule
+        t1 = n1 + e11 + e21
+        t2 = n2 + e12 + e22
+        b1 = e21 - g
+        b2 = n2 + g + e22
+        det = t1 * b2 - t2 * b1
+        p1 = ((s1 + s2) * b2 - t2 * s2) / det
+        p2 = (t1 * s2 - b1 * (s1 + s2)) / det
+    return (u0[0] - u1[0] * p1 - u2[0] * p2, u0[1] - u1[1] * p1 - u2[1] * p2, u0[2] - u1[2] * p1 - u2[2] * p2,
+            p1, p2)  # fmt: skip
+
+
 @jit
 def _substep(
     r: Kernel, thr: float, vcmd: float, brake_n: float, t_grade: float, h: float,
-    gains: tuple[float, float, float], p: Kernel, curves: np.ndarray, fuel: np.ndarray, am: np.ndarray,
-    rhs: np.ndarray, x: np.ndarray,
+    gains: tuple[float, float, float], p: Kernel, curves: np.ndarray, fuel: np.ndarray,
 ) -> None:  # fmt: skip
     """One implicit substep of the env row ``r`` (state, book, outputs) with parameters ``p``.
 
     ``gains`` are the discrete gains of the engine-load, valve-17 and lock-up lags over ``h``; ``t_grade``
-    is the grade torque at sun 8 (explicit); ``am``, ``rhs``, ``x`` scratch for the 5 x 5 system.
+    is the grade torque at sun 8 (explicit).
     """
     s, b, o = r.state, r.book, r.out
     ek, vk, hk, tk, wk = p.engine, p.variator, p.hydraulics, p.thermal, p.vehicle
     max_passes = p.solver.max_passes
     a = vk.a_m3_rad
     dm = vk.dm_m3_rad
-    ps = P_SCALE
-    s2 = ps * ps
     w1o, wco, w8o, p1o, p2o = s.w1, s.wc, s.w8, s.p1, s.p2
 
     # --- explicit parts and lagged coefficients --------------------------------------
@@ -167,66 +238,34 @@ def _substep(
     k16 = hk.relief_gain_m3_s_pa
 
     # --- active-set solve --------------------------------------------------------------
+    # The mechanical block (rows w1, wc, w8) is symmetric tridiagonal; the pressures enter it
+    # through the columns (a, -a, 0) and (0, Dm, -Dm), and the node rows through their negatives.
+    m00 = j1 / h + c_e + c_p + c_acc
+    m11 = jc / h + c_p + c_m + c_c
+    m22 = j8 / h + c_m + c_o
+    r0 = j1 * w1o / h + t_drive
+    r1 = jc * wco / h
+    r2 = j8 * w8o / h - t_grade
     fw, rl, m1, m2 = s.fw_locked, s.relief_on, s.mu1_on, s.mu2_on
+    if rigid:
+        m2 = False
     w1 = wc = w8 = p1 = p2 = tau = q1 = q2 = 0.0
     passes = 0
     for _ in range(max_passes):
         passes += 1
-        am[:, :] = 0.0
-        am[0, 0] = j1 / h + c_e + c_p + c_acc
-        am[0, 1] = -c_p
-        am[0, 3] = a * ps
-        am[1, 0] = -c_p
-        am[1, 1] = jc / h + c_p + c_m + c_c
-        am[1, 2] = -c_m
-        am[1, 3] = -a * ps
-        am[1, 4] = dm * ps
-        am[2, 1] = -c_m
-        am[2, 2] = j8 / h + c_m + c_o
-        am[2, 4] = -dm * ps
-        # Row 3: the loop's total flow balance (node 1 + node 2), assembled without the channel terms:
-        # with a stiff channel (G12 huge) the node-1 row would carry +-G12 terms whose cancellation
-        # drowns the rest in round-off. Row 4: node 2.
-        am[3, 0] = -a * ps
-        am[3, 1] = (a - dm) * ps
-        am[3, 2] = dm * ps
-        am[3, 3] = (c1 / h + g_by + k_lp + (k16 if rl else 0.0)) * s2
-        am[3, 4] = (c2 / h + k_lm) * s2
-        am[4, 1] = -dm * ps
-        am[4, 2] = dm * ps
-        am[4, 3] = -g_ch * s2
-        am[4, 4] = (c2 / h + g_ch + k_lm) * s2
-        rhs[0] = j1 * w1o / h + t_drive
-        rhs[1] = jc * wco / h
-        rhs[2] = j8 * w8o / h - t_grade
-        rhs[3] = (c1 * p1o / h + c2 * p2o / h + (k16 * pmax if rl else 0.0)) * ps
-        rhs[4] = c2 * p2o / h * ps
-        if rigid:  # one node: row 4 becomes p2 = p1
-            am[4, :] = 0.0
-            am[4, 3] = -1.0
-            am[4, 4] = 1.0
-            rhs[4] = 0.0
-            m2 = False
-        if fw:  # wc = 0 is known; its column carries tau instead
-            am[:, 1] = 0.0
-            am[1, 1] = -1.0
-        if m1:  # p1 = p_min is known; its column carries q1 (node 1, so the total balance)
-            for k in range(5):
-                rhs[k] -= am[k, 3] * (pmin / ps)
-            am[:, 3] = 0.0
-            am[3, 3] = -ps
-        if m2:  # p2 = p_min is known; its column carries q2 (node 2 and the total balance)
-            for k in range(5):
-                rhs[k] -= am[k, 4] * (pmin / ps)
-            am[:, 4] = 0.0
-            am[3, 4] = -ps
-            am[4, 4] = -ps
-        solve_dense(am, rhs, x)
-        w1 = x[0]
-        w8 = x[2]
-        wc, tau = (0.0, x[1]) if fw else (x[1], 0.0)
-        p1, q1 = (pmin, x[3]) if m1 else (x[3] * ps, 0.0)
-        p2, q2 = (pmin, x[4]) if m2 else (x[4] * ps, 0.0)
+        n1 = c1 / h + g_by + k_lp + (k16 if rl else 0.0)  # node 1 to the case
+        n2 = c2 / h + k_lm
+        rh1 = c1 * p1o / h + (k16 * pmax if rl else 0.0)
+        rh2 = c2 * p2o / h
+        w1, wc, w8, p1, p2 = solve_unit(
+            fw, m1, m2, rigid, m00, -c_p, m11, -c_m, m22, r0, r1, r2, a, dm, n1, n2, g_ch, rh1, rh2, pmin
+        )
+        tau = (-c_p * w1 - c_m * w8 - a * p1 + dm * p2 - r1) if fw else 0.0
+        q_sum = -a * w1 + (a - dm) * wc + dm * w8 + n1 * p1 + n2 * p2 - rh1 - rh2  # make-up into both nodes
+        q2 = 0.0
+        if m2:
+            q2 = (-dm * wc + dm * w8 + n2 * p2 + g_ch * (p2 - p1) - rh2) if m1 else q_sum
+        q1 = q_sum - q2 if m1 else 0.0
         nfw = (tau >= 0.0) if fw else (wc < 0.0)
         nm1 = (q1 >= 0.0) if m1 else (p1 < pmin)
         nm2 = False if rigid else ((q2 >= 0.0) if m2 else (p2 < pmin))
@@ -296,7 +335,7 @@ def _substep(
 @jit
 def step_env(
     r: Kernel, thr: float, vcmd: float, brake_n: float, grade: float, dt: float, n_sub: int,
-    p: Kernel, curves: np.ndarray, fuel: np.ndarray, ws: np.ndarray,
+    p: Kernel, curves: np.ndarray, fuel: np.ndarray,
 ) -> None:  # fmt: skip
     """Advance the env row ``r`` by ``dt`` in ``n_sub`` substeps; its book is rewritten with the step's."""
     b, o = r.book, r.out
@@ -315,9 +354,8 @@ def step_env(
     t_grade = vehicle.grade_force(p.vehicle, grade) * p.vehicle.r_over_i
     kind = p.drivetrain
     if kind == 0:
-        am, rhs, x = ws[:5], ws[5], ws[6]
         for _ in range(n_sub):
-            _substep(r, thr, vcmd, brake_n, t_grade, h, gains, p, curves, fuel, am, rhs, x)
+            _substep(r, thr, vcmd, brake_n, t_grade, h, gains, p, curves, fuel)
     else:
         geared.controls(r, thr, dt, p, curves, kind)
         for _ in range(n_sub):
@@ -335,10 +373,9 @@ def step_kernel(
 
     ``inputs`` has shape (n_envs, 4): throttle, valve-17 command, brake force (N), grade.
     """
-    ws = np.empty((rows.shape[0], 7, 5))
     for i in range(rows.shape[0]):
         u = inputs[i]
-        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0], curves, fuel, ws[i])
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0], curves, fuel)
 
 
 @jit_parallel
@@ -347,7 +384,6 @@ def step_kernel_parallel(
     dt: float, n_sub: int,
 ) -> None:  # fmt: skip
     """The same as :func:`step_kernel`, its loop over the envs spread over the cores."""
-    ws = np.empty((rows.shape[0], 7, 5))
     for i in numba.prange(rows.shape[0]):
         u = inputs[i]
-        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0], curves, fuel, ws[i])
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0], curves, fuel)
