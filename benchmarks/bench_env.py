@@ -191,7 +191,7 @@ def profile() -> list[str]:
     """
     calls = 20_000
     action = np.array([0.2, 1.0], dtype=np.float32)
-    b = DriveBatch(1)
+    b = DriveBatch(1, keep_info=True)
     b.reset()
     thr, valve, active = np.full(1, 0.6), np.ones(1), np.ones(1, dtype=np.bool_)
     b.step(thr, valve, active)  # the first call loads the compiled kernel

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from hmv_gym.physics import load_engine_map
+from hmv_gym.physics.engine import MAX_MAP_SPEEDS, curve_torques, fuel_rate
 from hmv_gym.units import rpm
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -95,3 +96,25 @@ def test_malformed_fuel_maps_raise_naming_the_file_and_problem(tmp_path: Path, c
 def test_malformed_curves_raise(tmp_path: Path, text: str, message: str) -> None:
     with pytest.raises(ValueError, match=message):
         load_engine_map(None, _write(tmp_path / "curves.csv", text))
+
+
+@pytest.mark.parametrize("user", [False, True])
+def test_the_kernels_map_record_gives_the_maps_values(tmp_path: Path, curves: Path, user: bool) -> None:
+    m = load_engine_map(_write(tmp_path / "f.csv", GRID), curves) if user else load_engine_map()
+    rec = m.kernel_record()[0]
+    rng = np.random.default_rng(3)
+    lo, hi = m.curve_speed_rad_s[0] - 20.0, m.curve_speed_rad_s[-1] + 20.0  # beyond the ends: held
+    for w, t in zip(rng.uniform(lo, hi, 300), rng.uniform(-60.0, 260.0, 300), strict=True):
+        assert fuel_rate(rec, w, t, False) == pytest.approx(float(m.fuel_rate(w, t)), rel=1e-12, abs=1e-15)
+        wot, mot = curve_torques(rec, w)
+        assert (wot, mot) == pytest.approx((float(m.wot(w)), float(m.motoring(w))), rel=1e-12)
+
+
+def test_a_map_beyond_the_kernels_capacity_is_refused(tmp_path: Path, curves: Path) -> None:
+    speeds = np.arange(MAX_MAP_SPEEDS + 1) * 10.0 + 1000.0
+    lines = [f"{n:g},{t:g},0.1" for n in speeds for t in (0.0, 100.0)]
+    path = _write(tmp_path / "fine.csv", "rpm,torque_nm,fuel_g_s\n" + "\n".join(lines) + "\n")
+    with pytest.raises(
+        ValueError, match=rf"fine.csv'?: {MAX_MAP_SPEEDS + 1} speeds, expected at most {MAX_MAP_SPEEDS}"
+    ):
+        load_engine_map(path, curves)

@@ -17,7 +17,7 @@ import numpy as np
 
 from hmv_gym import cycles as cycles_mod
 from hmv_gym.cycles import Cycle
-from hmv_gym.envs.info import step_info
+from hmv_gym.envs.info import INFO_WIDTH, info_from_values
 from hmv_gym.envs.kernel import (
     EPISODE_DTYPE,
     cycle_table,
@@ -70,8 +70,13 @@ class DriveBatch:
         dt: float = 0.1,
         config: Any = None,
         episode: EpisodeParams | Mapping[str, Any] | None = None,
+        keep_info: bool = False,
     ) -> None:
-        """Build the batch; ``config`` as accepted by :func:`~hmv_gym.physics.params.load_params`."""
+        """Build the batch; ``config`` as accepted by :func:`~hmv_gym.physics.params.load_params`.
+
+        ``keep_info``: the compiled step also writes each env's ``info`` values (:meth:`step_info`
+        needs them; the single env keeps them, the vector env builds its own arrays).
+        """
         if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not (0.01 <= dt <= 1.0) or not math.isfinite(dt):
             raise ValueError(f"dt = {dt!r}: expected a control step in seconds within [0.01, 1.0]")
         self.dt = float(dt)
@@ -80,11 +85,11 @@ class DriveBatch:
         self.pt = Powertrain(self.params, n_envs)
         self.n_envs = self.pt.n_envs
         self.n_sub = self.pt.substeps(self.dt)
-        self._r_over_i = self.params.vehicle.speed_per_output_rad_s
         self._k_ep = episode_kernel(self.episode_params, self.params, self.dt, self.n_sub)
         self.episodes = np.zeros(self.n_envs, dtype=EPISODE_DTYPE)
         self.obs = np.zeros((self.n_envs, OBS_DIM), dtype=np.float32)
         self.controls = np.zeros((self.n_envs, 2))  # throttle, valve-17 command of the next step
+        self.info = np.zeros((self.n_envs if keep_info else 0, INFO_WIDTH))  # each env's info values, or none
         self.set_cycles(cycles)
 
     def __getstate__(self) -> dict[str, Any]:
@@ -145,8 +150,7 @@ class DriveBatch:
         k = pt.kernel
         self._kernel = episode_step_kernel_parallel if self.n_envs >= PARALLEL_MIN_ENVS else episode_step_kernel
         self._step_args = (
-            self.controls, pt.rows, self.episodes, k.params, k.curves, k.fuel, self._table, self._index,
-            self._k_ep, self.obs,
+            self.controls, pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs, self.info,
         )  # fmt: skip
 
     def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:
@@ -174,8 +178,8 @@ class DriveBatch:
         mask = np.ones(self.n_envs, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
         self.reset(mask)
         k = self.pt.kernel
-        drive_kernel(mask, self.pt.rows, self.episodes, k.params, k.curves, k.fuel, self._table, self._index,
-                     self._k_ep, self.obs, driver.kernel())  # fmt: skip
+        drive_kernel(mask, self.pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs,
+                     driver.kernel())  # fmt: skip
 
     def overall_ratio(self) -> np.ndarray:
         """Every env's engine speed per wheel speed now: the held ratio K i_fd, or the gear's or belt's."""
@@ -193,8 +197,10 @@ class DriveBatch:
         return float(self.episodes["ref_mps"][i])
 
     def step_info(self, i: int) -> dict[str, Any]:
-        """The per-step ``info`` of env ``i`` (SI units; see the env docstring)."""
-        return step_info(self.pt.rows, self.episodes, i, self._r_over_i)
+        """The per-step ``info`` of env ``i`` (SI units; see the env docstring); needs ``keep_info``."""
+        if self.info.shape[0] == 0:
+            raise RuntimeError("DriveBatch.step_info: built with keep_info=False, so no info values are kept")
+        return info_from_values(self.info[i].tolist())
 
     def summary(self, i: int) -> dict[str, Any]:
         """The episode summary of env ``i`` (complete once its episode has ended)."""

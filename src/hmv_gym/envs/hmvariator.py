@@ -9,6 +9,7 @@ import numpy as np
 
 from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
+from hmv_gym.envs.info import REWARD_AT, TERMINATED_AT, info_from_values
 from hmv_gym.envs.spec import EpisodeParams
 
 ENV_ID = "HMVariator-v0"
@@ -167,7 +168,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode = {render_mode!r}: expected one of {self.metadata['render_modes']} or None")
         self.render_mode = render_mode
-        self.batch = DriveBatch(1, cycle, dt=dt, config=config, episode=episode_params)
+        self.batch = DriveBatch(1, cycle, dt=dt, config=config, episode=episode_params, keep_info=True)
         require_variator(self.batch, "HMVariator-v0")
         self.action_space = spec.action_space()
         self.observation_space = spec.observation_space()
@@ -210,8 +211,9 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         self._controls[0, 1] = valve
         b = self.batch
         b.step_controls(self._active)
-        terminated = bool(b.terminated[0])
-        info = b.step_info(0)
+        values = b.info[0].tolist()
+        terminated = values[TERMINATED_AT] > 0.0
+        info = info_from_values(values)
         info["valve_command"] = valve
         info["clipped_actions"] = self._clipped
         if terminated:
@@ -221,7 +223,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
             self._record()
             if self.render_mode == "human":
                 self.render()
-        return b.obs[0].copy(), float(b.reward[0]), terminated, False, info
+        return b.obs[0].copy(), values[REWARD_AT], terminated, False, info
 
     def drive_passive(self, driver: Any = None) -> dict[str, Any]:
         """Reset and drive the whole episode with the passive driver in one compiled call; returns its summary.

@@ -1,11 +1,12 @@
-"""The per-step ``info`` dict, cheap to build: scalars from one compiled gather, books on demand.
+"""The per-step ``info`` dict, cheap to build: its values written by the compiled step, books on demand.
 
 ``info`` keeps the Gymnasium contract (a plain ``dict`` with the keys the env
-docstring lists). Its scalars come from one compiled call that gathers them
-into a float array; its two large entries, the 22-term energy book of the
-step (``info["energy"]``) and the reward parts (``info["reward_parts"]``), are
-:class:`RecordMapping` objects: read-only mappings over a copy of the values,
-turned into a dict only when first read.
+docstring lists). The compiled episode step writes every value of it into a
+row of floats (:func:`gather`, layout ``INFO_WIDTH``), so building the dict
+costs no second compiled call; its two large entries, the 22-term energy book
+of the step (``info["energy"]``) and the reward parts
+(``info["reward_parts"]``), are :class:`RecordMapping` objects: read-only
+mappings over the row's values, turned into a dict only when first read.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import numpy as np
 from numba import literal_unroll
 
 from hmv_gym.envs.spec import REWARD_PARTS
+from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_NAMES
 from hmv_gym.physics.numerics import jit
 from hmv_gym.units import ZERO_CELSIUS_K
@@ -28,22 +30,27 @@ SCALARS = (
 _N_SCALARS = len(SCALARS)
 _N_BOOK = len(BOOK_NAMES)
 _N_PARTS = len(REWARD_PARTS)
+STALLED_AT, REWARD_AT, TERMINATED_AT = (_N_SCALARS + _N_BOOK + _N_PARTS + k for k in range(3))
+INFO_WIDTH = TERMINATED_AT + 1
+"""Floats per env in the info rows: the scalars, the step's book, the reward parts, the stall flag, and
+the step's reward and episode end (which the single env returns beside ``info``)."""
 
 
 class RecordMapping(Mapping[str, float]):
-    """A read-only mapping ``name -> float`` over a 1-D array of values, built when first read."""
+    """A read-only mapping ``name -> float`` over ``values[start:start + len(names)]``, built when first read."""
 
-    __slots__ = ("_names", "_values", "_dict")
+    __slots__ = ("_names", "_values", "_start", "_dict")
 
-    def __init__(self, names: tuple[str, ...], values: np.ndarray) -> None:
-        """``values``: one float per name (the mapping keeps this array; pass a copy)."""
+    def __init__(self, names: tuple[str, ...], values: list[float], start: int = 0) -> None:
+        """``values``: a list the mapping keeps (do not change it afterwards); its slice from ``start`` is read."""
         self._names = names
         self._values = values
+        self._start = start
         self._dict: dict[str, float] | None = None
 
     def _items(self) -> dict[str, float]:
         if self._dict is None:
-            self._dict = dict(zip(self._names, self._values.tolist(), strict=True))
+            self._dict = dict(zip(self._names, self._values[self._start : self._start + len(self._names)], strict=True))
         return self._dict
 
     def __getitem__(self, key: str) -> float:
@@ -63,10 +70,12 @@ class RecordMapping(Mapping[str, float]):
 
 
 @jit
-def _gather(rows: np.ndarray, episodes: np.ndarray, i: int, r_over_i: float, out: np.ndarray) -> bool:
-    """Write env ``i``'s scalars (SCALARS order), its step book and its reward parts into ``out``; returns stalled."""
-    r = rows[i]
-    ep = episodes[i]
+def gather(r: Kernel, ep: Kernel, r_over_i: float, out: np.ndarray) -> None:
+    """Write the ``info`` values of a physics row ``r`` and its episode record ``ep`` into the row ``out``.
+
+    Layout: SCALARS, the step's book (BOOK_NAMES), the reward parts (REWARD_PARTS), then at
+    ``STALLED_AT``, ``REWARD_AT`` and ``TERMINATED_AT`` the stall flag, the reward and the episode end.
+    """
     s = r.state
     out[0] = r.book.fuel_kg * 1.0e3
     out[1] = s.w8 * r_over_i
@@ -87,15 +96,15 @@ def _gather(rows: np.ndarray, episodes: np.ndarray, i: int, r_over_i: float, out
         k += 1
     for m in range(_N_PARTS):
         out[k + m] = ep.parts[m]
-    return s.stalled
+    out[STALLED_AT] = 1.0 if s.stalled else 0.0
+    out[REWARD_AT] = ep.reward
+    out[TERMINATED_AT] = 1.0 if ep.terminated else 0.0
 
 
-def step_info(rows: np.ndarray, episodes: np.ndarray, i: int, r_over_i: float) -> dict[str, Any]:
-    """The ``info`` of env ``i``'s last step from the physics rows and the episode records."""
-    values = np.empty(_N_SCALARS + _N_BOOK + _N_PARTS)
-    stalled = _gather(rows, episodes, i, r_over_i, values)
-    info = dict(zip(SCALARS, values[:_N_SCALARS].tolist(), strict=True))
-    info["energy"] = RecordMapping(BOOK_NAMES, values[_N_SCALARS : _N_SCALARS + _N_BOOK])
-    info["stalled"] = bool(stalled)
-    info["reward_parts"] = RecordMapping(REWARD_PARTS, values[_N_SCALARS + _N_BOOK :])
+def info_from_values(v: list[float]) -> dict[str, Any]:
+    """The ``info`` dict of one env's step from its info row as a list (see :func:`gather`)."""
+    info: dict[str, Any] = dict(zip(SCALARS, v, strict=False))  # the first len(SCALARS) values
+    info["energy"] = RecordMapping(BOOK_NAMES, v, _N_SCALARS)
+    info["stalled"] = v[STALLED_AT] > 0.0
+    info["reward_parts"] = RecordMapping(REWARD_PARTS, v, _N_SCALARS + _N_BOOK)
     return info

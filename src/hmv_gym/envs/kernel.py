@@ -24,6 +24,7 @@ import numba
 import numpy as np
 
 from hmv_gym.envs.driver import passive_action
+from hmv_gym.envs.info import gather
 from hmv_gym.envs.spec import (
     GRADE_SCALE,
     OBS_HIGH,
@@ -275,8 +276,8 @@ def start_kernel(
 
 @jit
 def episode_env_step(
-    r: Kernel, ep: Kernel, throttle: float, valve: float, p: Kernel, curves: np.ndarray, fuel: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k: Kernel, obs: np.ndarray,
+    r: Kernel, ep: Kernel, throttle: float, valve: float, p: Kernel, table: np.ndarray, index: np.ndarray,
+    k: Kernel, obs: np.ndarray,
 ) -> None:  # fmt: skip
     """Advance one env (physics row ``r``, episode record ``ep``) by one control step."""
     s = r.state
@@ -287,7 +288,7 @@ def episode_env_step(
     brake = auto_brake(k, v0, trace_at(table, index, c, 1, t), trace_at(table, index, c, 1, t + dt))
     ep.brake_n = brake
     grade = trace_at(table, index, c, 2, t + 0.5 * dt)
-    step_env(r, throttle, valve, brake, grade, dt, int(k.n_sub), p, curves, fuel)
+    step_env(r, throttle, valve, brake, grade, dt, int(k.n_sub), p)
 
     t1 = t + dt
     ep.t_s = t1
@@ -327,12 +328,17 @@ def episode_env_step(
 
 @jit
 def _step_env_i(
-    i: int, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray,
-    fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
+    i: int, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, table: np.ndarray,
+    index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, info: np.ndarray,
 ) -> None:  # fmt: skip
-    """:func:`episode_env_step` of env ``i`` (records are taken inside: a parallel loop cannot take them)."""
-    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params[0], curves, fuel,
-                     table, index, k_rec[0], obs[i])  # fmt: skip
+    """:func:`episode_env_step` of env ``i``, and its info row if ``info`` has rows.
+
+    The records are taken inside: a parallel loop cannot take them.
+    """
+    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params[0], table, index, k_rec[0],
+                     obs[i])  # fmt: skip
+    if info.shape[0] > 0:
+        gather(rows[i], episodes[i], k_rec[0].r_over_i, info[i])
 
 
 # Two loops over the envs with distinct names (numba's disk cache is keyed by the function's name,
@@ -340,32 +346,33 @@ def _step_env_i(
 @jit
 def episode_step_kernel(
     active: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
-    curves: np.ndarray, fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, info: np.ndarray,
 ) -> None:  # fmt: skip
     """Advance every active env by one control step (serial loop; small batches).
 
-    ``controls`` (n_envs, 2): throttle and valve-17 command in [0, 1].
+    ``controls`` (n_envs, 2): throttle and valve-17 command in [0, 1]; ``info`` (n_envs or 0,
+    ``INFO_WIDTH``): the envs' info rows (:func:`hmv_gym.envs.info.gather`), or none.
     """
     for i in range(rows.shape[0]):
         if active[i]:
-            _step_env_i(i, controls, rows, episodes, params, curves, fuel, table, index, k_rec, obs)
+            _step_env_i(i, controls, rows, episodes, params, table, index, k_rec, obs, info)
 
 
 @jit_parallel
 def episode_step_kernel_parallel(
     active: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
-    curves: np.ndarray, fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, info: np.ndarray,
 ) -> None:  # fmt: skip
     """Advance every active env by one control step (parallel loop over the cores; large batches)."""
     for i in numba.prange(rows.shape[0]):
         if active[i]:
-            _step_env_i(i, controls, rows, episodes, params, curves, fuel, table, index, k_rec, obs)
+            _step_env_i(i, controls, rows, episodes, params, table, index, k_rec, obs, info)
 
 
 @jit
 def _drive_env_i(
-    i: int, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray, fuel: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, driver: np.ndarray,
+    i: int, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, table: np.ndarray, index: np.ndarray,
+    k_rec: np.ndarray, obs: np.ndarray, driver: np.ndarray,
 ) -> None:  # fmt: skip
     """Drive env ``i`` to the end of its episode with the passive driver."""
     ep = episodes[i]
@@ -374,20 +381,20 @@ def _drive_env_i(
     k = k_rec[0]
     ep.driver_integral = 0.0
     s = rows[i].state
+    curves = p.engine_map.curves[:, : p.engine_map.n_curve]
     while not ep.done:
         ratio = drv.overall_ratio if p.drivetrain == 0 else s.ratio * p.vehicle.final_drive_ratio
         pedal_w = p.cvt.max_power_w if p.drivetrain == _CVT else 0.0
         a0, a1, ep.driver_integral = passive_action(obs[i], ep.driver_integral, drv, curves, ratio, pedal_w)
         throttle, _ = action_to_control(a0)
         valve, _ = action_to_control(a1)
-        episode_env_step(rows[i], ep, throttle, valve, p, curves, fuel, table, index, k, obs[i])
+        episode_env_step(rows[i], ep, throttle, valve, p, table, index, k, obs[i])
 
 
 @jit_parallel
 def drive_kernel(
-    mask: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, curves: np.ndarray,
-    fuel: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
-    driver: np.ndarray,
+    mask: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, table: np.ndarray,
+    index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, driver: np.ndarray,
 ) -> None:  # fmt: skip
     """Drive the envs in ``mask`` to the end of their episodes with the passive driver, all in one call.
 
@@ -398,4 +405,4 @@ def drive_kernel(
     """
     for i in numba.prange(rows.shape[0]):
         if mask[i]:
-            _drive_env_i(i, rows, episodes, params, curves, fuel, table, index, k_rec, obs, driver)
+            _drive_env_i(i, rows, episodes, params, table, index, k_rec, obs, driver)

@@ -145,25 +145,25 @@ def automatic_kernel(params: AutomaticParams) -> np.ndarray:
 
 @jit
 def next_gear(
-    a: base.Kernel, gear: int, w_out: float, w_engine: float, up_w: float, down_w: float, curves: np.ndarray
+    a: base.Kernel, gear: int, w_out: float, w_engine: float, up_w: float, down_w: float, m: base.Kernel
 ) -> int:
     """The gear (1-based) the schedule selects from ``gear`` at output speed ``w_out`` (rad/s).
 
     ``w_engine``: the engine's speed now (above the turbine's while the converter slips);
     ``up_w`` and ``down_w``: the power demand the up-shift and the down-shift rules read (W);
-    ``curves``: the engine's torque curves (:meth:`~hmv_gym.physics.engine.EngineMap.tables`).
+    ``m``: the engine map record (:data:`~hmv_gym.physics.engine.ENGINE_MAP_DTYPE`).
     """
     p = max(up_w, 0.0)
     w = w_out * a.ratio[gear - 1]
     if gear < a.n_gears:
         w_next = w_out * a.ratio[gear]
-        reserve = p <= a.up_max_load * engine.curve_torques(curves, w_next)[0] * w_next
+        reserve = p <= a.up_max_load * engine.curve_torques(m, w_next)[0] * w_next
         if w >= a.up_max_rad_s or (w_next >= a.up_min_rad_s and reserve):
             return gear + 1
     if gear > 1:
         w_low = w_out * a.ratio[gear - 2]
         w_e = max(w, w_engine)
-        lugging = max(down_w, 0.0) > a.down_load * engine.curve_torques(curves, w_e)[0] * w_e
+        lugging = max(down_w, 0.0) > a.down_load * engine.curve_torques(m, w_e)[0] * w_e
         if w < a.down_min_rad_s or (lugging and w_low < a.up_max_rad_s - a.hysteresis_rad_s):
             return gear - 1
     return gear

@@ -35,6 +35,26 @@ from hmv_gym.units import G_S_TO_KG_S, GASOLINE_LHV_J_KG, RPM_TO_RAD_S, rpm
 BUILTIN_FUEL_MAP = "engine_2l0_na_fuel.csv"
 BUILTIN_CURVES = "engine_2l0_na_curves.csv"
 
+MAX_CURVE_POINTS = 256
+MAX_MAP_SPEEDS = 128
+MAX_MAP_TORQUES = 128
+
+ENGINE_MAP_DTYPE = np.dtype(
+    [
+        ("n_curve", np.int64),  # points of the torque curves in use
+        ("n_speed", np.int64),  # speeds and torques of the fuel grid in use
+        ("n_torque", np.int64),
+        ("curves", np.float64, (3, MAX_CURVE_POINTS)),  # speed (rad/s), wide-open-throttle and motoring torque
+        ("fuel", np.float64, (MAX_MAP_SPEEDS + 1, MAX_MAP_TORQUES + 1)),  # bordered: see EngineMap.tables
+    ]
+)
+"""The kernels' view of an engine map, a record of fixed size inside the parameter record.
+
+The tables are held in the record, not as arrays beside it: an array passed through the compiled
+substep costs atomic reference-count updates at every call that takes it (half the substep's time
+before; docs/performance.md), a record's tables none. The capacity bounds the maps a user can load.
+"""
+
 
 @dataclass(frozen=True)
 class EngineParams:
@@ -130,6 +150,17 @@ class EngineMap:
         fuel[1:, 1:] = self.fuel_kg_s
         return curves, fuel
 
+    def kernel_record(self) -> np.ndarray:
+        """The kernels' view of the map: a one-element :data:`ENGINE_MAP_DTYPE` record array."""
+        curves, fuel = self.tables()
+        rec = np.zeros(1, dtype=ENGINE_MAP_DTYPE)
+        rec["n_curve"] = curves.shape[1]
+        rec["n_speed"] = fuel.shape[0] - 1
+        rec["n_torque"] = fuel.shape[1] - 1
+        rec["curves"][0, :, : curves.shape[1]] = curves
+        rec["fuel"][0, : fuel.shape[0], : fuel.shape[1]] = fuel
+        return rec
+
 
 def _builtin(name: str) -> Path:
     return Path(str(resources.files("hmv_gym") / "data" / "engine" / name))
@@ -201,6 +232,13 @@ def load_engine_map(fuel_map_csv: str | Path | None = None, curves_csv: str | Pa
             f"{what} {str(fuel_path)!r}: {holes.shape[0]} grid point(s) missing, first rpm = {speeds[a]:g}, "
             f"torque_nm = {torques[b]:g}; expected a full rectangular grid"
         )
+    for what, count, most in (
+        (f"engine curves file {str(curves_path)!r}: {len(curves)} rows", len(curves), MAX_CURVE_POINTS),
+        (f"engine fuel map {str(fuel_path)!r}: {speeds.size} speeds", speeds.size, MAX_MAP_SPEEDS),
+        (f"engine fuel map {str(fuel_path)!r}: {torques.size} torques", torques.size, MAX_MAP_TORQUES),
+    ):
+        if count > most:
+            raise ValueError(f"{what}, expected at most {most} (resample the map onto a coarser grid)")
     return EngineMap(
         curve_speed_rad_s=c_rpm * RPM_TO_RAD_S,
         wot_torque_nm=wot.copy(),
@@ -218,7 +256,7 @@ def load_engine_map(fuel_map_csv: str | Path | None = None, curves_csv: str | Pa
 @jit
 def drive_torque(
     e: base.Kernel,
-    curves: np.ndarray,
+    m: base.Kernel,
     w1: float,
     load: float,
     throttle: float,
@@ -227,15 +265,15 @@ def drive_torque(
 ) -> tuple[float, float, float, bool]:
     """Advance the engine load over a substep and give its torque law.
 
-    ``load_gain`` is the discrete gain of the load lag over the substep,
-    ``lag_factor(h, torque_lag_s)``, computed once per control step.
+    ``m`` is the engine map (an :data:`ENGINE_MAP_DTYPE` record); ``load_gain`` the discrete gain
+    of the load lag over the substep, ``lag_factor(h, torque_lag_s)``, computed once per control step.
 
     Returns ``(load_new, t_drive, c_friction, cut)``: the brake torque over the
     substep is ``t_drive - c_friction * w1_new`` (N·m), ``t_drive >= 0`` the
     fired part (explicit), ``c_friction >= 0`` the motoring part (implicit);
     ``cut`` says that no fuel is injected (overrun cut-off, rev limiter, stall).
     """
-    t_wot, t_mot = curve_torques(curves, w1)
+    t_wot, t_mot = curve_torques(m, w1)
     span = t_wot - t_mot
     u_gov = 0.0
     if stalled:
@@ -255,33 +293,39 @@ def drive_torque(
 
 
 @jit_inline
-def curve_torques(curves: np.ndarray, w1: float) -> tuple[float, float]:
-    """Wide-open-throttle and motoring torque (N·m) at ``w1``, from ``curves`` (see :meth:`EngineMap.tables`)."""
-    n = curves.shape[1]
-    return interp_in(curves, 0, 0, True, n, 1, 0, w1), interp_in(curves, 0, 0, True, n, 2, 0, w1)
+def curve_torques(m: base.Kernel, w1: float) -> tuple[float, float]:
+    """Wide-open-throttle and motoring torque (N·m) at ``w1`` from the map record ``m``."""
+    c, n = m.curves, m.n_curve
+    return interp_in(c, 0, 0, True, n, 1, 0, w1), interp_in(c, 0, 0, True, n, 2, 0, w1)
 
 
 @jit_inline
-def fuel_rate(fuel: np.ndarray, w1: float, torque: float, cut: bool) -> float:
-    """Fuel mass flow (kg/s) at speed ``w1`` and brake torque ``torque``; zero when cut."""
+def fuel_rate(m: base.Kernel, w1: float, torque: float, cut: bool) -> float:
+    """Fuel mass flow (kg/s) at speed ``w1`` and brake torque ``torque`` from the map record ``m``; zero when cut."""
     if cut or w1 <= 0.0:
         return 0.0
-    return max(interp_grid(fuel, w1, torque), 0.0)
+    return max(interp_grid(m.fuel, m.n_speed, m.n_torque, w1, torque), 0.0)
 
 
 @jit
-def zero_torque_load(curves: np.ndarray, w1: float) -> float:
-    """The load at which the engine gives zero brake torque at ``w1`` (idle start)."""
-    t_wot, t_mot = curve_torques(curves, w1)
-    return -t_mot / (t_wot - t_mot)
+def zero_torque_loads(maps: np.ndarray, w1: np.ndarray) -> np.ndarray:
+    """The load at which the engine gives zero brake torque at each speed of ``w1`` (idle start).
+
+    ``maps``: a one-element :data:`ENGINE_MAP_DTYPE` array (:meth:`EngineMap.kernel_record`).
+    """
+    out = np.empty(w1.shape[0])
+    for i in range(w1.shape[0]):
+        t_wot, t_mot = curve_torques(maps[0], w1[i])
+        out[i] = -t_mot / (t_wot - t_mot)
+    return out
 
 
 @jit
-def book_fuel_and_stall(r: base.Kernel, e: base.Kernel, fuel: np.ndarray, w1: float, t_e: float, cut: bool,
+def book_fuel_and_stall(r: base.Kernel, e: base.Kernel, m: base.Kernel, w1: float, t_e: float, cut: bool,
                         h: float) -> float:  # fmt: skip
     """Book a substep's fuel (kg and J) in the row ``r``, latch a stall below the stall speed; the fuel rate (kg/s)."""
     b, s = r.book, r.state
-    rate = fuel_rate(fuel, w1, t_e, cut)
+    rate = fuel_rate(m, w1, t_e, cut)
     b.fuel_kg += rate * h
     b.fuel_j += rate * h * GASOLINE_LHV_J_KG
     if not s.stalled and w1 < e.stall_speed_rad_s:

@@ -22,8 +22,6 @@ clutch's slip loss, booked as ``shift_j``.
 
 from __future__ import annotations
 
-import numpy as np
-
 from hmv_gym.physics import automatic, converter, cvt, engine, thermal, vehicle
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.numerics import jit, lag_factor, secant_tanh
@@ -33,20 +31,20 @@ KICKDOWN = 0.95  # from this accelerator position on the shift schedule reads th
 
 
 @jit
-def controls(r: Kernel, thr: float, dt: float, p: Kernel, curves: np.ndarray, kind: int) -> None:
+def controls(r: Kernel, thr: float, dt: float, p: Kernel, kind: int) -> None:
     """Once per control step: the automatic's shift decision and the lock-up command."""
     s, o = r.state, r.out
     cv = p.converter
     if kind == AUTOMATIC:
         a = p.automatic
         s.gear_time_s += dt
-        t_wot, t_mot = engine.curve_torques(curves, s.w1)
+        t_wot, t_mot = engine.curve_torques(p.engine_map, s.w1)
         demand_w = (t_mot + thr * (t_wot - t_mot)) * s.w1  # the power the accelerator asks for
         s.pedal += (demand_w - s.pedal) * lag_factor(dt, a.pedal_filter_s)
         if s.gear_time_s >= a.min_gear_time_s:
             up_w = max(demand_w, s.pedal)  # up only if both have the torque reserve
             down_w = demand_w if thr >= KICKDOWN else min(demand_w, s.pedal)  # down if both lack it
-            gear = automatic.next_gear(a, s.gear, s.w8, s.w1, up_w, down_w, curves)
+            gear = automatic.next_gear(a, s.gear, s.w8, s.w1, up_w, down_w, p.engine_map)
             if gear != s.gear:
                 s.gear = gear
                 s.ratio = a.ratio[gear - 1]
@@ -65,7 +63,7 @@ def controls(r: Kernel, thr: float, dt: float, p: Kernel, curves: np.ndarray, ki
 @jit
 def substep(
     r: Kernel, thr: float, brake_n: float, t_grade: float, h: float, gains: tuple[float, float, float],
-    p: Kernel, curves: np.ndarray, fuel: np.ndarray, kind: int,
+    p: Kernel, kind: int,
 ) -> None:  # fmt: skip
     """One implicit substep of the env row ``r`` with the automatic (``kind`` 1) or the CVT (2)."""
     s, b, o = r.state, r.book, r.out
@@ -75,9 +73,9 @@ def substep(
     # --- explicit parts and lagged coefficients --------------------------------------
     u = thr
     if kind == CVT:  # the accelerator demands a power; the engine's load makes it at its speed now
-        t_wot, t_mot = engine.curve_torques(curves, w1o)
+        t_wot, t_mot = engine.curve_torques(p.engine_map, w1o)
         u = cvt.engine_load(p.cvt, ek, thr, w1o, t_wot, t_mot)
-    load, t_drive, c_e, cut = engine.drive_torque(ek, curves, w1o, s.load, u, s.stalled, gains[0])
+    load, t_drive, c_e, cut = engine.drive_torque(ek, p.engine_map, w1o, s.load, u, s.stalled, gains[0])
     s.load = load
     s.lockup += ((1.0 if s.lockup_cmd else 0.0) - s.lockup) * gains[2]
     visc = thermal.viscosity_factor(p.thermal, s.oil_temp_k)
@@ -142,7 +140,7 @@ def substep(
 
     # --- slow states ---------------------------------------------------------------------
     thermal.book_oil(r, p.thermal, conv + lock + pump + spin + mesh + shift, h)
-    rate = engine.book_fuel_and_stall(r, ek, fuel, w1, t_e, cut, h)
+    rate = engine.book_fuel_and_stall(r, ek, p.engine_map, w1, t_e, cut, h)
 
     t_in = c_tc * (w1 - tr * wt) + c_lu * (w1 - wt)
     t8 = g * (tr * c_tc * (w1 - tr * wt) + c_lu * (w1 - wt) - c_sp * wt) - c_ms * w8

@@ -16,7 +16,7 @@ from hmv_gym.physics.automatic import automatic_kernel, start_gear
 from hmv_gym.physics.base import FieldView
 from hmv_gym.physics.converter import converter_kernel
 from hmv_gym.physics.cvt import cvt_kernel, target_ratio
-from hmv_gym.physics.engine import EngineMap, engine_kernel, load_engine_map, zero_torque_load
+from hmv_gym.physics.engine import EngineMap, engine_kernel, load_engine_map, zero_torque_loads
 from hmv_gym.physics.hydraulics import hydraulic_kernel
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 from hmv_gym.physics.params import PowertrainParams, load_params
@@ -41,19 +41,16 @@ def _inputs(name: str, value: np.ndarray | float, n: int, low: float, high: floa
 class KernelView:
     """Everything the compiled kernels read besides the env rows, built in one place.
 
-    ``params``: the parameter record (a one-element array of :data:`PARAMS_DTYPE`);
-    ``curves`` and ``fuel``: the engine map (:meth:`EngineMap.tables`).
+    ``params``: the parameter record (a one-element array of :data:`PARAMS_DTYPE`), the engine
+    map's tables inside it (field ``engine_map``, :meth:`EngineMap.kernel_record`).
     """
 
     params: np.ndarray
-    curves: np.ndarray
-    fuel: np.ndarray
 
 
 def kernel_view(params: PowertrainParams, engine_map: EngineMap) -> KernelView:
     """The kernels' view of ``params`` and ``engine_map``."""
-    curves, fuel = engine_map.tables()
-    return KernelView(kernel_params(params, engine_map), curves, fuel)
+    return KernelView(kernel_params(params, engine_map))
 
 
 def kernel_params(params: PowertrainParams, engine_map: EngineMap | None = None) -> np.ndarray:
@@ -76,6 +73,7 @@ def kernel_params(params: PowertrainParams, engine_map: EngineMap | None = None)
     rec["automatic"] = automatic_kernel(params.automatic)
     e = params.engine
     rec["cvt"] = cvt_kernel(params.cvt, engine_map, e.idle_speed_rad_s, e.rated_speed_rad_s)
+    rec["engine_map"] = engine_map.kernel_record()
     return rec
 
 
@@ -139,7 +137,6 @@ class Powertrain:
             w1 = np.maximum(p.engine.idle_speed_rad_s, p.variator.k * w8)
         else:
             w1 = self._reset_geared(idx, w8)
-        curves = self.kernel.curves
         s["w1"][idx] = w1
         s["wc"][idx] = 0.0
         s["w8"][idx] = w8
@@ -147,7 +144,7 @@ class Powertrain:
         s["p2"][idx] = 0.0
         s["q12"][idx] = 0.0
         s["t8"][idx] = 0.0
-        s["load"][idx] = [zero_torque_load(curves, float(w)) for w in w1]
+        s["load"][idx] = zero_torque_loads(self.kernel.params["engine_map"], np.ascontiguousarray(w1, dtype=np.float64))
         s["valve"][idx] = np.where(v0 > 0.0, 0.0, 1.0)
         s["oil_temp_k"][idx] = p.thermal.initial_temp_k
         s["stalled"][idx] = False
@@ -218,7 +215,7 @@ class Powertrain:
         u[:, 3] = grade
         kernel = step_kernel_parallel if self.n_envs >= PARALLEL_MIN_ENVS else step_kernel
         k = self.kernel
-        kernel(self.rows, u, k.params, k.curves, k.fuel, float(dt), self.substeps(dt))
+        kernel(self.rows, u, k.params, float(dt), self.substeps(dt))
         return self.book
 
     def substeps(self, dt: float) -> int:

@@ -162,10 +162,13 @@ def interp_in(table: np.ndarray, i: int, j: int, along_row: bool, n: int, vi: in
 
 
 @jit_inline
-def interp_grid(table: np.ndarray, x: float, y: float) -> float:
-    """:func:`interp2` on a bordered table: x axis ``table[1:, 0]``, y axis ``table[0, 1:]``, grid ``table[1:, 1:]``."""
-    i, tx = locate_in(table, 1, 0, False, table.shape[0] - 1, x)
-    j, ty = locate_in(table, 0, 1, True, table.shape[1] - 1, y)
+def interp_grid(table: np.ndarray, nx: int, ny: int, x: float, y: float) -> float:
+    """:func:`interp2` on a bordered table: x axis ``table[1:nx + 1, 0]``, y axis ``table[0, 1:ny + 1]``.
+
+    The grid is the block the two axes border, ``table[1:nx + 1, 1:ny + 1]``.
+    """
+    i, tx = locate_in(table, 1, 0, False, nx, x)
+    j, ty = locate_in(table, 0, 1, True, ny, y)
     g00 = table[i + 1, j + 1]
     g01 = table[i + 1, j + 2]
     g10 = table[i + 2, j + 1]

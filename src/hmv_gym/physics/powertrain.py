@@ -33,9 +33,9 @@ one pressure, p2 = p1.
 
 The kernels' data, each defined once here: ``ROW_DTYPE`` is one env's row
 (``state``, this step's energy ``book``, this step's outputs ``out``),
-``PARAMS_DTYPE`` the parameters (a one-element record array), and the
-engine map comes as the two arrays of :meth:`EngineMap.tables`. One compiled
-kernel loops over the envs; the single env is ``n_envs = 1``.
+``PARAMS_DTYPE`` the parameters, the engine map's tables included (a
+one-element record array). One compiled kernel loops over the envs; the single
+env is ``n_envs = 1``.
 """
 
 from __future__ import annotations
@@ -94,6 +94,7 @@ PARAMS_DTYPE = np.dtype(
         ("converter", ConverterKernel),
         ("automatic", AutomaticKernel),
         ("cvt", CvtKernel),
+        ("engine_map", engine.ENGINE_MAP_DTYPE),
     ]
 )
 """The kernels' view of every parameter: one record, a nested record per subsystem."""
@@ -198,7 +199,7 @@ def solve_unit(
 @jit
 def _substep(
     r: Kernel, thr: float, vcmd: float, brake_n: float, t_grade: float, h: float,
-    gains: tuple[float, float, float], p: Kernel, curves: np.ndarray, fuel: np.ndarray,
+    gains: tuple[float, float, float], p: Kernel,
 ) -> None:  # fmt: skip
     """One implicit substep of the env row ``r`` (state, book, outputs) with parameters ``p``.
 
@@ -213,7 +214,7 @@ def _substep(
     w1o, wco, w8o, p1o, p2o = s.w1, s.wc, s.w8, s.p1, s.p2
 
     # --- explicit parts and lagged coefficients --------------------------------------
-    load, t_drive, c_e, cut = engine.drive_torque(ek, curves, w1o, s.load, thr, s.stalled, gains[0])
+    load, t_drive, c_e, cut = engine.drive_torque(ek, p.engine_map, w1o, s.load, thr, s.stalled, gains[0])
     s.load = load
     s.valve += (vcmd - s.valve) * gains[1]
     visc = thermal.viscosity_factor(tk, s.oil_temp_k)
@@ -316,7 +317,7 @@ def _substep(
 
     # --- slow states ---------------------------------------------------------------------
     thermal.book_oil(r, tk, relief + v17 + ch + leak + makeup + machine + carrier, h)
-    rate = engine.book_fuel_and_stall(r, ek, fuel, w1, t_e, cut, h)
+    rate = engine.book_fuel_and_stall(r, ek, p.engine_map, w1, t_e, cut, h)
 
     s.w1, s.wc, s.w8, s.p1, s.p2 = w1, wc, w8, p1, p2
     s.q12 = q12
@@ -335,7 +336,7 @@ def _substep(
 @jit
 def step_env(
     r: Kernel, thr: float, vcmd: float, brake_n: float, grade: float, dt: float, n_sub: int,
-    p: Kernel, curves: np.ndarray, fuel: np.ndarray,
+    p: Kernel,
 ) -> None:  # fmt: skip
     """Advance the env row ``r`` by ``dt`` in ``n_sub`` substeps; its book is rewritten with the step's."""
     b, o = r.book, r.out
@@ -355,19 +356,18 @@ def step_env(
     kind = p.drivetrain
     if kind == 0:
         for _ in range(n_sub):
-            _substep(r, thr, vcmd, brake_n, t_grade, h, gains, p, curves, fuel)
+            _substep(r, thr, vcmd, brake_n, t_grade, h, gains, p)
     else:
-        geared.controls(r, thr, dt, p, curves, kind)
+        geared.controls(r, thr, dt, p, kind)
         for _ in range(n_sub):
-            geared.substep(r, thr, brake_n, t_grade, h, gains, p, curves, fuel, kind)
+            geared.substep(r, thr, brake_n, t_grade, h, gains, p, kind)
     close_book(b)
 
 
 # Two loops with distinct names: numba's disk cache is keyed by the function's name.
 @jit
 def step_kernel(
-    rows: np.ndarray, inputs: np.ndarray, params: np.ndarray, curves: np.ndarray, fuel: np.ndarray,
-    dt: float, n_sub: int,
+    rows: np.ndarray, inputs: np.ndarray, params: np.ndarray, dt: float, n_sub: int,
 ) -> None:  # fmt: skip
     """Advance every env row by ``dt``: the batched physics core (serial loop; small batches).
 
@@ -375,15 +375,14 @@ def step_kernel(
     """
     for i in range(rows.shape[0]):
         u = inputs[i]
-        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0], curves, fuel)
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0])
 
 
 @jit_parallel
 def step_kernel_parallel(
-    rows: np.ndarray, inputs: np.ndarray, params: np.ndarray, curves: np.ndarray, fuel: np.ndarray,
-    dt: float, n_sub: int,
+    rows: np.ndarray, inputs: np.ndarray, params: np.ndarray, dt: float, n_sub: int,
 ) -> None:  # fmt: skip
     """The same as :func:`step_kernel`, its loop over the envs spread over the cores."""
     for i in numba.prange(rows.shape[0]):
         u = inputs[i]
-        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0], curves, fuel)
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0])
