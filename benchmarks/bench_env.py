@@ -29,6 +29,7 @@ import platform
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -93,6 +94,20 @@ def vector_rate(env: gym.vector.VectorEnv, seconds: float) -> float:
         elapsed = time.perf_counter() - start
         if elapsed >= seconds:
             return steps / elapsed
+
+
+def paired(ours: Callable[[float], float], theirs: Callable[[float], float], seconds: float,
+           rounds: int = 6) -> tuple[float, float]:  # fmt: skip
+    """Two rates measured in turns, ``rounds`` rounds of ``seconds / rounds`` each; each keeps its best round.
+
+    This machine's speed drifts by tens of percent over seconds (a shared VM): measured in turns,
+    both sides see the same drift, and the best round is the least disturbed one.
+    """
+    best_ours = best_theirs = 0.0
+    for _ in range(rounds):
+        best_ours = max(best_ours, ours(seconds / rounds))
+        best_theirs = max(best_theirs, theirs(seconds / rounds))
+    return best_ours, best_theirs
 
 
 def whole_drive(cycle: str, repeats: int = 5) -> tuple[float, int]:
@@ -199,7 +214,7 @@ def profile() -> list[str]:
     parse = step = info = made = unwrapped = math.inf
     for _ in range(5):
         parse = min(parse, per_call_us(lambda: parse_action(action), calls, 1))
-        step = min(step, per_call_us(lambda: b.step(thr, valve, active), calls, 1))
+        step = min(step, per_call_us(b.step_all, calls, 1))
         info = min(info, per_call_us(lambda: b.step_info(0), calls, 1))
         made = min(made, env_step_us(made_env, action, calls, 1))
         unwrapped = min(unwrapped, env_step_us(bare_env, action, calls, 1))
@@ -210,7 +225,7 @@ def profile() -> list[str]:
         "| piece | µs per step |",
         "|---|---:|",
         f"| action validation (`parse_action`) | {parse:.2f} |",
-        f"| compiled control step (`DriveBatch.step`, {b.n_sub} substeps, n_envs = 1) | {step:.2f} |",
+        f"| compiled control step (`DriveBatch.step_all`, {b.n_sub} substeps, n_envs = 1) | {step:.2f} |",
         f"| building `info` (`DriveBatch.step_info`) | {info:.2f} |",
         f"| the rest of `HMVariatorEnv.step` (observation copy, bookkeeping) | {unwrapped - parse - step - info:.2f} |",
         f"| gymnasium's wrappers added by `gym.make` | {made - unwrapped:.2f} |",
@@ -250,16 +265,21 @@ def main(argv: list[str] | None = None) -> int:
     single_rate(gym.make("HMVariator-v0"), 0.2)
     vector_rate(gym.make_vec("HMVariator-v0", num_envs=2, vectorization_mode="vector_entry_point"), 0.2)
 
-    cart = single_rate(gym.make("CartPole-v1"), sec)
-    made = single_rate(gym.make("HMVariator-v0"), sec)
-    unwrapped = single_rate(gym.make("HMVariator-v0").unwrapped, sec)
-    rows.append(('gym.make("HMVariator-v0"), random actions', made, cart))
-    rows.append(("HMVariatorEnv unwrapped, random actions", unwrapped, cart))
+    cart_env = gym.make("CartPole-v1")
+    for label, env in (
+        ('gym.make("HMVariator-v0"), random actions', gym.make("HMVariator-v0")),
+        ("HMVariatorEnv unwrapped, random actions", gym.make("HMVariator-v0").unwrapped),
+    ):
+        ours, cart = paired(lambda s, e=env: single_rate(e, s), lambda s: single_rate(cart_env, s), sec)
+        rows.append((label, ours, cart))
     env = gym.make("HMVariator-v0")
-    rows.append(('gym.make("HMVariator-v0"), passive driver', single_rate(env, sec, PassiveDriver.for_env(env)), cart))
+    driver = PassiveDriver.for_env(env)
+    ours, cart = paired(lambda s: single_rate(env, s, driver), lambda s: single_rate(cart_env, s), sec)
+    rows.append(('gym.make("HMVariator-v0"), passive driver', ours, cart))
     for n in VECTOR_SIZES:
-        ours = vector_rate(gym.make_vec("HMVariator-v0", num_envs=n, vectorization_mode="vector_entry_point"), sec)
-        theirs = vector_rate(gym.make_vec("CartPole-v1", num_envs=n, vectorization_mode="vector_entry_point"), sec)
+        hmv = gym.make_vec("HMVariator-v0", num_envs=n, vectorization_mode="vector_entry_point")
+        pole = gym.make_vec("CartPole-v1", num_envs=n, vectorization_mode="vector_entry_point")
+        ours, theirs = paired(lambda s, e=hmv: vector_rate(e, s), lambda s, e=pole: vector_rate(e, s), sec)
         rows.append((f"vector env, N = {n}, random actions", ours, theirs))
         print(f"N = {n}: {ours:,.0f} vs CartPole {theirs:,.0f}", file=sys.stderr)
     drives = {c: whole_drive(c) for c in ("udds", "wltc_3b")}
@@ -275,7 +295,9 @@ def main(argv: list[str] | None = None) -> int:
         f"- commit `{commit()}`, {datetime.now(timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
         f"- machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
         f"numpy {np.__version__}, gymnasium {gym.__version__}, numba threads {threads}",
-        f"- each row measured for {sec:g} s in the same run; random actions are uniform in the action box,",
+        f"- each row measured for {sec:g} s a side in the same run, HMVariator-v0 and CartPole-v1 taking turns in six",
+        "  rounds, each side its best round (this VM's speed drifts by tens of percent over seconds);",
+        "  random actions are uniform in the action box,",
         "  episodes reset as they end (with random valve-17 commands the engine often stalls, so resets are",
         "  frequent; the passive-driver row is a load that drives the cycle).",
         "",

@@ -13,6 +13,7 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+import numba
 import numpy as np
 
 from hmv_gym import cycles as cycles_mod
@@ -96,6 +97,7 @@ class DriveBatch:
         state = self.__dict__.copy()
         del state["_step_args"]
         del state["_kernel"]
+        del state["_step_all"]
         return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
@@ -117,6 +119,7 @@ class DriveBatch:
             raise ValueError("cycle: expected a cycle or a non-empty list of cycles")
         self.cycles = [cycles_mod.load(c) for c in items]
         self.env_cycle = np.arange(self.n_envs) % len(self.cycles)
+        self._start_speed = np.array([c.speed_mps[0] for c in self.cycles])[self.env_cycle]  # m/s, per env
         self._table, self._index = cycle_table(self.cycles, [self._standing_cost(c) for c in self.cycles])
         self._bind()
 
@@ -140,8 +143,7 @@ class DriveBatch:
         idx = np.flatnonzero(mask)
         self.episodes[idx] = np.zeros((), dtype=EPISODE_DTYPE)
         self.episodes["cycle"][idx] = self.env_cycle[idx]
-        v0 = np.array([self.cycles[c].speed_mps[0] for c in self.env_cycle])
-        self.pt.reset(mask, speed_m_s=v0)
+        self.pt.reset(mask, speed_m_s=self._start_speed)
         start_kernel(mask, self.episodes, self.pt.rows, self._table, self._index, self._k_ep, self.obs)
 
     def _bind(self) -> None:
@@ -152,12 +154,20 @@ class DriveBatch:
         self._step_args = (
             self.controls, pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs, self.info,
         )  # fmt: skip
+        # The compiled step for exactly these arguments' types: calling it skips numba's dispatch on
+        # the types (about 1 µs of the single env's step). Only for arrays the batch owns.
+        self._all_active = np.ones(self.n_envs, dtype=np.bool_)
+        self._step_all = self._kernel.compile(tuple(numba.typeof(a) for a in (self._all_active, *self._step_args)))
 
     def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:
         """One control step of the active envs; inputs are float64 arrays in [0, 1], shape (n_envs,)."""
         self.controls[:, 0] = throttle
         self.controls[:, 1] = valve
         self._kernel(active, *self._step_args)
+
+    def step_all(self) -> None:
+        """One control step of every env with the controls already written into ``self.controls``."""
+        self._step_all(self._all_active, *self._step_args)
 
     def step_controls(self, active: np.ndarray) -> None:
         """One control step of the active envs with the controls already written into ``self.controls``."""

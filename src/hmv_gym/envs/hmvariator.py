@@ -173,7 +173,6 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         self.action_space = spec.action_space()
         self.observation_space = spec.observation_space()
         self._controls = self.batch.controls
-        self._active = np.ones(1, dtype=np.bool_)
         self._clipped = 0
         self._needs_reset = True
         self._history: list[tuple[float, ...]] = []
@@ -210,7 +209,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         self._controls[0, 0] = throttle
         self._controls[0, 1] = valve
         b = self.batch
-        b.step_controls(self._active)
+        b.step_all()
         values = b.info[0].tolist()
         terminated = values[TERMINATED_AT] > 0.0
         info = info_from_values(values)

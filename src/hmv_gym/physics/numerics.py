@@ -94,6 +94,8 @@ def secant_tanh(x: float, scale: float) -> float:
     z = x / scale
     if abs(z) < 1.0e-4:
         return (1.0 - z * z / 3.0) / scale
+    if abs(z) >= 20.0:  # tanh(z) is +-1.0 to the last bit from |z| = 19.06 on: the same result, no libm call
+        return 1.0 / abs(x)
     return math.tanh(z) / x
 
 
