@@ -13,6 +13,9 @@ from gymnasium.utils.env_checker import check_env
 import hmv_gym  # noqa: F401
 from hmv_gym.baselines import PassiveDriver
 from hmv_gym.envs import HMVariatorEnv, HMVariatorVectorEnv
+from hmv_gym.envs.info import INFO_WIDTH, SCALARS, info_from_values
+from hmv_gym.envs.spec import REWARD_PARTS
+from hmv_gym.physics.energy import BOOK_NAMES
 
 
 def _random_actions(seed: int, n: int, shape=(2,)) -> np.ndarray:
@@ -328,3 +331,16 @@ def test_excuse_full_throttle_waives_the_band_penalty_only_behind_at_full_thrott
     assert waived > 0
     assert waived * 0.1 <= summary["time_outside_band_total_s"] - summary["time_outside_band_s"] + 1e-9
     assert excused["episode_summary"]["time_outside_band_s"] == summary["time_outside_band_s"]
+
+
+def test_info_keys_follow_the_layout() -> None:
+    """``info`` is written out key by key for speed: its keys and values follow the info row's layout."""
+    values = [float(k) for k in range(INFO_WIDTH)]
+    info = info_from_values(values)
+    assert list(info)[: len(SCALARS)] == list(SCALARS)
+    assert [info[k] for k in SCALARS] == values[: len(SCALARS)]
+    assert list(info["energy"].values()) == values[len(SCALARS) : len(SCALARS) + len(BOOK_NAMES)]
+    assert list(info["reward_parts"]) == list(REWARD_PARTS)
+    assert info["reward_parts"]["fuel"] == values[len(SCALARS) + len(BOOK_NAMES)]
+    assert info["stalled"] is True  # its slot holds a non-zero value here
+    assert set(info) == {*SCALARS, "energy", "stalled", "reward_parts"}

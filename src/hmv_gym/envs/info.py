@@ -102,9 +102,26 @@ def gather(r: Kernel, ep: Kernel, r_over_i: float, out: np.ndarray) -> None:
 
 
 def info_from_values(v: list[float]) -> dict[str, Any]:
-    """The ``info`` dict of one env's step from its info row as a list (see :func:`gather`)."""
-    info: dict[str, Any] = dict(zip(SCALARS, v, strict=False))  # the first len(SCALARS) values
-    info["energy"] = RecordMapping(BOOK_NAMES, v, _N_SCALARS)
-    info["stalled"] = v[STALLED_AT] > 0.0
-    info["reward_parts"] = RecordMapping(REWARD_PARTS, v, _N_SCALARS + _N_BOOK)
-    return info
+    """The ``info`` dict of one env's step from its info row as a list (see :func:`gather`).
+
+    Written out as one dict display, in SCALARS order (``test_info_keys_follow_the_layout``): it
+    builds in half the time of ``dict(zip(SCALARS, v))``, and the single env builds one every step.
+    """
+    return {
+        "fuel_g": v[0],
+        "speed_mps": v[1],
+        "ref_speed_mps": v[2],
+        "engine_speed_rad_s": v[3],
+        "carrier_speed_rad_s": v[4],
+        "output_speed_rad_s": v[5],
+        "p1_pa": v[6],
+        "p2_pa": v[7],
+        "oil_temp_c": v[8],
+        "throttle": v[9],
+        "valve": v[10],
+        "brake_n": v[11],
+        "engine_torque_nm": v[12],
+        "energy": RecordMapping(BOOK_NAMES, v, _N_SCALARS),
+        "stalled": v[STALLED_AT] > 0.0,
+        "reward_parts": RecordMapping(REWARD_PARTS, v, _N_SCALARS + _N_BOOK),
+    }

@@ -138,8 +138,7 @@ def action_error(env_id: str, action: Any, problem: str) -> ValueError:
 def parse_action(action: Any, env_id: str = "HMVariator-v0") -> tuple[float, float, int]:
     """Validate one action; returns ``(throttle, valve)`` in [0, 1] and how many entries were clipped."""
     if type(action) is np.ndarray and action.shape == (ACTION_DIM,) and action.dtype.kind == "f":
-        a0 = float(action[0])
-        a1 = float(action[1])
+        a0, a1 = action.tolist()
     else:
         if isinstance(action, (str, bytes)):
             raise action_error(env_id, action, "is a string")
