@@ -154,10 +154,8 @@ class DriveBatch:
         self._step_args = (
             self.controls, pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs, self.info,
         )  # fmt: skip
-        # The compiled step for exactly these arguments' types: calling it skips numba's dispatch on
-        # the types (about 1 µs of the single env's step). Only for arrays the batch owns.
         self._all_active = np.ones(self.n_envs, dtype=np.bool_)
-        self._step_all = self._kernel.compile(tuple(numba.typeof(a) for a in (self._all_active, *self._step_args)))
+        self._step_all: Any = None  # the compiled step's entry point, resolved at the first step_all()
 
     def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:
         """One control step of the active envs; inputs are float64 arrays in [0, 1], shape (n_envs,)."""
@@ -166,7 +164,14 @@ class DriveBatch:
         self._kernel(active, *self._step_args)
 
     def step_all(self) -> None:
-        """One control step of every env with the controls already written into ``self.controls``."""
+        """One control step of every env with the controls already written into ``self.controls``.
+
+        Calls the compiled step's entry point for exactly these arguments' types, which skips
+        numba's dispatch on the types (about 1 µs of the single env's step); only for arrays the
+        batch owns and never replaces.
+        """
+        if self._step_all is None:
+            self._step_all = self._kernel.compile(tuple(numba.typeof(a) for a in (self._all_active, *self._step_args)))
         self._step_all(self._all_active, *self._step_args)
 
     def step_controls(self, active: np.ndarray) -> None:

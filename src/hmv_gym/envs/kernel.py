@@ -40,7 +40,7 @@ from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, j2951_flush, j29
 from hmv_gym.physics import base
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_DTYPE, add_book
-from hmv_gym.physics.numerics import interp_in, jit, jit_inline, jit_parallel, locate_in
+from hmv_gym.physics.numerics import interp_in, jit, jit_parallel, locate_in
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.physics.powertrain import step_env
 
@@ -122,7 +122,7 @@ def cycle_table(cycles: list, rest: list[np.ndarray]) -> tuple[np.ndarray, np.nd
 # --- the cycle trace ---------------------------------------------------------------------------
 
 
-@jit_inline
+@jit
 def trace_at(table: np.ndarray, index: np.ndarray, c: int, col: int, t: float) -> float:
     """Column ``col`` of cycle ``c`` at time ``t`` (linear, held at the ends)."""
     off, n = index[c, 0], index[c, 1]

@@ -29,7 +29,7 @@ import numpy as np
 
 from hmv_gym.csvio import read_numeric_csv, require_columns
 from hmv_gym.physics import base
-from hmv_gym.physics.numerics import interp2, interp_grid, interp_in, jit, jit_inline, secant_tanh
+from hmv_gym.physics.numerics import interp2, interp_grid, interp_in, jit, secant_tanh
 from hmv_gym.units import G_S_TO_KG_S, GASOLINE_LHV_J_KG, RPM_TO_RAD_S, rpm
 
 BUILTIN_FUEL_MAP = "engine_2l0_na_fuel.csv"
@@ -292,14 +292,14 @@ def drive_torque(
     return load_new, t_drive, c_friction, cut
 
 
-@jit_inline
+@jit
 def curve_torques(m: base.Kernel, w1: float) -> tuple[float, float]:
     """Wide-open-throttle and motoring torque (N·m) at ``w1`` from the map record ``m``."""
     c, n = m.curves, m.n_curve
     return interp_in(c, 0, 0, True, n, 1, 0, w1), interp_in(c, 0, 0, True, n, 2, 0, w1)
 
 
-@jit_inline
+@jit
 def fuel_rate(m: base.Kernel, w1: float, torque: float, cut: bool) -> float:
     """Fuel mass flow (kg/s) at speed ``w1`` and brake torque ``torque`` from the map record ``m``; zero when cut."""
     if cut or w1 <= 0.0:

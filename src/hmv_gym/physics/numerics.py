@@ -76,7 +76,12 @@ jit = numba.njit(cache=True, nogil=True)
 jit_parallel = numba.njit(cache=True, nogil=True, parallel=True)
 """The same kernel body compiled to run its ``prange`` loop over the envs on every core."""
 jit_inline = numba.njit(cache=True, nogil=True, inline="always")
-"""A small helper compiled into each caller (the table lookups of the substep)."""
+"""A small helper compiled into each caller: only the table lookups below, where it pays.
+
+Inlined by numba, not left to LLVM, they make the serial episode step 13 % faster (300 against
+344 ns per env-substep); inlining the solve, the engine laws and the trace lookups as well gained
+another 8 % and doubled the first run's compile time (38 s against 18 s), so they are not.
+"""
 
 PARALLEL_MIN_ENVS = 256
 """Batches this large use the parallel kernels; smaller ones the serial (thread start-up costs ~10 us)."""

@@ -49,7 +49,7 @@ from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.converter import ConverterKernel
 from hmv_gym.physics.cvt import CvtKernel
 from hmv_gym.physics.energy import BOOK_DTYPE, clear_book, close_book
-from hmv_gym.physics.numerics import jit, jit_inline, jit_parallel, lag_factor
+from hmv_gym.physics.numerics import jit, jit_parallel, lag_factor
 
 STATE_DTYPE = np.dtype(
     [
@@ -122,7 +122,7 @@ ROW_DTYPE = np.dtype([("state", STATE_DTYPE), ("book", BOOK_DTYPE), ("out", OUT_
 """One env's row of the physics core: its state, the energy book of its last step, its last outputs."""
 
 
-@jit_inline
+@jit
 def _mech_solve(
     fw: bool, m00: float, m01: float, m11: float, m12: float, m22: float, d1: float, d2: float, l1: float,
     l2: float, b0: float, b1: float, b2: float,
@@ -140,7 +140,7 @@ def _mech_solve(
     return b0 / m00 - l1 * x1, x1, x2
 
 
-@jit_inline
+@jit
 def solve_unit(
     fw: bool, m1: bool, m2: bool, rigid: bool, m00: float, m01: float, m11: float, m12: float, m22: float,
     r0: float, r1: float, r2: float, a: float, dm: float, n1: float, n2: float, g: float, rh1: float, rh2: float,
