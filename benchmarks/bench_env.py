@@ -284,6 +284,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"N = {n}: {ours:,.0f} vs CartPole {theirs:,.0f}", file=sys.stderr)
     drives = {c: whole_drive(c) for c in ("udds", "wltc_3b")}
     fastsim_s = fastsim_udds()
+    ppo_env_share()  # warm-up: the first run loads the training path's compiled kernels from numba's cache
     share, ppo_wall, ppo_steps = ppo_env_share()
 
     threads = os.environ.get("NUMBA_NUM_THREADS", "-")
@@ -329,7 +330,7 @@ def main(argv: list[str] | None = None) -> int:
         f"| passive UDDS drive vs FASTSim 3.1 2012 Ford Fusion over UDDS | {udds_s * 1e3:.1f} ms vs {fastsim_text}: "
         f"{(fastsim_s / udds_s) if fastsim_s else float('nan'):.2f}x | >= 0.25x |",
         f"| env share of PPO training wall time ({ppo_steps:,} steps of `configs/ppo/hmvariator.yaml`, "
-        f"{ppo_wall:.1f} s wall) | {100 * share:.1f} % | <= 10 % |",
+        f"{ppo_wall:.1f} s wall, after a warm-up run) | {100 * share:.1f} % | <= 10 % |",
         "",
         *profile(),
         "",

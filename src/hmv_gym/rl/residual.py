@@ -24,6 +24,7 @@ on the leaderboard.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -31,7 +32,30 @@ import numpy as np
 
 from hmv_gym.baselines import PassiveDriver
 from hmv_gym.envs import spec
+from hmv_gym.envs.spec import SPEED_SCALE_M_S, Obs, action_to_control
+from hmv_gym.physics.numerics import jit
 from hmv_gym.units import KMH_TO_M_S, RAD_S_TO_RPM
+
+
+@jit
+def _combine(
+    passive: np.ndarray, agent: np.ndarray, obs: np.ndarray, throttle_scale: float, valve_scale: float,
+    w_max: float, guard_rpm: float, catch_up_m_s: float, throttle: np.ndarray, valve: np.ndarray,
+) -> None:  # fmt: skip
+    """:meth:`Residual.combine` for a batch, in one compiled call: writes ``throttle`` and ``valve``.
+
+    ``passive``: the passive driver's actions (n, 2); ``agent``: the agent's, clipped to the box;
+    ``guard_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the two guards off.
+    """
+    for i in range(passive.shape[0]):
+        u = action_to_control(passive[i, 0])[0]
+        v = action_to_control(passive[i, 1])[0]
+        throttle[i] = min(max(u + throttle_scale * agent[i, 0], 0.0), 1.0)
+        valve[i] = min(max(v + valve_scale * agent[i, 1], 0.0), 1.0)
+        if obs[i, Obs.engine_speed] * w_max * RAD_S_TO_RPM < guard_rpm:
+            valve[i] = 1.0
+        if obs[i, Obs.ref_speed_now] * SPEED_SCALE_M_S - obs[i, Obs.speed] * SPEED_SCALE_M_S > catch_up_m_s:
+            throttle[i] = 1.0
 
 
 @dataclass
@@ -75,15 +99,13 @@ class Residual:
         ``agent_action`` (n, 2) is the agent's action already clipped to the action box.
         """
         assert self._driver is not None, "Residual.bind() first"
-        u, v, _ = spec.actions_to_controls(self._driver(obs).reshape(-1, 2))
-        a = np.asarray(agent_action, dtype=np.float64).reshape(-1, 2)
-        throttle = np.clip(u + self.throttle_scale * a[:, 0], 0.0, 1.0)
-        valve = np.clip(v + self.valve_scale * a[:, 1], 0.0, 1.0)
-        o = np.asarray(obs, dtype=np.float64).reshape(-1, spec.OBS_DIM)
-        if self.stall_guard_rpm is not None:
-            rpm = o[:, spec.Obs.engine_speed] * self._w_max * RAD_S_TO_RPM
-            valve = np.where(rpm < self.stall_guard_rpm, 1.0, valve)
-        if self.catch_up_kmh is not None:
-            lag = o[:, spec.Obs.ref_speed_now] * spec.SPEED_SCALE_M_S - o[:, spec.Obs.speed] * spec.SPEED_SCALE_M_S
-            throttle = np.where(lag > self.catch_up_kmh * KMH_TO_M_S, 1.0, throttle)
+        passive = np.ascontiguousarray(self._driver(obs), dtype=np.float64).reshape(-1, 2)
+        a = np.ascontiguousarray(agent_action, dtype=np.float64).reshape(-1, 2)
+        o = np.ascontiguousarray(obs, dtype=np.float64).reshape(-1, spec.OBS_DIM)
+        throttle = np.empty(passive.shape[0])
+        valve = np.empty(passive.shape[0])
+        guard = -math.inf if self.stall_guard_rpm is None else float(self.stall_guard_rpm)
+        catch_up = math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S
+        _combine(passive, a, o, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard, catch_up,
+                 throttle, valve)  # fmt: skip
         return throttle, valve
