@@ -139,8 +139,11 @@ def fastsim_udds(repeats: int = 5) -> float | None:
     return best
 
 
-def ppo_env_share() -> tuple[float, float, int]:
-    """Env share of the wall time of two PPO rollouts and updates with the default config; (share, wall, steps)."""
+def ppo_env_share(rollouts: int = 8) -> tuple[float, float, int]:
+    """Env share of the wall time of ``rollouts`` PPO rollouts and updates (default config): (share, wall, steps).
+
+    Eight, not two: the env's part of a two-rollout run (0.1 s) moved by +-1.5 points from run to run.
+    """
     import dataclasses
     import tempfile
 
@@ -150,7 +153,7 @@ def ppo_env_share() -> tuple[float, float, int]:
     from hmv_gym.rl.train import train
 
     cfg = load_ppo_config(ROOT / "configs" / "ppo" / "hmvariator.yaml")
-    steps = 2 * cfg.n_envs * cfg.n_steps
+    steps = rollouts * cfg.n_envs * cfg.n_steps
     cfg = dataclasses.replace(cfg, n_timesteps=steps)
     with tempfile.TemporaryDirectory() as tmp:
         run = train(cfg, Path(tmp) / "run", seed=0, argv=["bench_env.py"], progress=False)
@@ -284,7 +287,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"N = {n}: {ours:,.0f} vs CartPole {theirs:,.0f}", file=sys.stderr)
     drives = {c: whole_drive(c) for c in ("udds", "wltc_3b")}
     fastsim_s = fastsim_udds()
-    ppo_env_share()  # warm-up: the first run loads the training path's compiled kernels from numba's cache
+    ppo_env_share(1)  # warm-up: the first run loads the training path's compiled kernels from numba's cache
     share, ppo_wall, ppo_steps = ppo_env_share()
 
     threads = os.environ.get("NUMBA_NUM_THREADS", "-")
