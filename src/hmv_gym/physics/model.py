@@ -12,15 +12,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hmv_gym.physics.automatic import automatic_kernel, start_gear
+from hmv_gym.physics.automatic import automatic_kernel
 from hmv_gym.physics.base import FieldView
 from hmv_gym.physics.converter import converter_kernel
-from hmv_gym.physics.cvt import cvt_kernel, target_ratio
-from hmv_gym.physics.engine import EngineMap, engine_kernel, load_engine_map, zero_torque_loads
+from hmv_gym.physics.cvt import cvt_kernel
+from hmv_gym.physics.engine import EngineMap, engine_kernel, load_engine_map
 from hmv_gym.physics.hydraulics import hydraulic_kernel
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 from hmv_gym.physics.params import PowertrainParams, load_params
-from hmv_gym.physics.powertrain import OUT_DTYPE, PARAMS_DTYPE, ROW_DTYPE, step_kernel, step_kernel_parallel
+from hmv_gym.physics.powertrain import PARAMS_DTYPE, ROW_DTYPE, reset_kernel, step_kernel, step_kernel_parallel
 from hmv_gym.physics.thermal import thermal_kernel
 from hmv_gym.physics.variator import variator_kernel
 from hmv_gym.physics.vehicle import vehicle_kernel
@@ -112,76 +112,21 @@ class Powertrain:
     out = FieldView("rows", "out", "The outputs of every env's last step (a view of ``rows``).")
 
     def reset(self, mask: np.ndarray | None = None, speed_m_s: np.ndarray | float = 0.0) -> None:
-        """Put the envs in ``mask`` (all by default) at idle, valve 17 open, car at ``speed_m_s``.
+        """Put the envs in ``mask`` (all by default) at their start, the car at ``speed_m_s`` (m/s).
 
-        A moving start (a cycle that starts with the car moving) sets the
-        output speed and puts the engine where the held carrier puts it, or at
-        idle if that is higher, with valve 17 shut.
+        At rest: engine at idle, valve 17 open. A moving start (a cycle that starts with the car
+        moving) sets the output speed and puts the engine where the held carrier puts it (or the
+        reference drivetrain's gear or belt), or at idle if that is higher, with valve 17 shut; one
+        compiled call (:func:`~hmv_gym.physics.powertrain.reset_kernel`).
         """
-        p = self.params
-        idx = np.arange(self.n_envs) if mask is None else np.flatnonzero(mask)
-        v0 = np.broadcast_to(np.asarray(speed_m_s, dtype=np.float64), (self.n_envs,))[idx]
-        if np.any(~np.isfinite(v0)) or np.any(v0 < 0.0):
+        n = self.n_envs
+        chosen = np.ones(n, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
+        if chosen.shape != (n,):
+            raise ValueError(f"Powertrain.reset: mask has shape {chosen.shape}, expected ({n},)")
+        v0 = np.ascontiguousarray(np.broadcast_to(np.asarray(speed_m_s, dtype=np.float64), (n,)))
+        if np.any(~np.isfinite(v0[chosen])) or np.any(v0[chosen] < 0.0):
             raise ValueError(f"Powertrain.reset: speed_m_s = {speed_m_s!r}, expected finite values >= 0")
-        w8 = v0 / p.vehicle.speed_per_output_rad_s
-        s = self.state
-        s["gear"][idx] = 1
-        s["gear_time_s"][idx] = 0.0
-        s["pedal"][idx] = 0.0
-        s["shifting"][idx] = False
-        s["lockup"][idx] = 0.0
-        s["lockup_cmd"][idx] = False
-        if p.drivetrain == "variator":
-            s["ratio"][idx] = p.variator.k
-            s["wt"][idx] = 0.0
-            w1 = np.maximum(p.engine.idle_speed_rad_s, p.variator.k * w8)
-        else:
-            w1 = self._reset_geared(idx, w8)
-        s["w1"][idx] = w1
-        s["wc"][idx] = 0.0
-        s["w8"][idx] = w8
-        s["p1"][idx] = 0.0
-        s["p2"][idx] = 0.0
-        s["q12"][idx] = 0.0
-        s["t8"][idx] = 0.0
-        s["load"][idx] = zero_torque_loads(self.kernel.params["engine_map"], np.ascontiguousarray(w1, dtype=np.float64))
-        s["valve"][idx] = np.where(v0 > 0.0, 0.0, 1.0)
-        s["oil_temp_k"][idx] = p.thermal.initial_temp_k
-        s["stalled"][idx] = False
-        s["fw_locked"][idx] = True
-        s["relief_on"][idx] = False
-        s["mu1_on"][idx] = False
-        s["mu2_on"][idx] = False
-        self.out[idx] = np.zeros((), dtype=OUT_DTYPE)
-
-    def _reset_geared(self, idx: np.ndarray, w8: np.ndarray) -> np.ndarray:
-        """Start state of the automatic or the CVT; returns the engine speeds.
-
-        At rest: first gear (the CVT at its launch ratio), turbine held, engine at idle. Moving:
-        the automatic in the highest gear above its closed-throttle line, the CVT at its coasting
-        ratio, the lock-up clutch applied where its schedule allows it, the engine at the turbine's speed.
-        """
-        p = self.params
-        rec = self.kernel.params[0]
-        s = self.state
-        idle = p.engine.idle_speed_rad_s
-        lockup_on = p.converter.lockup_on_rpm * np.pi / 30.0
-        for i, w in zip(idx, w8, strict=True):
-            if p.drivetrain == "automatic":
-                gear = start_gear(rec["automatic"], float(w)) if w > 0.0 else 1
-                ratio = p.automatic.gear_ratios[gear - 1]
-                allowed = gear >= p.automatic.lockup_min_gear
-            else:
-                gear = 1
-                ratio = target_ratio(rec["cvt"], 0.0, float(w)) if w > 0.0 else p.cvt.ratio_max
-                allowed = True
-            s["gear"][i] = gear
-            s["ratio"][i] = ratio
-            s["wt"][i] = ratio * w
-            locked = bool(allowed and ratio * w > lockup_on)
-            s["lockup_cmd"][i] = locked
-            s["lockup"][i] = 1.0 if locked else 0.0
-        return np.maximum(idle, s["wt"][idx])
+        reset_kernel(self.rows, chosen, v0, self.kernel.params)
 
     def step(
         self,

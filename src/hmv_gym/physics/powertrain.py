@@ -42,8 +42,9 @@ from __future__ import annotations
 
 import numba
 import numpy as np
+from numba import literal_unroll
 
-from hmv_gym.physics import engine, geared, hydraulics, thermal, variator, vehicle
+from hmv_gym.physics import automatic, cvt, engine, geared, hydraulics, thermal, variator, vehicle
 from hmv_gym.physics.automatic import AutomaticKernel
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.converter import ConverterKernel
@@ -117,6 +118,8 @@ OUT_DTYPE = np.dtype(
         ("shifts", np.int64),  # gear changes of the automatic during this step
     ]
 )
+
+OUT_NAMES = tuple(OUT_DTYPE.names or ())
 
 ROW_DTYPE = np.dtype([("state", STATE_DTYPE), ("book", BOOK_DTYPE), ("out", OUT_DTYPE)])
 """One env's row of the physics core: its state, the energy book of its last step, its last outputs."""
@@ -362,6 +365,71 @@ def step_env(
         for _ in range(n_sub):
             geared.substep(r, thr, brake_n, t_grade, h, gains, p, kind)
     close_book(b)
+
+
+@jit
+def reset_kernel(rows: np.ndarray, mask: np.ndarray, speed_m_s: np.ndarray, params: np.ndarray) -> None:
+    """Put the env rows in ``mask`` at their start: at rest or moving at ``speed_m_s[i]`` (m/s, >= 0).
+
+    At rest: engine at idle, valve 17 open, first gear (the CVT at its launch ratio), turbine held.
+    Moving: the output at that speed, the engine where the held carrier puts it (the variator) or at
+    the turbine's speed (the automatic in the highest gear above its closed-throttle line, the CVT at
+    its coasting ratio, the lock-up applied where its schedule allows it), idle at least, valve 17
+    shut. The engine load gives zero brake torque; the outputs are cleared, the book is left.
+    """
+    p = params[0]
+    kind = p.drivetrain
+    idle = p.engine.idle_speed_rad_s
+    for i in range(rows.shape[0]):
+        if not mask[i]:
+            continue
+        s, o = rows[i].state, rows[i].out
+        v0 = speed_m_s[i]
+        w8 = v0 / p.vehicle.r_over_i
+        s.gear = 1
+        s.gear_time_s = 0.0
+        s.pedal = 0.0
+        s.shifting = False
+        s.lockup = 0.0
+        s.lockup_cmd = False
+        if kind == 0:
+            s.ratio = p.variator.k
+            s.wt = 0.0
+            w1 = max(idle, p.variator.k * w8)
+        else:
+            if kind == geared.AUTOMATIC:
+                gear = automatic.start_gear(p.automatic, w8) if w8 > 0.0 else 1
+                ratio = p.automatic.ratio[gear - 1]
+                allowed = gear >= p.automatic.lockup_min_gear
+            else:
+                gear = 1
+                ratio = cvt.target_ratio(p.cvt, 0.0, w8) if w8 > 0.0 else p.cvt.ratio_max
+                allowed = True
+            s.gear = gear
+            s.ratio = ratio
+            s.wt = ratio * w8
+            locked = allowed and ratio * w8 > p.converter.lockup_on_rad_s
+            s.lockup_cmd = locked
+            s.lockup = 1.0 if locked else 0.0
+            w1 = max(idle, s.wt)
+        s.w1 = w1
+        s.wc = 0.0
+        s.w8 = w8
+        s.p1 = 0.0
+        s.p2 = 0.0
+        s.q12 = 0.0
+        s.t8 = 0.0
+        t_wot, t_mot = engine.curve_torques(p.engine_map, w1)
+        s.load = -t_mot / (t_wot - t_mot)
+        s.valve = 0.0 if v0 > 0.0 else 1.0
+        s.oil_temp_k = p.thermal.initial_temp_k
+        s.stalled = False
+        s.fw_locked = True
+        s.relief_on = False
+        s.mu1_on = False
+        s.mu2_on = False
+        for name in literal_unroll(OUT_NAMES):
+            o[name] = 0
 
 
 # Two loops with distinct names: numba's disk cache is keyed by the function's name.
