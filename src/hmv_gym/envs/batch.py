@@ -174,10 +174,6 @@ class DriveBatch:
             self._step_all = self._kernel.compile(tuple(numba.typeof(a) for a in (self._all_active, *self._step_args)))
         self._step_all(self._all_active, *self._step_args)
 
-    def step_controls(self, active: np.ndarray) -> None:
-        """One control step of the active envs with the controls already written into ``self.controls``."""
-        self._kernel(active, *self._step_args)
-
     def drive_passive(self, driver: Any = None, mask: np.ndarray | None = None) -> None:
         """Reset the envs in ``mask`` (all by default) and drive each whole episode with the passive driver.
 

@@ -308,16 +308,10 @@ def fuel_rate(m: base.Kernel, w1: float, torque: float, cut: bool) -> float:
 
 
 @jit
-def zero_torque_loads(maps: np.ndarray, w1: np.ndarray) -> np.ndarray:
-    """The load at which the engine gives zero brake torque at each speed of ``w1`` (idle start).
-
-    ``maps``: a one-element :data:`ENGINE_MAP_DTYPE` array (:meth:`EngineMap.kernel_record`).
-    """
-    out = np.empty(w1.shape[0])
-    for i in range(w1.shape[0]):
-        t_wot, t_mot = curve_torques(maps[0], w1[i])
-        out[i] = -t_mot / (t_wot - t_mot)
-    return out
+def zero_torque_load(m: base.Kernel, w1: float) -> float:
+    """The load at which the engine gives zero brake torque at ``w1`` (a start), from the map record ``m``."""
+    t_wot, t_mot = curve_torques(m, w1)
+    return -t_mot / (t_wot - t_mot)
 
 
 @jit

@@ -126,17 +126,10 @@ ROW_DTYPE = np.dtype([("state", STATE_DTYPE), ("book", BOOK_DTYPE), ("out", OUT_
 
 
 @jit
-def _mech_solve(
-    fw: bool, m00: float, m01: float, m11: float, m12: float, m22: float, d1: float, d2: float, l1: float,
-    l2: float, b0: float, b1: float, b2: float,
-) -> tuple[float, float, float]:  # fmt: skip
-    """Solve the mechanical block for the right side ``b``: by its LDL' factors, or with ``wc = 0`` held.
-
-    ``d1, d2, l1, l2`` are the factors :func:`solve_unit` computes; held (``fw``), the block is
-    diagonal in ``w1`` and ``w8``.
-    """
-    if fw:
-        return b0 / m00, 0.0, b2 / m22
+def _ldl_solve(
+    m00: float, d1: float, d2: float, l1: float, l2: float, b0: float, b1: float, b2: float
+) -> tuple[float, float, float]:
+    """Solve the mechanical block for the right side ``b`` by its LDL' factors (``d0 = m00``; :func:`solve_unit`)."""
     y1 = b1 - l1 * b0
     x2 = (b2 - l2 * y1) / d2
     x1 = y1 / d1 - l2 * x2
@@ -163,13 +156,18 @@ def solve_unit(
     its rows is taken as the sum of the two (the total flow), in which the channel's ``g`` cancels
     exactly, so that a stiff channel does not drown the rest in round-off.
     """
-    l1 = m01 / m00
-    d1 = m11 - l1 * m01
-    l2 = m12 / d1
-    d2 = m22 - l2 * m12
-    u0 = _mech_solve(fw, m00, m01, m11, m12, m22, d1, d2, l1, l2, r0, r1, r2)
-    u1 = _mech_solve(fw, m00, m01, m11, m12, m22, d1, d2, l1, l2, a, -a, 0.0)
-    u2 = _mech_solve(fw, m00, m01, m11, m12, m22, d1, d2, l1, l2, 0.0, dm, -dm)
+    if fw:  # wc = 0 held: the block is diagonal in w1 and w8
+        u0 = (r0 / m00, 0.0, r2 / m22)
+        u1 = (a / m00, 0.0, 0.0)
+        u2 = (0.0, 0.0, -dm / m22)
+    else:
+        l1 = m01 / m00
+        d1 = m11 - l1 * m01
+        l2 = m12 / d1
+        d2 = m22 - l2 * m12
+        u0 = _ldl_solve(m00, d1, d2, l1, l2, r0, r1, r2)
+        u1 = _ldl_solve(m00, d1, d2, l1, l2, a, -a, 0.0)
+        u2 = _ldl_solve(m00, d1, d2, l1, l2, 0.0, dm, -dm)
     e11 = a * (u1[0] - u1[1])
     e12 = a * (u2[0] - u2[1])
     e21 = dm * (u1[1] - u1[2])
@@ -250,6 +248,8 @@ def _substep(
     r0 = j1 * w1o / h + t_drive
     r1 = jc * wco / h
     r2 = j8 * w8o / h - t_grade
+    n2 = c2 / h + k_lm  # node 2 to the case
+    rh2 = c2 * p2o / h
     fw, rl, m1, m2 = s.fw_locked, s.relief_on, s.mu1_on, s.mu2_on
     if rigid:
         m2 = False
@@ -257,10 +257,8 @@ def _substep(
     passes = 0
     for _ in range(max_passes):
         passes += 1
-        n1 = c1 / h + g_by + k_lp + (k16 if rl else 0.0)  # node 1 to the case
-        n2 = c2 / h + k_lm
+        n1 = c1 / h + g_by + k_lp + (k16 if rl else 0.0)  # node 1 to the case, relief valve 16 as it stands
         rh1 = c1 * p1o / h + (k16 * pmax if rl else 0.0)
-        rh2 = c2 * p2o / h
         w1, wc, w8, p1, p2 = solve_unit(
             fw, m1, m2, rigid, m00, -c_p, m11, -c_m, m22, r0, r1, r2, a, dm, n1, n2, g_ch, rh1, rh2, pmin
         )
@@ -419,8 +417,7 @@ def reset_kernel(rows: np.ndarray, mask: np.ndarray, speed_m_s: np.ndarray, para
         s.p2 = 0.0
         s.q12 = 0.0
         s.t8 = 0.0
-        t_wot, t_mot = engine.curve_torques(p.engine_map, w1)
-        s.load = -t_mot / (t_wot - t_mot)
+        s.load = engine.zero_torque_load(p.engine_map, w1)
         s.valve = 0.0 if v0 > 0.0 else 1.0
         s.oil_temp_k = p.thermal.initial_temp_k
         s.stalled = False
