@@ -212,6 +212,28 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
         ppo_config({"residual": {"throttle_scale": 0.3, "guard": 1}})
 
 
+def test_the_departure_cost_charges_the_training_reward_for_what_the_residual_changes() -> None:
+    from hmv_gym.rl.residual import Residual
+
+    kw = dict(throttle_scale=0.3, valve_scale=0.5, stall_guard_rpm=600.0, catch_up_kmh=2.0)
+    plain = HMVariatorSB3VecEnv(3, "wltc_low_3", residual=Residual(**kw))
+    costly = HMVariatorSB3VecEnv(3, "wltc_low_3", residual=Residual(**kw, departure_cost_g_per_s=2.0))
+    plain.reset(), costly.reset()
+    # env 0: no departure; env 1: +0.5 on the throttle (0.15 of throttle); env 2: valve 17 shut further
+    # than the passive driver shuts it at rest (open), a departure of the full valve scale.
+    action = np.array([[0.0, 0.0], [0.5, 0.0], [0.0, -1.0]], dtype=np.float32)
+    for _ in range(5):
+        plain.step_async(action), costly.step_async(action)
+        (o0, r0, _, _), (o1, r1, _, _) = plain.step_wait(), costly.step_wait()
+        np.testing.assert_array_equal(o0, o1)  # the cost changes the reward only
+        np.testing.assert_array_equal(plain.batch.reward, costly.batch.reward)  # ... and not the env's
+        d = costly.residual.departure
+        assert d[0] == 0.0 and d[1] == pytest.approx(0.5, abs=1e-12) and d[2] > 0.0
+        np.testing.assert_allclose(r0 - r1, 2.0 * 0.1 * d, rtol=1e-6, atol=1e-9)
+    with pytest.raises(ValueError, match=r"residual.departure_cost_g_per_s = -1.0: expected grams per second"):
+        Residual(0.3, 0.5, departure_cost_g_per_s=-1.0)
+
+
 def test_synthetic_training_cycles_come_after_the_pieces_and_depend_on_the_seed() -> None:
     from hmv_gym.rl.train import training_cycles
 

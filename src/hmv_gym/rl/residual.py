@@ -17,6 +17,14 @@ a mistake would end or spoil the episode, from the observation alone:
 * ``catch_up_kmh``: this far behind the trace's speed now, the throttle goes to its stop, the
   one case the regulations (and the leaderboard's gate) do not count as outside the band.
 
+One optional training cost, ``departure_cost_g_per_s``: the training reward (not the env's, and
+not the evaluation) is charged this many grams of fuel per second for a departure from the passive
+driver of the residual's full scale, in proportion to its size,
+``|throttle - u_passive| / throttle_scale + |valve - v_passive| / valve_scale``, taken after the
+clip to [0, 1] and before the guards (a constant price per unit, so small habitual departures pay
+as much per unit as large ones). A departure the clip undoes costs nothing (holding valve 17
+shut where the passive driver shuts it is free); a departure must pay for itself in fuel.
+
 The env underneath is unchanged: a residual agent is a policy over the same
 ``HMVariator-v0``, evaluated on the same protocol, and labelled as residual
 on the leaderboard.
@@ -41,8 +49,9 @@ from hmv_gym.units import KMH_TO_M_S, RAD_S_TO_RPM
 def _combine(
     passive: np.ndarray, agent: np.ndarray, obs: np.ndarray, throttle_scale: float, valve_scale: float,
     w_max: float, guard_rpm: float, catch_up_m_s: float, throttle: np.ndarray, valve: np.ndarray,
+    departure: np.ndarray,
 ) -> None:  # fmt: skip
-    """:meth:`Residual.combine` for a batch, in one compiled call: writes ``throttle`` and ``valve``.
+    """:meth:`Residual.combine` for a batch, in one compiled call: writes ``throttle``, ``valve`` and ``departure``.
 
     ``passive``: the passive driver's actions (n, 2); ``agent``: the agent's, clipped to the box;
     ``guard_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the two guards off.
@@ -52,6 +61,7 @@ def _combine(
         v = action_to_control(passive[i, 1])[0]
         throttle[i] = min(max(u + throttle_scale * agent[i, 0], 0.0), 1.0)
         valve[i] = min(max(v + valve_scale * agent[i, 1], 0.0), 1.0)
+        departure[i] = abs(throttle[i] - u) / throttle_scale + abs(valve[i] - v) / valve_scale
         if obs[i, Obs.engine_speed] * w_max * RAD_S_TO_RPM < guard_rpm:
             valve[i] = 1.0
         if obs[i, Obs.ref_speed_now] * SPEED_SCALE_M_S - obs[i, Obs.speed] * SPEED_SCALE_M_S > catch_up_m_s:
@@ -66,6 +76,7 @@ class Residual:
     valve_scale: float = 1.0
     stall_guard_rpm: float | None = None
     catch_up_kmh: float | None = None
+    departure_cost_g_per_s: float = 0.0
 
     def __post_init__(self) -> None:
         """Validate the scales and the guards."""
@@ -79,7 +90,11 @@ class Residual:
                 isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi
             ):
                 raise ValueError(f"residual.{name} = {value!r}: expected null or a number in [{lo:g}, {hi:g}]")
+        c = self.departure_cost_g_per_s
+        if isinstance(c, bool) or not isinstance(c, (int, float)) or not 0.0 <= c <= 10.0:
+            raise ValueError(f"residual.departure_cost_g_per_s = {c!r}: expected grams per second in [0, 10]")
         self._driver: PassiveDriver | None = None
+        self.departure = np.zeros(0)  # the last combine()'s departure per env (see the module docstring)
         self._w_max = 0.0
 
     def bind(self, batch: Any) -> Residual:
@@ -104,8 +119,9 @@ class Residual:
         o = np.ascontiguousarray(obs, dtype=np.float64).reshape(-1, spec.OBS_DIM)
         throttle = np.empty(passive.shape[0])
         valve = np.empty(passive.shape[0])
+        self.departure = np.empty(passive.shape[0])
         guard = -math.inf if self.stall_guard_rpm is None else float(self.stall_guard_rpm)
         catch_up = math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S
         _combine(passive, a, o, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard, catch_up,
-                 throttle, valve)  # fmt: skip
+                 throttle, valve, self.departure)  # fmt: skip
         return throttle, valve

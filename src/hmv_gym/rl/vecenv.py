@@ -8,7 +8,9 @@ loggers read (return and length), as ``Monitor`` would. Observations,
 rewards and episode ends are those of ``HMVariator-v0`` for the same actions.
 
 With a :class:`~hmv_gym.rl.residual.Residual`, the agent's action is a
-correction added to the passive driver's (see that module).
+correction added to the passive driver's (see that module); its ``departure_cost_g_per_s``, if
+any, is charged to the rewards this adapter returns for training (the batch's own rewards, what the
+env gives, are unchanged).
 """
 
 from __future__ import annotations
@@ -91,9 +93,13 @@ class HMVariatorSB3VecEnv(VecEnv):
             throttle, valve = self.residual.combine(b.obs, np.clip(action, spec.ACTION_LOW, spec.ACTION_HIGH))
         b.step(throttle, valve, self._active)
         obs = b.obs.copy()
-        rewards = b.reward.astype(np.float32)
+        reward = b.reward
+        if self.residual is not None and self.residual.departure_cost_g_per_s > 0.0:
+            cost_g = self.residual.departure_cost_g_per_s * b.dt * self.residual.departure
+            reward = reward - b.episode_params.fuel_weight_per_g * cost_g
+        rewards = reward.astype(np.float32)
         dones = b.terminated.copy()
-        self._returns += b.reward
+        self._returns += reward
         self._lengths += 1
         infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
         if dones.any():
