@@ -40,7 +40,7 @@ import hmv_gym  # noqa: F401
 from hmv_gym.baselines import PassiveDriver
 from hmv_gym.envs.batch import DriveBatch
 from hmv_gym.envs.hmvariator import parse_action
-from hmv_gym.evaluation import run_episode
+from hmv_gym.evaluation import passive_drives, run_episode
 from hmv_gym.fileio import write_atomic
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -121,6 +121,25 @@ def whole_drive(cycle: str, repeats: int = 5) -> tuple[float, int]:
         ep = run_episode(env, driver)
         best = min(best, time.perf_counter() - start)
     return best, ep.summary["steps"]
+
+
+def design_sweep(cycle: str = "udds") -> tuple[int, float, float, int]:
+    """A sweep of 1,000 designs (40 masses x 25 gear ratios i78) over ``cycle`` with the passive driver.
+
+    Returns the count, the wall time of the one call of :func:`hmv_gym.evaluation.passive_drives`
+    (building the 1,000 parameter records included), the best wall time of one such drive alone
+    (``hmv-gym simulate``'s path), and the count of designs whose drive is valid (no stall, in the band).
+    """
+    designs = [{"vehicle": {"mass_kg": float(m)}, "variator": {"i78": float(g)}}
+               for m in np.linspace(1200.0, 2000.0, 40) for g in np.linspace(1.0, 1.5, 25)]  # fmt: skip
+    pairs = [(d, cycle) for d in designs]
+    passive_drives(pairs[:2])  # warm-up: loads the compiled kernels
+    start = time.perf_counter()
+    out = passive_drives(pairs)
+    wall = time.perf_counter() - start
+    one, _ = whole_drive(cycle)
+    valid = sum(not s["stalled"] and s["time_outside_band_s"] <= 0.01 * s["duration_s"] for s in out)
+    return len(pairs), wall, one, valid
 
 
 def fastsim_udds(repeats: int = 5) -> float | None:
@@ -286,6 +305,7 @@ def main(argv: list[str] | None = None) -> int:
         rows.append((f"vector env, N = {n}, random actions", ours, theirs))
         print(f"N = {n}: {ours:,.0f} vs CartPole {theirs:,.0f}", file=sys.stderr)
     drives = {c: whole_drive(c) for c in ("udds", "wltc_3b")}
+    sweep_n, sweep_s, one_s, sweep_valid = design_sweep()
     fastsim_s = fastsim_udds()
     ppo_env_share(1)  # warm-up: the first run loads the training path's compiled kernels from numba's cache
     share, ppo_wall, ppo_steps = ppo_env_share()
@@ -321,6 +341,15 @@ def main(argv: list[str] | None = None) -> int:
     for cycle, (wall, steps) in drives.items():
         lines.append(f"| {cycle} | {steps} | {wall * 1e3:.1f} ms | {steps * 0.1 / wall:,.0f} |")
     fastsim_text = f"{fastsim_s * 1e3:.1f} ms" if fastsim_s is not None else "not installed"
+    lines += [
+        "",
+        f"**Many drives in one call.** `hmv_gym.evaluation.passive_drives` drove {sweep_n:,} designs (40 vehicle "
+        f"masses from 1200 to 2000 kg x 25 gear ratios i78 from 1.0 to 1.5) over UDDS in one call: "
+        f"{sweep_s:.1f} s wall, building the {sweep_n:,} parameter records included, or "
+        f"{sweep_s / sweep_n * 1e3:.1f} ms a drive, against {one_s * 1e3:.1f} ms for one drive alone "
+        f"(the drives are spread over the {os.cpu_count()} cores; {sweep_valid:,} of the {sweep_n:,} are valid: "
+        "no stall, at most 1 % of the cycle outside the band).",
+    ]
     lines += [
         "",
         "The targets of this machine (issue: the core's shape and speed), measured in this run:",

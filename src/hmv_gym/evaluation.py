@@ -6,7 +6,8 @@ A *policy* is any callable ``policy(obs) -> action`` with an optional
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import json
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -14,8 +15,11 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from hmv_gym import cycles as cycles_mod
 from hmv_gym.baselines import PassiveDriver, RandomPolicy
+from hmv_gym.envs.batch import DriveBatch
 from hmv_gym.envs.hmvariator import HMVariatorEnv
+from hmv_gym.physics.params import load_params
 
 TRACE_FIELDS = (
     "time_s", "speed_mps", "ref_speed_mps", "throttle", "valve", "engine_speed_rad_s", "engine_torque_nm",
@@ -84,6 +88,46 @@ def run_episode(
         arr = np.array(rows)
         trace = {name: arr[:, k] for k, name in enumerate(TRACE_FIELDS)}
     return Episode(summary=summary, trace=trace, total_reward=total)
+
+
+def passive_drives(
+    pairs: Sequence[tuple[Any, Any]], *, dt: float = 0.1, episode: Any = None
+) -> list[dict[str, Any]]:
+    """The passive baseline's episode summary of every ``(design, cycle)`` pair, all driven in one compiled call.
+
+    ``design``: anything :func:`~hmv_gym.physics.params.load_params` accepts (``None``: the
+    default car); ``cycle``: a name, a CSV path or a :class:`~hmv_gym.cycles.Cycle`. All designs
+    share one drivetrain and substep. Each summary is, bit for bit, the one
+    ``hmv-gym simulate --config DESIGN --cycle CYCLE`` gives; the drives are spread over the cores.
+    Equal designs share one parameter record (about 140 kB each, the engine map included).
+    """
+    items = list(pairs)
+    if not items:
+        raise ValueError("passive_drives: pairs is empty, expected (design, cycle) pairs")
+    designs: list[Any] = []
+    design_of: dict[str, int] = {}
+    cycles: list[Any] = []
+    cycle_of: dict[str, int] = {}
+    env_design, env_cycle = [], []
+    for n, pair in enumerate(items):
+        if not (isinstance(pair, tuple) and len(pair) == 2):
+            raise ValueError(f"passive_drives: pairs[{n}] = {pair!r}, expected a (design, cycle) pair")
+        params = load_params(pair[0])
+        key = json.dumps(params.to_dict(), sort_keys=True, default=str)
+        env_design.append(design_of.setdefault(key, len(designs)))
+        if env_design[-1] == len(designs):
+            designs.append(params)
+        cycle = cycles_mod.load(pair[1])
+        ckey = repr((cycle.name, cycle.time_s.tobytes(), cycle.speed_mps.tobytes(), cycle.grade.tobytes()))
+        env_cycle.append(cycle_of.setdefault(ckey, len(cycles)))
+        if env_cycle[-1] == len(cycles):
+            cycles.append(cycle)
+    batch = DriveBatch(len(items), cycles, dt=dt, config=designs[0], episode=episode)
+    batch.set_cycles(cycles, np.array(env_cycle))
+    if len(designs) > 1:
+        batch.set_designs(designs, np.array(env_design))
+    batch.drive_passive()
+    return [batch.summary(i) for i in range(len(items))]
 
 
 def policy_by_name(name: str, env: Any, seed: int = 0, what: str = "policy") -> Any:

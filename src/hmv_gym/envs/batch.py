@@ -62,7 +62,12 @@ def require_variator(batch: DriveBatch, who: str) -> None:
 
 
 class DriveBatch:
-    """``n_envs`` episodes; env ``i`` drives ``cycles[i % len(cycles)]``."""
+    """``n_envs`` episodes; env ``i`` drives ``cycles[env_cycle[i]]`` with the design ``designs[env_design[i]]``.
+
+    By default there is one design (``config``) and env ``i`` drives ``cycles[i % len(cycles)]``;
+    :meth:`set_cycles` and :meth:`set_designs` take any assignment, so one batch can drive a set of
+    (design, cycle) pairs in one compiled call (:func:`hmv_gym.evaluation.passive_drives`).
+    """
 
     def __init__(
         self,
@@ -86,11 +91,13 @@ class DriveBatch:
         self.pt = Powertrain(self.params, n_envs)
         self.n_envs = self.pt.n_envs
         self.n_sub = self.pt.substeps(self.dt)
-        self._k_ep = episode_kernel(self.episode_params, self.params, self.dt, self.n_sub)
+        self._k_ep = episode_kernel(self.episode_params, self.params, self.dt, self.n_sub)  # one record per design
+        self._ratios = np.array([self.params.overall_ratio])  # the variator's held ratio K i_fd, per design
         self.episodes = np.zeros(self.n_envs, dtype=EPISODE_DTYPE)
         self.obs = np.zeros((self.n_envs, OBS_DIM), dtype=np.float32)
         self.controls = np.zeros((self.n_envs, 2))  # throttle, valve-17 command of the next step
         self.info = np.zeros((self.n_envs if keep_info else 0, INFO_WIDTH))  # each env's info values, or none
+        self.env_design = np.zeros(self.n_envs, dtype=np.int64)  # each env's design from its next reset on
         self.set_cycles(cycles)
 
     def __getstate__(self) -> dict[str, Any]:
@@ -112,16 +119,39 @@ class DriveBatch:
     brake_n = FieldView("episodes", "brake_n", "Friction brake force of every env's last step (N).")
 
     # --- cycles ---------------------------------------------------------------------------
-    def set_cycles(self, cycles: CycleLike | Sequence[CycleLike]) -> None:
-        """Replace the cycle table; takes effect for each env at its next reset."""
+    def set_cycles(self, cycles: CycleLike | Sequence[CycleLike], assignment: Sequence[int] | None = None) -> None:
+        """Replace the cycle table; env ``i`` drives ``cycles[assignment[i]]`` (default ``i % len(cycles)``).
+
+        Takes effect for each env at its next reset (``env_cycle`` may also be changed in place
+        between resets).
+        """
         items = [cycles] if isinstance(cycles, (str, Cycle)) or not isinstance(cycles, Sequence) else list(cycles)
         if not items:
             raise ValueError("cycle: expected a cycle or a non-empty list of cycles")
+        env_cycle = _assignment("set_cycles", assignment, self.n_envs, len(items))
         self.cycles = [cycles_mod.load(c) for c in items]
-        self.env_cycle = np.arange(self.n_envs) % len(self.cycles)
-        self._start_speed = np.array([c.speed_mps[0] for c in self.cycles])[self.env_cycle]  # m/s, per env
+        self.env_cycle = env_cycle
+        self._start_speed = np.array([c.speed_mps[0] for c in self.cycles])  # m/s, per cycle
         self._table, self._index = cycle_table(self.cycles, [self._standing_cost(c) for c in self.cycles])
         self._bind()
+
+    def set_designs(self, designs: Sequence[Any], assignment: Sequence[int] | None = None) -> None:
+        """Drive several parameter sets: env ``i`` gets ``designs[assignment[i]]`` (default ``i % len(designs)``).
+
+        Each design is anything :func:`~hmv_gym.physics.params.load_params` accepts; all share the
+        batch's drivetrain and substep. ``params`` becomes the first design. Every env is reset
+        (an episode must not change its car halfway); ``env_design`` may be changed in place
+        between resets. Nothing changes if a design or the assignment is refused.
+        """
+        env_design = _assignment("set_designs", assignment, self.n_envs, len(designs))
+        self.pt.set_designs(designs, env_design)
+        self.params = self.pt.params
+        self.env_design = env_design
+        self._k_ep = np.concatenate([episode_kernel(self.episode_params, d, self.dt, self.n_sub)
+                                     for d in self.pt.designs])  # fmt: skip
+        self._ratios = np.array([d.overall_ratio for d in self.pt.designs])
+        self._bind()
+        self.reset()
 
     def _standing_cost(self, cycle: Cycle) -> np.ndarray:
         """Band penalty a car standing still would collect from each point of ``cycle`` to its end."""
@@ -140,10 +170,17 @@ class DriveBatch:
     def reset(self, mask: np.ndarray | None = None) -> None:
         """Start new episodes for the envs in ``mask`` (all by default): at rest, or moving with the trace."""
         mask = np.ones(self.n_envs, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
+        if mask.shape != (self.n_envs,):
+            raise ValueError(f"DriveBatch.reset: mask has shape {mask.shape}, expected ({self.n_envs},)")
+        for name, value, count in (("env_cycle", self.env_cycle, len(self.cycles)),
+                                   ("env_design", self.env_design, len(self.pt.designs))):  # fmt: skip
+            if value.shape != (self.n_envs,) or value.min() < 0 or value.max() >= count:
+                raise ValueError(f"DriveBatch.reset: {name} = {value!r}, expected {self.n_envs} indices in [0, {count - 1}]")
         idx = np.flatnonzero(mask)
         self.episodes[idx] = np.zeros((), dtype=EPISODE_DTYPE)
         self.episodes["cycle"][idx] = self.env_cycle[idx]
-        self.pt.reset(mask, speed_m_s=self._start_speed)
+        self.pt.rows["design"][idx] = self.env_design[idx]
+        self.pt.reset(mask, speed_m_s=self._start_speed[self.env_cycle])
         start_kernel(mask, self.episodes, self.pt.rows, self._table, self._index, self._k_ep, self.obs)
 
     def _bind(self) -> None:
@@ -178,28 +215,37 @@ class DriveBatch:
         """Reset the envs in ``mask`` (all by default) and drive each whole episode with the passive driver.
 
         One compiled call; the episodes are those that stepping with
-        :class:`~hmv_gym.baselines.PassiveDriver` ``driver`` (by default one matched to this batch) gives.
+        :class:`~hmv_gym.baselines.PassiveDriver` ``driver`` gives. ``driver``: one driver, or one per
+        design; by default each design's driver matched to it.
         """
         from hmv_gym.baselines import PassiveDriver
 
-        driver = driver if driver is not None else PassiveDriver(params=self.params, dt=self.dt,
-                                                                  engine_map=self.pt.engine_map)  # fmt: skip
-        if driver.dt != self.dt:
-            raise ValueError(f"drive_passive: driver.dt = {driver.dt!r}, expected the batch's dt = {self.dt!r}")
+        if driver is None:
+            drivers = [PassiveDriver(params=d, dt=self.dt, engine_map=m)
+                       for d, m in zip(self.pt.designs, self.pt.engine_maps, strict=True)]  # fmt: skip
+        else:
+            drivers = list(driver) if isinstance(driver, Sequence) else [driver]
+        if len(drivers) != len(self.pt.designs):
+            raise ValueError(f"drive_passive: {len(drivers)} driver(s), expected one per design ({len(self.pt.designs)})")
+        for d in drivers:
+            if d.dt != self.dt:
+                raise ValueError(f"drive_passive: driver.dt = {d.dt!r}, expected the batch's dt = {self.dt!r}")
         mask = np.ones(self.n_envs, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
         self.reset(mask)
         k = self.pt.kernel
+        records = np.concatenate([d.kernel() for d in drivers])
         drive_kernel(mask, self.pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs,
-                     driver.kernel())  # fmt: skip
+                     records)  # fmt: skip
 
     def overall_ratio(self) -> np.ndarray:
         """Every env's engine speed per wheel speed now: the held ratio K i_fd, or the gear's or belt's."""
+        d = self.pt.rows["design"]
         if self.params.drivetrain == "variator":
-            return np.full(self.n_envs, self.params.overall_ratio)
-        return self.pt.state["ratio"] * self.params.vehicle.final_drive_ratio
+            return self._ratios[d]
+        return self.pt.state["ratio"] * self.pt.kernel.params["vehicle"]["final_drive_ratio"][d]
 
     def pedal_power_w(self) -> float:
-        """The power the accelerator demands at its stop with the CVT (drive-by-wire); 0 otherwise."""
+        """The power the accelerator demands at its stop with the CVT (drive-by-wire; the first design's); 0 otherwise."""
         return float(self.pt.kernel.params[0]["cvt"]["max_power_w"]) if self.params.drivetrain == "cvt" else 0.0
 
     # --- reporting ------------------------------------------------------------------------
@@ -246,11 +292,26 @@ class DriveBatch:
         }
 
     def describe(self) -> dict[str, Any]:
-        """The configuration of the batch, for run folders and leaderboards."""
-        return {
+        """The configuration of the batch, for run folders and leaderboards (``designs`` if there are several)."""
+        out = {
             "dt": self.dt,
             "substeps": self.n_sub,
             "cycles": [c.name for c in self.cycles],
             "params": self.params.to_dict(),
             "episode_params": dataclasses.asdict(self.episode_params),
         }
+        if len(self.pt.designs) > 1:
+            out["designs"] = [d.to_dict() for d in self.pt.designs]
+        return out
+
+
+def _assignment(who: str, assignment: Sequence[int] | np.ndarray | None, n_envs: int, count: int) -> np.ndarray:
+    """Each env's index into a list of ``count`` items (default ``i % count``), checked."""
+    if count < 1:
+        raise ValueError(f"DriveBatch.{who}: the list is empty, expected at least one item")
+    if assignment is None:
+        return np.arange(n_envs, dtype=np.int64) % count
+    a = np.asarray(assignment)
+    if a.shape != (n_envs,) or a.dtype.kind not in "iu" or a.min() < 0 or a.max() >= count:
+        raise ValueError(f"DriveBatch.{who}: assignment = {assignment!r}, expected {n_envs} integers in [0, {count - 1}]")
+    return a.astype(np.int64)

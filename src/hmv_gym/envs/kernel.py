@@ -11,11 +11,12 @@ The data, each defined once here or in the physics core:
 * ``episodes``: one :data:`EPISODE_DTYPE` record per env (time, fuel, band,
   J2951, the episode's energy book ``total``, the step's ``reward`` and its
   ``parts``, ``brake_n``, ``terminated``);
-* a :class:`~hmv_gym.physics.model.KernelView` (parameters and engine map);
+* a :class:`~hmv_gym.physics.model.KernelView` (parameters and engine map, one record per design);
 * the cycle table: ``table`` (points, 4) with time, speed, grade and the
   standing-still penalty to the end, ``index`` (cycles, 2) with each cycle's
   first row and row count (see :func:`cycle_table`);
-* ``k_ep``: the episode rules and the car they act on (:func:`episode_kernel`).
+* ``k_ep``: the episode rules and the car they act on (:func:`episode_kernel`), one record per design;
+  env ``i`` reads the records of its design ``rows[i].design``, and so does the driver's record.
 """
 
 from __future__ import annotations
@@ -260,10 +261,10 @@ def start_kernel(
     k_rec: np.ndarray, obs: np.ndarray,
 ) -> None:  # fmt: skip
     """Finish the reset of the envs in ``mask``: first J2951 sample and first observation."""
-    k = k_rec[0]
     for i in range(episodes.shape[0]):
         if not mask[i]:
             continue
+        k = k_rec[rows[i].design]
         ep = episodes[i]
         s = rows[i].state
         v = s.w8 * k.r_over_i
@@ -333,12 +334,14 @@ def _step_env_i(
 ) -> None:  # fmt: skip
     """:func:`episode_env_step` of env ``i``, and its info row if ``info`` has rows.
 
-    The records are taken inside: a parallel loop cannot take them.
+    The records are taken inside: a parallel loop cannot take them. Env ``i``'s design
+    (``rows[i].design``) picks its parameter and episode records.
     """
-    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params[0], table, index, k_rec[0],
+    d = rows[i].design
+    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params[d], table, index, k_rec[d],
                      obs[i])  # fmt: skip
     if info.shape[0] > 0:
-        gather(rows[i], episodes[i], k_rec[0].r_over_i, info[i])
+        gather(rows[i], episodes[i], k_rec[d].r_over_i, info[i])
 
 
 # Two loops over the envs with distinct names (numba's disk cache is keyed by the function's name,
@@ -376,9 +379,10 @@ def _drive_env_i(
 ) -> None:  # fmt: skip
     """Drive env ``i`` to the end of its episode with the passive driver."""
     ep = episodes[i]
-    drv = driver[0]
-    p = params[0]
-    k = k_rec[0]
+    d = rows[i].design
+    drv = driver[d]
+    p = params[d]
+    k = k_rec[d]
     ep.driver_integral = 0.0
     s = rows[i].state
     curves = p.engine_map.curves[:, : p.engine_map.n_curve]

@@ -105,8 +105,14 @@ def optimal_line(engine_map: object, idle_rad_s: float, rated_rad_s: float) -> t
     return powers, np.maximum.accumulate(best)
 
 
-def cvt_kernel(params: CvtParams, engine_map: object, idle_rad_s: float, rated_rad_s: float) -> np.ndarray:
-    """The compiled kernel's view of ``params``, with the optimal operating line of ``engine_map``."""
+def cvt_kernel(
+    params: CvtParams, engine_map: object, idle_rad_s: float, rated_rad_s: float,
+    line: tuple[np.ndarray, np.ndarray] | None = None,
+) -> np.ndarray:  # fmt: skip
+    """The compiled kernel's view of ``params``, with the optimal operating line of ``engine_map``.
+
+    ``line``: that line if already computed (:func:`optimal_line` of the same map and speeds).
+    """
     rec = np.zeros(1, dtype=CvtKernel)
     for name in ("ratio_min", "ratio_max", "ratio_rate_per_s", "pump_loss_nm", "pump_loss_nm_s"):
         rec[name] = getattr(params, name)
@@ -115,7 +121,7 @@ def cvt_kernel(params: CvtParams, engine_map: object, idle_rad_s: float, rated_r
     rec["eff_ratio"][0, :n] = params.efficiency_ratio
     rec["eff"][0, :n] = params.efficiency
     rec["coast_rad_s"] = params.coast_rpm * RPM_TO_RAD_S
-    powers, speeds = optimal_line(engine_map, idle_rad_s, rated_rad_s)
+    powers, speeds = line if line is not None else optimal_line(engine_map, idle_rad_s, rated_rad_s)
     rec["max_power_w"] = powers[-1]
     rec["ool_power_w"][0] = powers
     rec["ool_speed_rad_s"][0] = speeds

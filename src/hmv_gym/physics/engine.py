@@ -29,7 +29,7 @@ import numpy as np
 
 from hmv_gym.csvio import read_numeric_csv, require_columns
 from hmv_gym.physics import base
-from hmv_gym.physics.numerics import interp2, interp_grid, interp_in, jit, secant_tanh
+from hmv_gym.physics.numerics import interp2_many, interp_grid, interp_in, jit, secant_tanh
 from hmv_gym.units import G_S_TO_KG_S, GASOLINE_LHV_J_KG, RPM_TO_RAD_S, rpm
 
 BUILTIN_FUEL_MAP = "engine_2l0_na_fuel.csv"
@@ -122,12 +122,12 @@ class EngineMap:
 
     def fuel_rate(self, speed_rad_s: np.ndarray | float, torque_nm: np.ndarray | float) -> np.ndarray:
         """Fuel mass flow (kg/s) from the map, bilinear, clamped at the grid edges."""
-        w = np.broadcast_to(np.asarray(speed_rad_s, dtype=np.float64), np.broadcast(speed_rad_s, torque_nm).shape)
-        t = np.broadcast_to(np.asarray(torque_nm, dtype=np.float64), w.shape)
-        out = np.empty(w.shape)
-        for k in np.ndindex(w.shape):
-            out[k] = interp2(self.map_speed_rad_s, self.map_torque_nm, self.fuel_kg_s, float(w[k]), float(t[k]))
-        return np.maximum(out, 0.0)
+        shape = np.broadcast(speed_rad_s, torque_nm).shape
+        w = np.ascontiguousarray(np.broadcast_to(np.asarray(speed_rad_s, dtype=np.float64), shape)).reshape(-1)
+        t = np.ascontiguousarray(np.broadcast_to(np.asarray(torque_nm, dtype=np.float64), shape)).reshape(-1)
+        out = np.empty(w.size)
+        interp2_many(self.map_speed_rad_s, self.map_torque_nm, self.fuel_kg_s, w, t, out)
+        return np.maximum(out.reshape(shape), 0.0)
 
     def bsfc_g_kwh(self, speed_rad_s: np.ndarray | float, torque_nm: np.ndarray | float) -> np.ndarray:
         """Brake specific fuel consumption (g/kWh), inf where brake power <= 0."""

@@ -8,14 +8,16 @@ steps all envs with one call of the compiled kernel
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from hmv_gym.physics.automatic import automatic_kernel
 from hmv_gym.physics.base import FieldView
 from hmv_gym.physics.converter import converter_kernel
-from hmv_gym.physics.cvt import cvt_kernel
+from hmv_gym.physics.cvt import cvt_kernel, optimal_line
 from hmv_gym.physics.engine import EngineMap, engine_kernel, load_engine_map
 from hmv_gym.physics.hydraulics import hydraulic_kernel
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
@@ -26,7 +28,7 @@ from hmv_gym.physics.variator import variator_kernel
 from hmv_gym.physics.vehicle import vehicle_kernel
 
 
-def _inputs(name: str, value: np.ndarray | float, n: int, low: float, high: float) -> np.ndarray:
+def _inputs(name: str, value: np.ndarray | float, n: int, low: float, high: np.ndarray | float) -> np.ndarray:
     arr = np.asarray(value, dtype=np.float64)
     if arr.ndim == 0:
         arr = np.full(n, float(arr))
@@ -41,8 +43,9 @@ def _inputs(name: str, value: np.ndarray | float, n: int, low: float, high: floa
 class KernelView:
     """Everything the compiled kernels read besides the env rows, built in one place.
 
-    ``params``: the parameter record (a one-element array of :data:`PARAMS_DTYPE`), the engine
-    map's tables inside it (field ``engine_map``, :meth:`EngineMap.kernel_record`).
+    ``params``: the parameter records (an array of :data:`PARAMS_DTYPE`, one record per design,
+    one unless :meth:`Powertrain.set_designs` gave several), the engine map's tables inside each
+    (field ``engine_map``, :meth:`EngineMap.kernel_record`).
     """
 
     params: np.ndarray
@@ -53,11 +56,14 @@ def kernel_view(params: PowertrainParams, engine_map: EngineMap) -> KernelView:
     return KernelView(kernel_params(params, engine_map))
 
 
-def kernel_params(params: PowertrainParams, engine_map: EngineMap | None = None) -> np.ndarray:
+def kernel_params(
+    params: PowertrainParams, engine_map: EngineMap | None = None, lines: dict[Any, Any] | None = None
+) -> np.ndarray:
     """The kernels' view of ``params``: a one-element record array of ``PARAMS_DTYPE``.
 
     The CVT's ratio control needs the engine's optimal operating line, hence ``engine_map``
-    (by default the one ``params`` names).
+    (by default the one ``params`` names); ``lines``, if given, keeps the lines computed, by map
+    and speeds, for the next call (building many designs on one map).
     """
     if engine_map is None:
         engine_map = load_engine_map(params.engine.fuel_map_csv, params.engine.curves_csv)
@@ -72,7 +78,13 @@ def kernel_params(params: PowertrainParams, engine_map: EngineMap | None = None)
     rec["converter"] = converter_kernel(params.converter)
     rec["automatic"] = automatic_kernel(params.automatic)
     e = params.engine
-    rec["cvt"] = cvt_kernel(params.cvt, engine_map, e.idle_speed_rad_s, e.rated_speed_rad_s)
+    line = None
+    if lines is not None:
+        key = (id(engine_map), e.idle_speed_rad_s, e.rated_speed_rad_s)
+        if key not in lines:
+            lines[key] = optimal_line(engine_map, e.idle_speed_rad_s, e.rated_speed_rad_s)
+        line = lines[key]
+    rec["cvt"] = cvt_kernel(params.cvt, engine_map, e.idle_speed_rad_s, e.rated_speed_rad_s, line)
     rec["engine_map"] = engine_map.kernel_record()
     return rec
 
@@ -103,6 +115,8 @@ class Powertrain:
         p = self.params
         self.engine_map = engine_map or load_engine_map(p.engine.fuel_map_csv, p.engine.curves_csv)
         self.kernel = kernel_view(self.params, self.engine_map)
+        self.designs = [self.params]
+        self.engine_maps = [self.engine_map]
         self.rows = np.zeros(self.n_envs, dtype=ROW_DTYPE)
         self._inputs = np.zeros((self.n_envs, 4))
         self.reset()
@@ -110,6 +124,49 @@ class Powertrain:
     state = FieldView("rows", "state", "The state of every env (a view of ``rows``).")
     book = FieldView("rows", "book", "The energy book of every env's last step (a view of ``rows``).")
     out = FieldView("rows", "out", "The outputs of every env's last step (a view of ``rows``).")
+
+    def set_designs(self, designs: Sequence[Any], assignment: Sequence[int] | np.ndarray) -> None:
+        """Drive several parameter sets in this one batch: env ``i`` gets ``designs[assignment[i]]``.
+
+        Each design is anything :func:`~hmv_gym.physics.params.load_params` accepts. All must have
+        this core's drivetrain and substep (one compiled loop steps them all); ``params`` stays the
+        first design, ``designs`` and ``engine_maps`` list them all. Takes effect at once; reset the
+        envs whose design changed. Nothing changes if a design or the assignment is refused.
+        """
+        loaded = [load_params(d) for d in designs]
+        if not loaded:
+            raise ValueError("Powertrain.set_designs: designs is empty, expected at least one parameter set")
+        for j, d in enumerate(loaded):
+            if d.drivetrain != self.params.drivetrain or d.solver.substep_s != self.params.solver.substep_s:
+                raise ValueError(
+                    f"Powertrain.set_designs: design {j} has drivetrain {d.drivetrain!r} and substep "
+                    f"{d.solver.substep_s!r} s, expected those of the batch ({self.params.drivetrain!r}, "
+                    f"{self.params.solver.substep_s!r} s)"
+                )
+        a = np.asarray(assignment)
+        if a.shape != (self.n_envs,) or a.dtype.kind not in "iu" or (a.size and (a.min() < 0 or a.max() >= len(loaded))):
+            raise ValueError(
+                f"Powertrain.set_designs: assignment = {assignment!r}, expected {self.n_envs} integers "
+                f"in [0, {len(loaded) - 1}]"
+            )
+        maps: dict[tuple[Any, Any], EngineMap] = {}
+        for d in loaded:
+            key = (d.engine.fuel_map_csv, d.engine.curves_csv)
+            if key not in maps:
+                same = key == (self.params.engine.fuel_map_csv, self.params.engine.curves_csv)
+                maps[key] = self.engine_map if same else load_engine_map(*key)
+        engine_maps = [maps[(d.engine.fuel_map_csv, d.engine.curves_csv)] for d in loaded]
+        lines: dict[Any, Any] = {}  # optimal operating lines by map and speeds, computed once each
+        records = np.concatenate([kernel_params(d, m, lines) for d, m in zip(loaded, engine_maps, strict=True)])
+        self.params, self.engine_map = loaded[0], engine_maps[0]
+        self.designs, self.engine_maps = loaded, engine_maps
+        self.kernel = KernelView(records)
+        self.rows["design"] = a
+
+    @property
+    def design(self) -> np.ndarray:
+        """Every env's design: the index of its parameter set in ``designs``."""
+        return self.rows["design"]
 
     def reset(self, mask: np.ndarray | None = None, speed_m_s: np.ndarray | float = 0.0) -> None:
         """Put the envs in ``mask`` (all by default) at their start, the car at ``speed_m_s`` (m/s).
@@ -149,7 +206,7 @@ class Powertrain:
             n = self.n_envs
             throttle = _inputs("throttle", throttle, n, 0.0, 1.0)
             valve = _inputs("valve", valve, n, 0.0, 1.0)
-            brake_n = _inputs("brake_n", brake_n, n, 0.0, self.params.vehicle.max_brake_force_n)
+            brake_n = _inputs("brake_n", brake_n, n, 0.0, self._max_brake_n())
             grade = _inputs("grade", grade, n, -1.0, 1.0)
             if not (isinstance(dt, (int, float)) and 1.0e-4 <= dt <= 10.0):
                 raise ValueError(f"Powertrain.step: dt = {dt!r}, expected seconds in [1e-4, 10]")
@@ -163,6 +220,11 @@ class Powertrain:
         kernel(self.rows, u, k.params, float(dt), self.substeps(dt))
         return self.book
 
+    def _max_brake_n(self) -> np.ndarray | float:
+        if len(self.designs) == 1:
+            return self.params.vehicle.max_brake_force_n
+        return self.kernel.params["vehicle"]["max_brake_force_n"][self.rows["design"]]
+
     def substeps(self, dt: float) -> int:
         """Number of implicit substeps a control step ``dt`` is cut into."""
         return max(1, int(round(dt / self.params.solver.substep_s)))
@@ -170,4 +232,4 @@ class Powertrain:
     @property
     def speed_m_s(self) -> np.ndarray:
         """Vehicle speed (m/s) of every env."""
-        return self.state["w8"] * self.params.vehicle.speed_per_output_rad_s
+        return self.state["w8"] * self.kernel.params["vehicle"]["r_over_i"][self.rows["design"]]

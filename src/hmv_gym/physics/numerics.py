@@ -208,6 +208,14 @@ def interp2(x_axis: np.ndarray, y_axis: np.ndarray, grid: np.ndarray, x: float, 
 
 
 @jit
+def interp2_many(x_axis: np.ndarray, y_axis: np.ndarray, grid: np.ndarray, xs: np.ndarray, ys: np.ndarray,
+                 out: np.ndarray) -> None:  # fmt: skip
+    """:func:`interp2` at every point ``(xs[k], ys[k])`` of two flat arrays, into ``out[k]``: one compiled call."""
+    for k in range(xs.shape[0]):
+        out[k] = interp2(x_axis, y_axis, grid, xs[k], ys[k])
+
+
+@jit
 def lag_factor(h: float, tau: float) -> float:
     """Exact discrete gain of a first-order lag over a step ``h``: 1 - exp(-h / tau)."""
     if tau <= 0.0:

@@ -32,9 +32,9 @@ its rows, which keeps a stiff channel well conditioned; the rigid channel has
 one pressure, p2 = p1.
 
 The kernels' data, each defined once here: ``ROW_DTYPE`` is one env's row
-(``state``, this step's energy ``book``, this step's outputs ``out``),
-``PARAMS_DTYPE`` the parameters, the engine map's tables included (a
-one-element record array). One compiled kernel loops over the envs; the single
+(``state``, this step's energy ``book``, this step's outputs ``out``, the index
+``design`` of its parameters), ``PARAMS_DTYPE`` the parameters, the engine map's tables included
+(a record array with one record per design; env ``i`` reads ``params[rows[i].design]``). One compiled kernel loops over the envs; the single
 env is ``n_envs = 1``.
 """
 
@@ -121,8 +121,10 @@ OUT_DTYPE = np.dtype(
 
 OUT_NAMES = tuple(OUT_DTYPE.names or ())
 
-ROW_DTYPE = np.dtype([("state", STATE_DTYPE), ("book", BOOK_DTYPE), ("out", OUT_DTYPE)])
-"""One env's row of the physics core: its state, the energy book of its last step, its last outputs."""
+ROW_DTYPE = np.dtype([("state", STATE_DTYPE), ("book", BOOK_DTYPE), ("out", OUT_DTYPE), ("design", np.int64)])
+"""One env's row of the physics core: its state, the energy book of its last step, its last outputs, and
+``design``, the index of its parameter record in the parameter array (0 unless the batch drives several
+designs)."""
 
 
 @jit
@@ -375,12 +377,12 @@ def reset_kernel(rows: np.ndarray, mask: np.ndarray, speed_m_s: np.ndarray, para
     its coasting ratio, the lock-up applied where its schedule allows it), idle at least, valve 17
     shut. The engine load gives zero brake torque; the outputs are cleared, the book is left.
     """
-    p = params[0]
-    kind = p.drivetrain
-    idle = p.engine.idle_speed_rad_s
     for i in range(rows.shape[0]):
         if not mask[i]:
             continue
+        p = params[rows[i].design]
+        kind = p.drivetrain
+        idle = p.engine.idle_speed_rad_s
         s, o = rows[i].state, rows[i].out
         v0 = speed_m_s[i]
         w8 = v0 / p.vehicle.r_over_i
@@ -440,7 +442,7 @@ def step_kernel(
     """
     for i in range(rows.shape[0]):
         u = inputs[i]
-        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0])
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[rows[i].design])
 
 
 @jit_parallel
@@ -450,4 +452,4 @@ def step_kernel_parallel(
     """The same as :func:`step_kernel`, its loop over the envs spread over the cores."""
     for i in numba.prange(rows.shape[0]):
         u = inputs[i]
-        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[0])
+        step_env(rows[i], u[0], u[1], u[2], u[3], dt, n_sub, params[rows[i].design])
