@@ -234,6 +234,31 @@ def test_the_departure_cost_charges_the_training_reward_for_what_the_residual_ch
         Residual(0.3, 0.5, departure_cost_g_per_s=-1.0)
 
 
+def test_payloads_are_drawn_per_episode_and_the_residual_driver_keeps_the_configured_car() -> None:
+    from hmv_gym.rl.residual import Residual
+
+    env = HMVariatorSB3VecEnv(16, "wltc_low_3", residual=Residual(0.3, 0.5), payload_kg=[0.0, 400.0])
+    env.seed(1)
+    env.reset()
+    b = env.batch
+    masses = b.pt.kernel.params["vehicle"]["mass_kg"]
+    np.testing.assert_allclose(masses, 1500.0 + np.concatenate([[0.0], np.linspace(0.0, 400.0, 9)]))
+    drawn = b.pt.design.copy()
+    assert drawn.min() >= 1 and len(set(drawn.tolist())) > 3  # every env carries a drawn payload
+    assert env.residual._driver.params.vehicle.mass_kg == 1500.0 and b.params.vehicle.mass_kg == 1500.0
+    for _ in range(300):  # 30 s of the passive driver on one cycle, its first launch included
+        env.step_async(np.zeros((16, 2), dtype=np.float32))
+        env.step_wait()
+    # the same driving in a heavier car burns more
+    heavy, light = int(np.argmax(drawn)), int(np.argmin(drawn))
+    assert drawn[heavy] > drawn[light]
+    assert b.episodes["fuel_kg"][heavy] > b.episodes["fuel_kg"][light] > 0.0
+    with pytest.raises(ValueError, match=r"ppo config: payload_kg = \[300, 100\], expected \[low, high\] in kg"):
+        ppo_config({"payload_kg": [300, 100]})
+    with pytest.raises(ValueError, match="expected list"):
+        ppo_config({"payload_kg": 100})
+
+
 def test_synthetic_training_cycles_come_after_the_pieces_and_depend_on_the_seed() -> None:
     from hmv_gym.rl.train import training_cycles
 

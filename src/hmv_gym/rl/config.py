@@ -56,6 +56,7 @@ class PPOConfig:
     eval_freq: int = 200_000
     checkpoint_freq: int = 200_000
     residual: dict[str, float] | None = None
+    payload_kg: list[float] | None = None  # [low, high]: each training episode's payload, drawn (HMVariatorSB3VecEnv)
     torch_threads: int = 1
 
     def __post_init__(self) -> None:
@@ -91,6 +92,10 @@ class PPOConfig:
                     f"ppo config: synthetic = {self.synthetic!r}; expected the keys {list(SYNTHETIC_KEYS)} "
                     "(count required)"
                 )
+        if self.payload_kg is not None:
+            from hmv_gym.rl.vecenv import check_payload
+
+            check_payload(self.payload_kg, "ppo config: payload_kg")
         if not self.train_cycles:
             raise ValueError("ppo config: train_cycles is empty")
         if not self.time_scales or not all(cycles.is_time_scale(f) for f in self.time_scales):
@@ -138,6 +143,7 @@ _FIELD_TYPES: dict[str, tuple[type, ...]] = {
     "eval_cycle": (str,),
     "residual": (dict, type(None)),
     "synthetic": (dict, type(None)),
+    "payload_kg": (list, type(None)),
 }
 _INT_FIELDS = {"n_envs", "n_timesteps", "n_steps", "batch_size", "n_epochs", "eval_freq", "checkpoint_freq",
                "torch_threads"}  # fmt: skip

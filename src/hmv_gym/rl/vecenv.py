@@ -7,6 +7,11 @@ first observation of the next one and keeps the last in
 loggers read (return and length), as ``Monitor`` would. Observations,
 rewards and episode ends are those of ``HMVariator-v0`` for the same actions.
 
+With ``payload_kg = [low, high]``, each episode's car carries a payload drawn from
+:data:`PAYLOAD_STEPS` evenly spaced values in that range (a design per value on top of the
+configured car, :meth:`~hmv_gym.envs.batch.DriveBatch.set_designs`); the agent is not told it,
+and neither is the residual's passive driver, whose gains stay those of the configured car.
+
 With a :class:`~hmv_gym.rl.residual.Residual`, the agent's action is a
 correction added to the passive driver's (see that module); its ``departure_cost_g_per_s``, if
 any, is charged to the rewards this adapter returns for training (the batch's own rewards, what the
@@ -15,6 +20,7 @@ env gives, are unchanged).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -24,7 +30,25 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
 from hmv_gym.envs.spec import EpisodeParams
+from hmv_gym.physics.params import load_params
 from hmv_gym.rl.residual import Residual
+
+PAYLOAD_STEPS = 9
+"""The number of payloads, evenly spaced over ``payload_kg``, an episode draws from."""
+PAYLOAD_LIMIT_KG = 1000.0
+
+
+def check_payload(value: Any, who: str) -> tuple[float, float]:
+    """``value`` as ``(low, high)`` in kg, or a one-line error naming it."""
+    ok = (
+        isinstance(value, (list, tuple))
+        and len(value) == 2
+        and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in value)
+        and 0.0 <= value[0] <= value[1] <= PAYLOAD_LIMIT_KG
+    )
+    if not ok:
+        raise ValueError(f"{who} = {value!r}, expected [low, high] in kg with 0 <= low <= high <= {PAYLOAD_LIMIT_KG:g}")
+    return float(value[0]), float(value[1])
 
 
 class HMVariatorSB3VecEnv(VecEnv):
@@ -43,10 +67,21 @@ class HMVariatorSB3VecEnv(VecEnv):
         episode_params: EpisodeParams | dict[str, Any] | None = None,
         residual: Residual | None = None,
         shuffle: bool = False,
+        payload_kg: Sequence[float] | None = None,
     ) -> None:
         """Build the batch (arguments as for :class:`~hmv_gym.envs.vector.HMVariatorVectorEnv`)."""
         self.batch = DriveBatch(num_envs, cycles, dt=dt, config=config, episode=episode_params)
         require_variator(self.batch, "HMVariator-v0 (SB3 vector env)")
+        self.payloads_kg = np.zeros(1)  # the payload of each design of the batch
+        if payload_kg is not None:
+            lo, hi = check_payload(list(payload_kg), "payload_kg")
+            self.payloads_kg = np.concatenate([[0.0], np.linspace(lo, hi, PAYLOAD_STEPS)])
+            car = self.batch.params.to_dict()
+            designs = [self.batch.params]  # design 0, the configured car, stays the batch's params
+            for extra in self.payloads_kg[1:]:
+                car["vehicle"]["mass_kg"] = self.batch.params.vehicle.mass_kg + float(extra)
+                designs.append(load_params(car))
+            self.batch.set_designs(designs, np.ones(num_envs, dtype=np.int64))
         self.residual = residual.bind(self.batch) if residual is not None else None
         self.shuffle = shuffle
         self.render_mode = None
@@ -64,8 +99,11 @@ class HMVariatorSB3VecEnv(VecEnv):
         return [seed] * self.num_envs
 
     def _draw_cycles(self, mask: np.ndarray) -> None:
+        """Draw the next cycle (if shuffling) and payload (if any) of the envs in ``mask``."""
         if self.shuffle and len(self.batch.cycles) > 1:
             self.batch.env_cycle[mask] = self._rng.integers(0, len(self.batch.cycles), size=int(mask.sum()))
+        if self.payloads_kg.size > 1:
+            self.batch.env_design[mask] = self._rng.integers(1, self.payloads_kg.size, size=int(mask.sum()))
 
     def reset(self) -> np.ndarray:
         """Reset every env; returns the batch of first observations."""
