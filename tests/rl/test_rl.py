@@ -341,3 +341,43 @@ def test_sweep_grid_points_are_every_combination_and_are_checked_before_ray() ->
 def test_every_committed_ppo_config_loads(path: Path) -> None:
     cfg = load_ppo_config(path)
     HMVariatorSB3VecEnv(1, ["wltc_low_3"], **cfg.env_kwargs).close()  # its env_kwargs are ones the env takes
+
+
+def test_checkpoint_selection_keeps_the_least_worst_change_and_the_final_model(smoke_run: Path, tmp_path: Path) -> None:
+    import shutil
+
+    import yaml
+
+    from hmv_gym.rl.policy import PPOPolicy
+    from hmv_gym.rl.select import FINAL, select_checkpoint
+
+    run = tmp_path / "run"
+    shutil.copytree(smoke_run, run)
+    final_bytes = (run / "model.zip").read_bytes()
+    sel = select_checkpoint(run, ["wltc_low_3"])
+    steps = [c["step"] for c in sel["candidates"]]
+    assert steps[-1] == FINAL and len(steps) >= 3  # every checkpoint, then the final model
+    pool = [c for c in sel["candidates"] if c["valid"]] or sel["candidates"]
+    best = min(pool, key=lambda c: (c["worst_change"], c["mean_change"]))
+    assert sel["chosen"] == best["step"]
+    chosen = run / "final_model.zip" if best["step"] == FINAL else run / "checkpoints" / f"step_{best['step']}.zip"
+    assert (run / "model.zip").read_bytes() == chosen.read_bytes()
+    assert (run / "final_model.zip").read_bytes() == final_bytes
+    assert yaml.safe_load((run / "run.yaml").read_text())["selection"]["chosen"] == sel["chosen"]
+    # a second selection starts from the same final model and makes the same choice
+    assert select_checkpoint(run, ["wltc_low_3"])["chosen"] == sel["chosen"]
+    assert (run / "final_model.zip").read_bytes() == final_bytes
+    PPOPolicy(run)  # the selected run loads like any run
+    with pytest.raises(ValueError, match="missing checkpoints/step_7.zip"):
+        PPOPolicy(run, checkpoint=7)
+
+
+def test_the_policy_calls_the_modules_predict_calls_and_gets_the_same_actions(smoke_run: Path) -> None:
+    from hmv_gym.rl.policy import PPOPolicy
+
+    policy = PPOPolicy(smoke_run)
+    rng = np.random.default_rng(5)
+    for n in (1, 7):
+        obs = (3.0 * rng.normal(size=(n, policy.model.observation_space.shape[0]))).astype(np.float32)
+        want, _ = policy.model.predict(obs, deterministic=True)
+        np.testing.assert_array_equal(np.clip(policy.mean_action(obs), -1.0, 1.0), want)

@@ -22,24 +22,36 @@ from hmv_gym.rl.residual import Residual
 class PPOPolicy:
     """Deterministic actions of a trained PPO run on single observations or batches."""
 
-    def __init__(self, run_dir: str | Path) -> None:
-        """Load ``model.zip``, ``vecnormalize.pkl`` and ``run.yaml`` from ``run_dir``."""
+    def __init__(self, run_dir: str | Path, checkpoint: int | str | None = None) -> None:
+        """Load ``model.zip``, ``vecnormalize.pkl`` and ``run.yaml`` from ``run_dir``.
+
+        ``checkpoint``: load the run's checkpoint after that many steps instead
+        (``checkpoints/step_<N>.zip`` and its statistics), or ``"final"``: the last model of a run
+        whose ``model.zip`` a selection replaced (``final_model.zip``, :mod:`hmv_gym.rl.select`).
+        """
         import torch
         from stable_baselines3 import PPO
 
         run = Path(run_dir)
-        for name in ("model.zip", "vecnormalize.pkl", "run.yaml"):
+        model, stats = "model.zip", "vecnormalize.pkl"
+        if checkpoint == "final":
+            model, stats = "final_model.zip", "final_vecnormalize.pkl"
+        elif checkpoint is not None:
+            model, stats = f"checkpoints/step_{checkpoint}.zip", f"checkpoints/step_{checkpoint}_vecnormalize.pkl"
+        for name in (model, stats, "run.yaml"):
             if not (run / name).is_file():
                 raise ValueError(
                     f"PPO run {str(run)!r}: missing {name}; expected a folder written by agents/train_ppo.py"
                 )
+        self.checkpoint = checkpoint
         self.run_dir = run
         self.record: dict[str, Any] = yaml.safe_load((run / "run.yaml").read_text(encoding="utf-8"))
         cfg = self.record["config"]
         self.env_kwargs: dict[str, Any] = dict(cfg.get("env_kwargs") or {})
         torch.set_num_threads(int(cfg.get("torch_threads", 1)))
-        self.model = PPO.load(run / "model.zip", device="cpu")
-        with open(run / "vecnormalize.pkl", "rb") as fh:
+        self.model = PPO.load(run / model, device="cpu")
+        self.model.policy.set_training_mode(False)
+        with open(run / stats, "rb") as fh:
             norm = pickle.load(fh)  # noqa: S301 - a file this project wrote (SB3's VecNormalize.save)
         self.obs_rms = norm.obs_rms if norm.norm_obs else None
         self.clip_obs = float(norm.clip_obs)
@@ -71,6 +83,20 @@ class PPOPolicy:
         z = (obs - self.obs_rms.mean) / np.sqrt(self.obs_rms.var + self.epsilon)
         return np.clip(z, -self.clip_obs, self.clip_obs).astype(np.float32)
 
+    def mean_action(self, normalized: np.ndarray) -> np.ndarray:
+        """The policy's deterministic action (its Gaussian's mean) for a batch of normalised observations.
+
+        The modules ``model.predict(obs, deterministic=True)`` runs, called directly: the same
+        actions to the bit (tested), without SB3's per-call checks and conversions (a third of the
+        time).
+        """
+        import torch
+
+        pol = self.model.policy
+        with torch.no_grad():
+            features = pol.extract_features(torch.as_tensor(normalized), pol.pi_features_extractor)
+            return pol.action_net(pol.mlp_extractor.forward_actor(features)).numpy().reshape(-1, 2)
+
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         """Action(s) in the env's box for one observation or a batch."""
         if self.residual is not None and not self._bound:
@@ -80,8 +106,7 @@ class PPOPolicy:
             self._bound = True
         o = np.asarray(obs, dtype=np.float32)
         batch = o.reshape(-1, o.shape[-1])
-        action, _ = self.model.predict(self._normalize(batch), deterministic=True)
-        action = np.clip(np.asarray(action, dtype=np.float64).reshape(-1, 2), spec.ACTION_LOW, spec.ACTION_HIGH)
+        action = np.clip(self.mean_action(self._normalize(batch)).astype(np.float64), spec.ACTION_LOW, spec.ACTION_HIGH)
         if self.residual is not None:
             action = spec.controls_to_actions(*self.residual.combine(batch, action))
         return action.astype(np.float32).reshape(o.shape[:-1] + (2,))

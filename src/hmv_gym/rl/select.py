@@ -1,0 +1,116 @@
+"""Model selection on validation cycles: which of a run's checkpoints becomes its model.
+
+A PPO run's last model is not always its best: the policy wanders between checkpoints, and
+the training seeds differ more than the cycles do (docs/agents.md). :func:`select_checkpoint`
+drives every checkpoint of a run (from ``from_step`` on, and the final model) over the
+validation cycles, ``markov_500`` to ``markov_504`` by default, which neither training nor the
+leaderboard's protocol uses, and keeps the one whose worst change in fuel against the passive
+baseline is least, among those the leaderboard's gate passes on every validation cycle.
+
+The chosen model is copied to the run's ``model.zip`` and ``vecnormalize.pkl`` (the final ones
+are kept as ``final_model.zip`` and ``final_vecnormalize.pkl``), and ``run.yaml`` gets a
+``selection`` entry with every candidate's numbers, so that the choice can be checked and
+redone. No protocol cycle takes part in the choice.
+"""
+
+from __future__ import annotations
+
+import shutil
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import yaml
+
+from hmv_gym.baselines import PassiveDriver
+from hmv_gym.evaluation import run_episode
+from hmv_gym.fileio import write_atomic
+from hmv_gym.leaderboard import feasible
+from hmv_gym.rl.policy import PPOPolicy
+
+VALIDATION_CYCLES = tuple(f"markov_{n}" for n in range(500, 505))
+"""Generated cycles (the evaluation's chain, other seeds) that neither training nor the protocol uses."""
+
+FINAL = "final"
+
+
+def _checkpoints(run: Path, from_step: int) -> list[int]:
+    steps = []
+    for p in (run / "checkpoints").glob("step_*.zip"):
+        try:
+            n = int(p.stem.split("_")[1])
+        except (IndexError, ValueError):
+            continue
+        if n >= from_step and (run / "checkpoints" / f"step_{n}_vecnormalize.pkl").is_file():
+            steps.append(n)
+    return sorted(steps)
+
+
+def _drive(policy: Any, cycle: str) -> dict[str, Any]:
+    env: Any = gym.make("HMVariator-v0", cycle=cycle, **policy.env_kwargs).unwrapped
+    if hasattr(policy, "bind"):
+        policy.bind(env)
+    return run_episode(env, policy).summary
+
+
+def select_checkpoint(
+    run_dir: str | Path,
+    cycles: Sequence[str] = VALIDATION_CYCLES,
+    from_step: int = 0,
+    progress: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
+    """Choose the run's model among its checkpoints (see the module docstring); returns the ``selection`` entry."""
+    run = Path(run_dir)
+    if not cycles:
+        raise ValueError("select_checkpoint: cycles is empty, expected validation cycles")
+    final_zip, final_stats = run / "final_model.zip", run / "final_vecnormalize.pkl"
+    if not final_zip.is_file():
+        PPOPolicy(run)  # a complete run folder, or a one-line error naming what is missing
+        shutil.copy2(run / "model.zip", final_zip)
+        shutil.copy2(run / "vecnormalize.pkl", final_stats)
+    env_kwargs = PPOPolicy(run).env_kwargs
+    passive = {}
+    for c in cycles:
+        env: Any = gym.make("HMVariator-v0", cycle=c, **env_kwargs).unwrapped
+        passive[c] = run_episode(env, PassiveDriver.for_env(env)).summary["fuel_l_per_100km"]
+    candidates: list[dict[str, Any]] = []
+    steps: list[int | str] = [*_checkpoints(run, from_step), FINAL]
+    for step in steps:
+        policy = PPOPolicy(run, checkpoint=step)
+        per_cycle = {}
+        for c in cycles:
+            s = _drive(policy, c)
+            ok, why = feasible(s)
+            per_cycle[c] = {"fuel_l_per_100km": s["fuel_l_per_100km"], "valid": ok, "reason": why,
+                            "change": s["fuel_l_per_100km"] / passive[c] - 1.0}  # fmt: skip
+        valid = all(v["valid"] for v in per_cycle.values())
+        changes = [v["change"] for v in per_cycle.values()]
+        candidates.append({"step": step, "valid": valid, "worst_change": max(changes),
+                           "mean_change": sum(changes) / len(changes), "cycles": per_cycle})  # fmt: skip
+        if progress is not None:
+            progress(f"{step}: worst {100 * max(changes):+.2f} %, mean {100 * sum(changes) / len(changes):+.2f} %"
+                     f"{'' if valid else ' (invalid)'}")  # fmt: skip
+    pool = [c for c in candidates if c["valid"]] or candidates
+    best = min(pool, key=lambda c: (c["worst_change"], c["mean_change"]))
+    if best["step"] == FINAL:
+        src_zip, src_stats = final_zip, final_stats
+    else:
+        src_zip = run / "checkpoints" / f"step_{best['step']}.zip"
+        src_stats = run / "checkpoints" / f"step_{best['step']}_vecnormalize.pkl"
+    shutil.copy2(src_stats, run / "vecnormalize.pkl")
+    shutil.copy2(src_zip, run / "model.zip")
+    selection = {
+        "rule": "least worst-cycle fuel change against passive on the validation cycles, among checkpoints valid "
+        "on all of them",
+        "cycles": list(cycles),
+        "from_step": from_step,
+        "passive_l_per_100km": passive,
+        "chosen": best["step"],
+        "candidates": candidates,
+    }
+    record = yaml.safe_load((run / "run.yaml").read_text(encoding="utf-8"))
+    record["selection"] = selection
+    write_atomic(run / "run.yaml", yaml.safe_dump(record, sort_keys=False))
+    return selection
+
