@@ -57,6 +57,7 @@ class PPOConfig:
     checkpoint_freq: int = 200_000
     residual: dict[str, float] | None = None
     payload_kg: list[float] | None = None  # [low, high]: each training episode's payload, drawn (HMVariatorSB3VecEnv)
+    selection: dict[str, Any] | None = None  # {from_step, cycles}: choose the model on validation cycles (rl.select)
     torch_threads: int = 1
 
     def __post_init__(self) -> None:
@@ -96,6 +97,16 @@ class PPOConfig:
             from hmv_gym.rl.vecenv import check_payload
 
             check_payload(self.payload_kg, "ppo config: payload_kg")
+        if self.selection is not None:
+            keys = set(self.selection)
+            step = self.selection.get("from_step", 0)
+            cyc = self.selection.get("cycles", [])
+            if (not keys <= {"from_step", "cycles"} or isinstance(step, bool) or not isinstance(step, (int, float))
+                    or step < 0 or not isinstance(cyc, list) or not all(isinstance(c, str) for c in cyc)):  # fmt: skip
+                raise ValueError(
+                    f"ppo config: selection = {self.selection!r}; expected {{from_step: steps >= 0, cycles: [names]}} "
+                    "(cycles empty or left out: markov_500 to markov_504)"
+                )
         if not self.train_cycles:
             raise ValueError("ppo config: train_cycles is empty")
         if not self.time_scales or not all(cycles.is_time_scale(f) for f in self.time_scales):
@@ -144,6 +155,7 @@ _FIELD_TYPES: dict[str, tuple[type, ...]] = {
     "residual": (dict, type(None)),
     "synthetic": (dict, type(None)),
     "payload_kg": (list, type(None)),
+    "selection": (dict, type(None)),
 }
 _INT_FIELDS = {"n_envs", "n_timesteps", "n_steps", "batch_size", "n_epochs", "eval_freq", "checkpoint_freq",
                "torch_threads"}  # fmt: skip

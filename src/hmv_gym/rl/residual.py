@@ -15,7 +15,11 @@ a mistake would end or spoil the episode, from the observation alone:
   that shuts the valve too early in a steep launch stalls; the passive ramp has no such
   feedback either);
 * ``catch_up_kmh``: this far behind the trace's speed now, the throttle goes to its stop, the
-  one case the regulations (and the leaderboard's gate) do not count as outside the band.
+  one case the regulations (and the leaderboard's gate) do not count as outside the band;
+* ``hold_at_rest``: while the car stands and the trace stands now and 1 s ahead, the passive
+  driver's controls pass unchanged. Standing, the car is held by the brakes and valve 17 is open,
+  so throttle can only race the idling engine and burn fuel; some trainings learnt exactly that
+  (the seed-0 agent of experiments/departure_cost.yaml held 0.17 throttle, 1220 rpm, at every stop).
 
 One optional training cost, ``departure_cost_g_per_s``: the training reward (not the env's, and
 not the evaluation) is charged this many grams of fuel per second for a departure from the passive
@@ -45,11 +49,15 @@ from hmv_gym.physics.numerics import jit
 from hmv_gym.units import KMH_TO_M_S, RAD_S_TO_RPM
 
 
+REST_M_S = 0.1
+"""Below this speed (m/s) the car counts as standing for ``hold_at_rest``."""
+
+
 @jit
 def _combine(
     passive: np.ndarray, agent: np.ndarray, obs: np.ndarray, throttle_scale: float, valve_scale: float,
-    w_max: float, guard_rpm: float, catch_up_m_s: float, throttle: np.ndarray, valve: np.ndarray,
-    departure: np.ndarray,
+    w_max: float, guard_rpm: float, catch_up_m_s: float, hold_at_rest: bool, throttle: np.ndarray,
+    valve: np.ndarray, departure: np.ndarray,
 ) -> None:  # fmt: skip
     """:meth:`Residual.combine` for a batch, in one compiled call: writes ``throttle``, ``valve`` and ``departure``.
 
@@ -61,6 +69,10 @@ def _combine(
         v = action_to_control(passive[i, 1])[0]
         throttle[i] = min(max(u + throttle_scale * agent[i, 0], 0.0), 1.0)
         valve[i] = min(max(v + valve_scale * agent[i, 1], 0.0), 1.0)
+        standing = obs[i, Obs.speed] * SPEED_SCALE_M_S < REST_M_S
+        if hold_at_rest and standing and max(obs[i, Obs.ref_speed_now], obs[i, Obs.ref_speed_plus_1s]) <= 0.0:
+            throttle[i] = u
+            valve[i] = v
         departure[i] = abs(throttle[i] - u) / throttle_scale + abs(valve[i] - v) / valve_scale
         if obs[i, Obs.engine_speed] * w_max * RAD_S_TO_RPM < guard_rpm:
             valve[i] = 1.0
@@ -77,6 +89,7 @@ class Residual:
     stall_guard_rpm: float | None = None
     catch_up_kmh: float | None = None
     departure_cost_g_per_s: float = 0.0
+    hold_at_rest: bool = False
 
     def __post_init__(self) -> None:
         """Validate the scales and the guards."""
@@ -90,6 +103,8 @@ class Residual:
                 isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi
             ):
                 raise ValueError(f"residual.{name} = {value!r}: expected null or a number in [{lo:g}, {hi:g}]")
+        if not isinstance(self.hold_at_rest, bool):
+            raise ValueError(f"residual.hold_at_rest = {self.hold_at_rest!r}: expected true or false")
         c = self.departure_cost_g_per_s
         if isinstance(c, bool) or not isinstance(c, (int, float)) or not 0.0 <= c <= 10.0:
             raise ValueError(f"residual.departure_cost_g_per_s = {c!r}: expected grams per second in [0, 10]")
@@ -123,5 +138,5 @@ class Residual:
         guard = -math.inf if self.stall_guard_rpm is None else float(self.stall_guard_rpm)
         catch_up = math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S
         _combine(passive, a, o, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard, catch_up,
-                 throttle, valve, self.departure)  # fmt: skip
+                 self.hold_at_rest, throttle, valve, self.departure)  # fmt: skip
         return throttle, valve

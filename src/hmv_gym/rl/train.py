@@ -271,6 +271,11 @@ def train(
     )
     record["env_share_of_wall_time"] = record["env_time_s"] / max(record["wall_time_s"], 1e-9)
     _write_run(run, record)
+    if cfg.selection is not None:
+        from hmv_gym.rl.select import VALIDATION_CYCLES, select_checkpoint
+
+        cycles = cfg.selection.get("cycles") or list(VALIDATION_CYCLES)
+        select_checkpoint(run, cycles, int(cfg.selection.get("from_step", 0)))
     return run
 
 
