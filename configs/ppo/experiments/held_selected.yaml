@@ -1,0 +1,69 @@
+# An experiment of docs/agents.md ("What was tried"); the default is configs/ppo/hmvariator.yaml.
+# Train: python agents/train_ppo.py --config configs/ppo/experiments/held_selected.yaml --run runs/held_selected --seed 0
+# Then:  hmv-gym evaluate --agent runs/held_selected
+# The default config with a training cost on departures from the passive driver (hmv_gym.rl.residual):
+# 0.05 g of fuel per second per unit of departure at the residual's full scale, so that a habit that
+# saves nothing (throttle jitter, valve 17 a little open at cruise) costs something in training;
+# a payload of 0 to 300 kg drawn for every training episode (payload_kg), which the agent is not told;
+# the residual held at rest (hold_at_rest: the passive controls while the car and the trace stand still);
+# and the model chosen among the checkpoints from 10 M steps on by its worst fuel change against passive
+# on the validation cycles markov_500 to markov_504 (selection; hmv_gym.rl.select), no protocol cycle.
+HMVariator-v0:
+  policy: MlpPolicy
+  n_envs: 64
+  n_timesteps: 2.0e7
+  learning_rate: lin_3.0e-4
+  n_steps: 256
+  batch_size: 4096
+  n_epochs: 10
+  gamma: 0.995
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  policy_kwargs:
+    net_arch: [64, 64]
+    log_std_init: -2.0
+  normalize:
+    norm_obs: true
+    norm_reward: true
+  env_kwargs:
+    dt: 0.1
+    episode_params:
+      excuse_full_throttle: true  # the env's default, spelled out: no band penalty behind at full throttle
+  # Train/test split (docs/agents.md): train on WLTC 3b and UDDS, cut into micro-trips between stops,
+  # each also driven twice as fast (time_scales: accelerations doubled, so the agent meets a car that
+  # cannot follow), and on 100 synthetic 600 s cycles from a Markov chain fitted on those two, with
+  # road grades up to 3 % (hmv_gym.synthetic; its seeds depend on the training seed and never meet the
+  # markov_<N> evaluation cycles); evaluate on HWFET, FTP-75, NEDC, US06 and WLTC 3a and on the
+  # generated markov_1 to markov_5, none seen in training.
+  train_cycles: [wltc_3b, udds]
+  micro_trips: true
+  time_scales: [1.0, 2.0]
+  synthetic:
+    count: 100
+    duration_s: 600
+    max_grade: 0.03
+  eval_cycle: nedc
+  # EvalCallback monitors NEDC; the leaderboard uses the final model, not the best one on NEDC, so no
+  # test cycle takes part in model selection.
+  eval_freq: 1.0e6
+  checkpoint_freq: 1.0e6
+  # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
+  # Up to +-0.3 on the throttle and +-0.5 on valve 17 (the full range, 1.0 / 1.0, was worse: the
+  # experiment full_residual.yaml in docs/agents.md).
+  # Its two guards (hmv_gym.rl.residual): valve 17 fully open below 600 rpm (the 0.2.0 agents without
+  # it stalled in steep generated launches, shutting the valve too early), and full throttle when
+  # 2 km/h behind the trace (what the gate excuses; without it one seed of three was invalid on US06).
+  residual:
+    throttle_scale: 0.3
+    valve_scale: 0.5
+    stall_guard_rpm: 600
+    catch_up_kmh: 2.0
+    departure_cost_g_per_s: 0.05  # a departure from passive pays for itself (training reward only)
+    hold_at_rest: true
+  payload_kg: [0.0, 300.0]  # one to four people with luggage on top of the 1500 kg test mass (an assumption)
+  selection:
+    from_step: 1.0e7
+  torch_threads: 1
