@@ -145,3 +145,10 @@ def test_time_scaled_multiplies_every_acceleration() -> None:
     assert cycles.time_scaled(u, 1.0) is u
     with pytest.raises(ValueError, match=r"factor = 10, expected a number in \[0.25, 4\]"):
         cycles.time_scaled(u, 10)
+    by_name = cycles.load("udds/1.5")  # NAME/F: the same by name, for built-in and generated cycles
+    assert by_name.name == "udds/1.5"
+    np.testing.assert_array_equal(by_name.time_s, fast.time_s)
+    np.testing.assert_array_equal(by_name.speed_mps, fast.speed_mps)
+    assert cycles.load("markov_7/2").duration_s == pytest.approx(cycles.load("markov_7").duration_s / 2)
+    with pytest.raises(ValueError, match=r"cycle 'udds/9': time scale '9', expected a number in \[0.25, 4\]"):
+        cycles.load("udds/9")

@@ -105,7 +105,7 @@ class PPOConfig:
                     or step < 0 or not isinstance(cyc, list) or not all(isinstance(c, str) for c in cyc)):  # fmt: skip
                 raise ValueError(
                     f"ppo config: selection = {self.selection!r}; expected {{from_step: steps >= 0, cycles: [names]}} "
-                    "(cycles empty or left out: markov_500 to markov_504)"
+                    "(cycles empty or left out: hmv_gym.rl.select.VALIDATION_CYCLES)"
                 )
         if not self.train_cycles:
             raise ValueError("ppo config: train_cycles is empty")

@@ -3,7 +3,8 @@
 A PPO run's last model is not always its best: the policy wanders between checkpoints, and
 the training seeds differ more than the cycles do (docs/agents.md). :func:`select_checkpoint`
 drives every checkpoint of a run (from ``from_step`` on, and the final model) over the
-validation cycles, ``markov_500`` to ``markov_504`` by default, which neither training nor the
+validation cycles (:data:`VALIDATION_CYCLES`: ``markov_500`` to ``markov_504``, and ``markov_505`` and
+``markov_506`` twice as fast), which neither training nor the
 leaderboard's protocol uses, and keeps the one whose worst change in fuel against the passive
 baseline is least, among those the leaderboard's gate passes on every validation cycle.
 
@@ -29,8 +30,10 @@ from hmv_gym.fileio import write_atomic
 from hmv_gym.leaderboard import feasible
 from hmv_gym.rl.policy import PPOPolicy
 
-VALIDATION_CYCLES = tuple(f"markov_{n}" for n in range(500, 505))
-"""Generated cycles (the evaluation's chain, other seeds) that neither training nor the protocol uses."""
+VALIDATION_CYCLES = (*(f"markov_{n}" for n in range(500, 505)), "markov_505/2", "markov_506/2")
+"""Generated cycles (the evaluation's chain, other seeds) that neither training nor the protocol uses; the
+last two driven twice as fast (every acceleration doubled, as training's ``time_scales``), so that a
+checkpoint that stalls or falls behind in hard launches, as US06 has them, is not chosen."""
 
 FINAL = "final"
 
