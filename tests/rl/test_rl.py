@@ -209,10 +209,10 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
     (u0, v0), (u1, v1) = plain.combine(obs, shut), guarded.combine(obs, shut)
     assert v1[1] == 1.0 and v0[1] < 1.0 and v1[0] == v0[0] and v1[2] == v0[2]
     assert u1[2] == 1.0 and u0[2] < 1.0 and u1[0] == u0[0]
-    # standing (the car and the trace at rest now and 1 s ahead), hold_at_rest passes the passive controls
+    # standing (the car and the trace at rest), hold_at_rest passes the passive controls
     rest = np.zeros((2, spec.OBS_DIM), dtype=np.float32)
     rest[:, spec.Obs.engine_speed] = 800.0 * np.pi / 30.0 / w_max
-    rest[1, spec.Obs.ref_speed_plus_1s] = 1.0 / spec.SPEED_SCALE_M_S  # env 1: the trace starts within 1 s
+    rest[1, spec.Obs.ref_speed_now] = 0.5 / spec.SPEED_SCALE_M_S  # env 1: the trace has started
     push = np.array([[1.0, -1.0]] * 2)
     held = Residual(0.3, 0.5, hold_at_rest=True).bind(DriveBatch(2))
     free = Residual(0.3, 0.5).bind(DriveBatch(2))
@@ -222,7 +222,7 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
     (up, vp) = free.combine(rest, np.zeros((2, 2)))
     assert uh[0] == up[0] and vh[0] == vp[0] and held.departure[0] == 0.0  # held: the passive controls
     assert uf[0] > up[0] and vf[0] < vp[0]  # without the hold the agent moves them
-    assert uh[1] == uf[1] and vh[1] == vf[1]  # about to launch: the agent acts
+    assert uh[1] == uf[1] and vh[1] == vf[1]  # launching: the agent acts
     with pytest.raises(ValueError, match=r"residual.stall_guard_rpm = 5000.0: expected null or a number"):
         Residual(0.3, 0.5, stall_guard_rpm=5000.0)
     with pytest.raises(ValueError, match="residual has unknown key"):

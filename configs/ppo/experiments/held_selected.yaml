@@ -5,7 +5,8 @@
 # 0.05 g of fuel per second per unit of departure at the residual's full scale, so that a habit that
 # saves nothing (throttle jitter, valve 17 a little open at cruise) costs something in training;
 # a payload of 0 to 300 kg drawn for every training episode (payload_kg), which the agent is not told;
-# the residual held at rest (hold_at_rest: the passive controls while the car and the trace stand still);
+# the residual held at rest (hold_at_rest: the passive controls while the car and the trace stand still)
+# and the stall guard at 700 rpm;
 # and the model chosen among the checkpoints from 10 M steps on by its worst fuel change against passive
 # on the validation cycles markov_500 to markov_504 (selection; hmv_gym.rl.select), no protocol cycle.
 HMVariator-v0:
@@ -59,7 +60,7 @@ HMVariator-v0:
   residual:
     throttle_scale: 0.3
     valve_scale: 0.5
-    stall_guard_rpm: 600
+    stall_guard_rpm: 700  # 600 was too late in a lugged launch: the engine went 850 -> 690 rpm in 0.2 s
     catch_up_kmh: 2.0
     departure_cost_g_per_s: 0.05  # a departure from passive pays for itself (training reward only)
     hold_at_rest: true

@@ -16,10 +16,12 @@ a mistake would end or spoil the episode, from the observation alone:
   feedback either);
 * ``catch_up_kmh``: this far behind the trace's speed now, the throttle goes to its stop, the
   one case the regulations (and the leaderboard's gate) do not count as outside the band;
-* ``hold_at_rest``: while the car stands and the trace stands now and 1 s ahead, the passive
-  driver's controls pass unchanged. Standing, the car is held by the brakes and valve 17 is open,
-  so throttle can only race the idling engine and burn fuel; some trainings learnt exactly that
-  (the seed-0 agent of experiments/departure_cost.yaml held 0.17 throttle, 1220 rpm, at every stop).
+* ``hold_at_rest``: while the car and the trace stand still, the passive driver's controls pass
+  unchanged. Standing, the car is held by the brakes, so throttle with valve 17 open can only race
+  the idling engine, and shutting valve 17 can only pull the engine down against the brakes; some
+  trainings learnt both (experiments/departure_cost.yaml: the seed-0 agent held 0.17 throttle,
+  1220 rpm, at every stop; a seed-2 checkpoint shut the valve in the last second before US06's
+  final launch and stalled the engine against the held wheels).
 
 One optional training cost, ``departure_cost_g_per_s``: the training reward (not the env's, and
 not the evaluation) is charged this many grams of fuel per second for a departure from the passive
@@ -70,7 +72,7 @@ def _combine(
         throttle[i] = min(max(u + throttle_scale * agent[i, 0], 0.0), 1.0)
         valve[i] = min(max(v + valve_scale * agent[i, 1], 0.0), 1.0)
         standing = obs[i, Obs.speed] * SPEED_SCALE_M_S < REST_M_S
-        if hold_at_rest and standing and max(obs[i, Obs.ref_speed_now], obs[i, Obs.ref_speed_plus_1s]) <= 0.0:
+        if hold_at_rest and standing and obs[i, Obs.ref_speed_now] <= 0.0:
             throttle[i] = u
             valve[i] = v
         departure[i] = abs(throttle[i] - u) / throttle_scale + abs(valve[i] - v) / valve_scale
