@@ -1,6 +1,6 @@
 """A residual PPO agent driven with its guards switched off: what the guards cost and what they buy.
 
-Usage:  python scripts/guards_off.py [--agent agents/pretrained/ppo_hmvariator_seed2] [--cycle NAME ...]
+Usage:  python scripts/guards_off.py [--agent agents/pretrained/ppo_hmvariator_seed1] [--cycle NAME ...]
 
 Loads the agent, sets its residual's ``stall_guard_rpm`` and ``catch_up_kmh`` to None (the same
 policy, no guards) and drives the protocol's cycles, printing fuel, time outside the band and the
@@ -25,7 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--agent", default=str(ROOT / "agents" / "pretrained" / "ppo_hmvariator_seed2"))
+    parser.add_argument("--agent", default=str(ROOT / "agents" / "pretrained" / "ppo_hmvariator_seed1"))
     parser.add_argument("--cycle", action="append")
     args = parser.parse_args(argv)
     print(f"{'cycle':<10} {'L/100 km':>9} {'outside s':>9}  valid (guards off)")

@@ -1,6 +1,6 @@
 """Figures of docs/agents.md: PPO against the passive baseline on every evaluation cycle.
 
-Usage:  python scripts/make_agent_figures.py [--agent agents/pretrained/ppo_hmvariator_seed2] [--out-dir docs/img]
+Usage:  python scripts/make_agent_figures.py [--agent agents/pretrained/ppo_hmvariator_seed1] [--out-dir docs/img]
 
 One PNG per protocol cycle: speed trace, throttle and valve 17, engine operating points on the
 BSFC map, cumulative fuel. Also prints where each agent's fuel energy went.
@@ -26,7 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--agent", default=str(ROOT / "agents" / "pretrained" / "ppo_hmvariator_seed2"))
+    parser.add_argument("--agent", default=str(ROOT / "agents" / "pretrained" / "ppo_hmvariator_seed1"))
     parser.add_argument("--out-dir", type=Path, default=ROOT / "docs" / "img")
     parser.add_argument("--cycle", action="append")
     args = parser.parse_args(argv)

@@ -1,6 +1,14 @@
 # PPO on HMVariator-v0 (stable-baselines3), rl-baselines3-zoo style: one mapping per env id.
 # Train: python agents/train_ppo.py --config configs/ppo/hmvariator.yaml --run runs/ppo --seed 0
 # Numbers: 2e6, 2.0e6 and 2000000 all read as numbers. Unknown keys are an error.
+# The committed agents (agents/pretrained/ppo_hmvariator_seed0-2) were trained with this file when it was
+# configs/ppo/experiments/held_selected.yaml (their run.yaml holds the command and the resolved config).
+# Over the previous default (now experiments/guarded.yaml) it adds, each for a reason in docs/agents.md:
+# a training cost on departures from the passive driver (residual.departure_cost_g_per_s; the env's reward
+# and every evaluation unchanged); a payload of 0 to 300 kg drawn for every training episode (payload_kg),
+# which the agent is not told; the residual held while the car and the trace stand still (hold_at_rest)
+# and the stall guard at 700 rpm; and the model chosen among the checkpoints from 10 M steps on by its
+# worst fuel change against passive on validation cycles no protocol uses (selection; hmv_gym.rl.select).
 HMVariator-v0:
   policy: MlpPolicy
   n_envs: 64
@@ -39,19 +47,26 @@ HMVariator-v0:
     duration_s: 600
     max_grade: 0.03
   eval_cycle: nedc
-  # EvalCallback monitors NEDC; the leaderboard uses the final model, not the best one on NEDC, so no
-  # test cycle takes part in model selection.
+  # EvalCallback monitors NEDC (TensorBoard only); the model is the one `selection` chooses on validation
+  # cycles, so no test cycle takes part in model selection.
   eval_freq: 1.0e6
   checkpoint_freq: 1.0e6
   # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
   # Up to +-0.3 on the throttle and +-0.5 on valve 17 (the full range, 1.0 / 1.0, was worse: the
   # experiment full_residual.yaml in docs/agents.md).
-  # Its two guards (hmv_gym.rl.residual): valve 17 fully open below 600 rpm (the 0.2.0 agents without
-  # it stalled in steep generated launches, shutting the valve too early), and full throttle when
-  # 2 km/h behind the trace (what the gate excuses; without it one seed of three was invalid on US06).
+  # Its guards (hmv_gym.rl.residual): valve 17 fully open below 700 rpm (agents without it stalled in
+  # steep generated launches, shutting the valve too early), full throttle when 2 km/h behind the trace
+  # (what the gate excuses; without it one seed of three was invalid on US06), and the passive controls
+  # while the car and the trace stand still (agents without it raced the idling engine at every stop,
+  # or shut valve 17 against the held wheels and stalled).
   residual:
     throttle_scale: 0.3
     valve_scale: 0.5
-    stall_guard_rpm: 600
+    stall_guard_rpm: 700  # 600 was too late in a lugged launch: the engine went 850 -> 690 rpm in 0.2 s
     catch_up_kmh: 2.0
+    departure_cost_g_per_s: 0.05  # a departure from passive pays for itself (training reward only)
+    hold_at_rest: true
+  payload_kg: [0.0, 300.0]  # one to four people with luggage on top of the 1500 kg test mass (an assumption)
+  selection:
+    from_step: 1.0e7
   torch_threads: 1

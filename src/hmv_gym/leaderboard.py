@@ -61,10 +61,11 @@ PROTOCOL = {
 ROOT = Path(__file__).resolve().parents[2]
 PPO_RUNS = tuple(f"agents/pretrained/ppo_hmvariator_seed{s}" for s in (0, 1, 2))
 """configs/ppo/hmvariator.yaml trained with seeds 0, 1, 2: the leaderboard's ``ppo`` row."""
-PPO_AGENT = PPO_RUNS[2]
-"""The committed ``ppo`` agent (``hmv-gym evaluate --agent ppo``): of the three seeds, the one with the least fuel
-against passive on the validation cycles markov_500 to markov_504, which neither training nor the protocol uses
-(docs/agents.md); no protocol cycle took part in the choice."""
+PPO_AGENT = PPO_RUNS[1]
+"""The committed ``ppo`` agent (``hmv-gym evaluate --agent ppo``): of the three seeds, the one with the least worst
+fuel change against passive on the validation cycles (``hmv_gym.rl.select.VALIDATION_CYCLES``, which neither
+training nor the protocol uses) among those valid on all of them: seed 1, -2.99 % (seed 0 -0.39 %; seed 2 overheats
+its oil on markov_505/2); no protocol cycle took part in the choice (docs/agents.md)."""
 DEFAULT_AGENTS: dict[str, str | tuple[str, ...]] = {
     "passive": "passive",
     "random": "random",

@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def _tiny(**kw) -> PPOConfig:
     cfg = load_ppo_config(ROOT / "configs" / "ppo" / "hmvariator.yaml")
     base = dict(n_envs=4, n_timesteps=512, n_steps=64, batch_size=128, n_epochs=1, eval_freq=256,
-                checkpoint_freq=256, eval_cycle="wltc_low_3")  # fmt: skip
+                checkpoint_freq=256, eval_cycle="wltc_low_3", selection=None)  # fmt: skip
     return dataclasses.replace(cfg, **(base | kw))
 
 
@@ -320,7 +320,7 @@ def test_a_row_over_training_seeds_reports_mean_std_worst_and_each_seed(
     for run in (smoke_run, second_run):
         (sweep / run.name).symlink_to(run)
     assert _agent(f"tiny={sweep}", whole_row=True).source == (str(sweep / "ppo"), str(sweep / "ppo4"))
-    assert _agent("ppo").source == "agents/pretrained/ppo_hmvariator_seed2"  # evaluate: the committed agent
+    assert _agent("ppo").source == "agents/pretrained/ppo_hmvariator_seed1"  # evaluate: the committed agent
 
 
 def _sweep_module():

@@ -1,10 +1,7 @@
-# An experiment of docs/agents.md ("What was tried"); the default is configs/ppo/hmvariator.yaml.
-# Train: python agents/train_ppo.py --config configs/ppo/experiments/departure_payload.yaml --run runs/departure_payload --seed 0
-# Then:  hmv-gym evaluate --agent runs/departure_payload
-# The default config with a training cost on departures from the passive driver (hmv_gym.rl.residual):
-# 0.05 g of fuel per second per unit of departure at the residual's full scale, so that a habit that
-# saves nothing (throttle jitter, valve 17 a little open at cruise) costs something in training;
-# and a payload of 0 to 300 kg drawn for every training episode (payload_kg), which the agent is not told.
+# Experiment 3 of docs/agents.md ("What was tried under 0.2.0"): the default before departure costs,
+# payloads, the hold at rest and checkpoint selection; the default is configs/ppo/hmvariator.yaml.
+# Train: python agents/train_ppo.py --config configs/ppo/experiments/guarded.yaml --run runs/guarded --seed 0
+# Then:  hmv-gym evaluate --agent runs/guarded
 HMVariator-v0:
   policy: MlpPolicy
   n_envs: 64
@@ -58,6 +55,4 @@ HMVariator-v0:
     valve_scale: 0.5
     stall_guard_rpm: 600
     catch_up_kmh: 2.0
-    departure_cost_g_per_s: 0.05  # the experiment: a departure from passive pays for itself
-  payload_kg: [0.0, 300.0]  # one to four people with luggage on top of the 1500 kg test mass (an assumption)
   torch_threads: 1
