@@ -107,7 +107,7 @@ def passive_drives(
     designs: list[Any] = []
     design_of: dict[str, int] = {}
     cycles: list[Any] = []
-    cycle_of: dict[str, int] = {}
+    cycle_of: dict[Any, int] = {}  # by the name or path given, or a Cycle's identity: each loaded once
     env_design, env_cycle = [], []
     for n, pair in enumerate(items):
         if not (isinstance(pair, tuple) and len(pair) == 2):
@@ -117,11 +117,11 @@ def passive_drives(
         env_design.append(design_of.setdefault(key, len(designs)))
         if env_design[-1] == len(designs):
             designs.append(params)
-        cycle = cycles_mod.load(pair[1])
-        ckey = repr((cycle.name, cycle.time_s.tobytes(), cycle.speed_mps.tobytes(), cycle.grade.tobytes()))
-        env_cycle.append(cycle_of.setdefault(ckey, len(cycles)))
-        if env_cycle[-1] == len(cycles):
-            cycles.append(cycle)
+        ckey = pair[1] if isinstance(pair[1], (str, Path)) else id(pair[1])
+        if ckey not in cycle_of:
+            cycle_of[ckey] = len(cycles)
+            cycles.append(cycles_mod.load(pair[1]))
+        env_cycle.append(cycle_of[ckey])
     batch = DriveBatch(len(items), cycles, dt=dt, config=designs[0], episode=episode)
     batch.set_cycles(cycles, np.array(env_cycle))
     if len(designs) > 1:
