@@ -31,7 +31,7 @@ def test_the_leaderboard_rows_of_the_pretrained_agent_reproduce(cycle: str) -> N
     board = json.loads((ROOT / "leaderboard.json").read_text())
     for name, source in (("ppo", PPO_AGENT), ("passive", "passive")):
         cell = board["results"][name]["cycles"][cycle]
-        committed = cell["per_seed"]["2"] if name == "ppo" else cell
+        committed = cell["per_seed"][str(PPO_RUNS.index(PPO_AGENT))] if name == "ppo" else cell
         summary = evaluate(Agent(name, source), [cycle])[0]
         assert summary["fuel_l_per_100km"] == pytest.approx(committed["fuel_l_per_100km"]["mean"], rel=5e-3)
         assert summary["time_outside_band_s"] == pytest.approx(committed["time_outside_band_s"]["mean"], abs=0.5)
