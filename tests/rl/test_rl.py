@@ -276,6 +276,23 @@ def test_payloads_are_drawn_per_episode_and_the_residual_driver_keeps_the_config
         ppo_config({"payload_kg": 100})
 
 
+def test_the_oil_cost_charges_the_training_reward_above_its_temperature_only() -> None:
+    plain = HMVariatorSB3VecEnv(2, "wltc_low_3")
+    costly = HMVariatorSB3VecEnv(2, "wltc_low_3", oil_cost=[50.0, 0.5])  # the oil starts at 60 C
+    plain.reset(), costly.reset()
+    costly.batch.pt.state["oil_temp_k"][1] = 273.15 + 40.0  # env 1 below the threshold: free
+    plain.batch.pt.state["oil_temp_k"][1] = 273.15 + 40.0
+    a = np.zeros((2, 2), dtype=np.float32)
+    plain.step_async(a), costly.step_async(a)
+    (_, r0, _, _), (_, r1, _, _) = plain.step_wait(), costly.step_wait()
+    excess = costly.batch.pt.state["oil_temp_k"][0] - (273.15 + 50.0)
+    assert excess > 9.0
+    np.testing.assert_allclose(r0[0] - r1[0], 0.5 * 0.1 * excess, rtol=1e-5)
+    assert r0[1] == r1[1]
+    with pytest.raises(ValueError, match=r"ppo config: oil_cost = \[110, -1\], expected \[from_c in \[20, 200\]"):
+        ppo_config({"oil_cost": [110, -1]})
+
+
 def test_synthetic_training_cycles_come_after_the_pieces_and_depend_on_the_seed() -> None:
     from hmv_gym.rl.train import training_cycles
 

@@ -58,6 +58,7 @@ class PPOConfig:
     residual: dict[str, float] | None = None
     payload_kg: list[float] | None = None  # [low, high]: each training episode's payload, drawn (HMVariatorSB3VecEnv)
     selection: dict[str, Any] | None = None  # {from_step, cycles}: choose the model on validation cycles (rl.select)
+    oil_cost: list[float] | None = None  # [from_c, g_per_k_s]: training reward charged for oil above from_c
     torch_threads: int = 1
 
     def __post_init__(self) -> None:
@@ -97,6 +98,10 @@ class PPOConfig:
             from hmv_gym.rl.vecenv import check_payload
 
             check_payload(self.payload_kg, "ppo config: payload_kg")
+        if self.oil_cost is not None:
+            from hmv_gym.rl.vecenv import check_oil_cost
+
+            check_oil_cost(self.oil_cost, "ppo config: oil_cost")
         if self.selection is not None:
             keys = set(self.selection)
             step = self.selection.get("from_step", 0)
@@ -156,6 +161,7 @@ _FIELD_TYPES: dict[str, tuple[type, ...]] = {
     "synthetic": (dict, type(None)),
     "payload_kg": (list, type(None)),
     "selection": (dict, type(None)),
+    "oil_cost": (list, type(None)),
 }
 _INT_FIELDS = {"n_envs", "n_timesteps", "n_steps", "batch_size", "n_epochs", "eval_freq", "checkpoint_freq",
                "torch_threads"}  # fmt: skip

@@ -89,7 +89,7 @@ def make_envs(cfg: PPOConfig, seed: int) -> tuple[VecNormalize, VecNormalize, Ti
     """The training env (normalised) and the evaluation env on the held-out cycle."""
     residual = Residual(**cfg.residual) if cfg.residual is not None else None
     raw = TimedVecEnv(cfg.n_envs, training_cycles(cfg, seed), residual=residual, shuffle=True,
-                      payload_kg=cfg.payload_kg, **cfg.env_kwargs)  # fmt: skip
+                      payload_kg=cfg.payload_kg, oil_cost=cfg.oil_cost, **cfg.env_kwargs)  # fmt: skip
     raw.seed(seed)
     norm = {"gamma": cfg.gamma, **cfg.normalize}
     env = VecNormalize(raw, **norm)

@@ -12,6 +12,11 @@ With ``payload_kg = [low, high]``, each episode's car carries a payload drawn fr
 configured car, :meth:`~hmv_gym.envs.batch.DriveBatch.set_designs`); the agent is not told it,
 and neither is the residual's passive driver, whose gains stay those of the configured car.
 
+With ``oil_cost = (from_c, g_per_k_s)``, the rewards this adapter returns for training are also
+charged ``g_per_k_s`` grams of fuel per second per kelvin the oil is above ``from_c`` (°C), so
+that heat costs before the env's limit ends the episode (the env's own oil part charges only
+above the limit).
+
 With a :class:`~hmv_gym.rl.residual.Residual`, the agent's action is a
 correction added to the passive driver's (see that module); its ``departure_cost_g_per_s``, if
 any, is charged to the rewards this adapter returns for training (the batch's own rewards, what the
@@ -31,11 +36,26 @@ from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
 from hmv_gym.envs.spec import EpisodeParams
 from hmv_gym.physics.params import load_params
+from hmv_gym.units import ZERO_CELSIUS_K
 from hmv_gym.rl.residual import Residual
 
 PAYLOAD_STEPS = 9
 """The number of payloads, evenly spaced over ``payload_kg``, an episode draws from."""
 PAYLOAD_LIMIT_KG = 1000.0
+
+
+def check_oil_cost(value: Any, who: str) -> tuple[float, float]:
+    """``value`` = [from_c, g_per_k_s] as ``(from_k, g_per_k_s)``, or a one-line error naming it."""
+    ok = (
+        isinstance(value, (list, tuple))
+        and len(value) == 2
+        and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in value)
+        and 20.0 <= value[0] <= 200.0
+        and 0.0 <= value[1] <= 10.0
+    )
+    if not ok:
+        raise ValueError(f"{who} = {value!r}, expected [from_c in [20, 200] °C, g_per_k_s in [0, 10]]")
+    return float(value[0]) + ZERO_CELSIUS_K, float(value[1])
 
 
 def check_payload(value: Any, who: str) -> tuple[float, float]:
@@ -68,10 +88,12 @@ class HMVariatorSB3VecEnv(VecEnv):
         residual: Residual | None = None,
         shuffle: bool = False,
         payload_kg: Sequence[float] | None = None,
+        oil_cost: Sequence[float] | None = None,
     ) -> None:
         """Build the batch (arguments as for :class:`~hmv_gym.envs.vector.HMVariatorVectorEnv`)."""
         self.batch = DriveBatch(num_envs, cycles, dt=dt, config=config, episode=episode_params)
         require_variator(self.batch, "HMVariator-v0 (SB3 vector env)")
+        self.oil_cost = None if oil_cost is None else check_oil_cost(list(oil_cost), "oil_cost")
         self.payloads_kg = np.zeros(1)  # the payload of each design of the batch
         if payload_kg is not None:
             lo, hi = check_payload(list(payload_kg), "payload_kg")
@@ -135,6 +157,10 @@ class HMVariatorSB3VecEnv(VecEnv):
         if self.residual is not None and self.residual.departure_cost_g_per_s > 0.0:
             cost_g = self.residual.departure_cost_g_per_s * b.dt * self.residual.departure
             reward = reward - b.episode_params.fuel_weight_per_g * cost_g
+        if self.oil_cost is not None:
+            from_k, g_per_k_s = self.oil_cost
+            excess_k = np.maximum(b.pt.state["oil_temp_k"] - from_k, 0.0)
+            reward = reward - b.episode_params.fuel_weight_per_g * g_per_k_s * b.dt * excess_k
         rewards = reward.astype(np.float32)
         dones = b.terminated.copy()
         self._returns += reward
