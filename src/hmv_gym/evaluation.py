@@ -90,9 +90,7 @@ def run_episode(
     return Episode(summary=summary, trace=trace, total_reward=total)
 
 
-def passive_drives(
-    pairs: Sequence[tuple[Any, Any]], *, dt: float = 0.1, episode: Any = None
-) -> list[dict[str, Any]]:
+def passive_drives(pairs: Sequence[tuple[Any, Any]], *, dt: float = 0.1, episode: Any = None) -> list[dict[str, Any]]:
     """The passive baseline's episode summary of every ``(design, cycle)`` pair, all driven in one compiled call.
 
     ``design``: anything :func:`~hmv_gym.physics.params.load_params` accepts (``None``: the

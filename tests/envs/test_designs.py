@@ -61,7 +61,7 @@ def test_env_design_changes_an_env_at_its_next_reset() -> None:
 def test_bad_designs_and_assignments_are_refused_whole() -> None:
     batch = DriveBatch(2, "wltc_low_3")
     before = batch.pt.kernel.params.copy()
-    with pytest.raises(ValueError, match=r"design 1 has drivetrain 'automatic'.*expected those of the batch \('variator'"):
+    with pytest.raises(ValueError, match=r"design 1 has drivetrain 'automatic'.*expected those of the batch"):
         batch.set_designs([None, {"drivetrain": "automatic"}])
     with pytest.raises(ValueError, match=r"assignment = \[0, 2\], expected 2 integers in \[0, 1\]"):
         batch.set_designs([None, HEAVY], [0, 2])

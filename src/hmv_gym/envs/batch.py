@@ -119,7 +119,9 @@ class DriveBatch:
     brake_n = FieldView("episodes", "brake_n", "Friction brake force of every env's last step (N).")
 
     # --- cycles ---------------------------------------------------------------------------
-    def set_cycles(self, cycles: CycleLike | Sequence[CycleLike], assignment: Sequence[int] | None = None) -> None:
+    def set_cycles(
+        self, cycles: CycleLike | Sequence[CycleLike], assignment: Sequence[int] | np.ndarray | None = None
+    ) -> None:
         """Replace the cycle table; env ``i`` drives ``cycles[assignment[i]]`` (default ``i % len(cycles)``).
 
         Takes effect for each env at its next reset (``env_cycle`` may also be changed in place
@@ -135,7 +137,7 @@ class DriveBatch:
         self._table, self._index = cycle_table(self.cycles, [self._standing_cost(c) for c in self.cycles])
         self._bind()
 
-    def set_designs(self, designs: Sequence[Any], assignment: Sequence[int] | None = None) -> None:
+    def set_designs(self, designs: Sequence[Any], assignment: Sequence[int] | np.ndarray | None = None) -> None:
         """Drive several parameter sets: env ``i`` gets ``designs[assignment[i]]`` (default ``i % len(designs)``).
 
         Each design is anything :func:`~hmv_gym.physics.params.load_params` accepts; all share the
@@ -175,7 +177,9 @@ class DriveBatch:
         for name, value, count in (("env_cycle", self.env_cycle, len(self.cycles)),
                                    ("env_design", self.env_design, len(self.pt.designs))):  # fmt: skip
             if value.shape != (self.n_envs,) or value.min() < 0 or value.max() >= count:
-                raise ValueError(f"DriveBatch.reset: {name} = {value!r}, expected {self.n_envs} indices in [0, {count - 1}]")
+                raise ValueError(
+                    f"DriveBatch.reset: {name} = {value!r}, expected {self.n_envs} indices in [0, {count - 1}]"
+                )
         idx = np.flatnonzero(mask)
         self.episodes[idx] = np.zeros((), dtype=EPISODE_DTYPE)
         self.episodes["cycle"][idx] = self.env_cycle[idx]
@@ -226,7 +230,9 @@ class DriveBatch:
         else:
             drivers = list(driver) if isinstance(driver, Sequence) else [driver]
         if len(drivers) != len(self.pt.designs):
-            raise ValueError(f"drive_passive: {len(drivers)} driver(s), expected one per design ({len(self.pt.designs)})")
+            raise ValueError(
+                f"drive_passive: {len(drivers)} driver(s), expected one per design ({len(self.pt.designs)})"
+            )
         for d in drivers:
             if d.dt != self.dt:
                 raise ValueError(f"drive_passive: driver.dt = {d.dt!r}, expected the batch's dt = {self.dt!r}")
@@ -245,7 +251,7 @@ class DriveBatch:
         return self.pt.state["ratio"] * self.pt.kernel.params["vehicle"]["final_drive_ratio"][d]
 
     def pedal_power_w(self) -> float:
-        """The power the accelerator demands at its stop with the CVT (drive-by-wire; the first design's); 0 otherwise."""
+        """The power the accelerator demands at its stop with the CVT (drive-by-wire; design 0's); 0 otherwise."""
         return float(self.pt.kernel.params[0]["cvt"]["max_power_w"]) if self.params.drivetrain == "cvt" else 0.0
 
     # --- reporting ------------------------------------------------------------------------
@@ -313,5 +319,7 @@ def _assignment(who: str, assignment: Sequence[int] | np.ndarray | None, n_envs:
         return np.arange(n_envs, dtype=np.int64) % count
     a = np.asarray(assignment)
     if a.shape != (n_envs,) or a.dtype.kind not in "iu" or a.min() < 0 or a.max() >= count:
-        raise ValueError(f"DriveBatch.{who}: assignment = {assignment!r}, expected {n_envs} integers in [0, {count - 1}]")
+        raise ValueError(
+            f"DriveBatch.{who}: assignment = {assignment!r}, expected {n_envs} integers in [0, {count - 1}]"
+        )
     return a.astype(np.int64)

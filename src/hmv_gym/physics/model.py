@@ -144,7 +144,8 @@ class Powertrain:
                     f"{self.params.solver.substep_s!r} s)"
                 )
         a = np.asarray(assignment)
-        if a.shape != (self.n_envs,) or a.dtype.kind not in "iu" or (a.size and (a.min() < 0 or a.max() >= len(loaded))):
+        out_of_range = a.size > 0 and (a.min() < 0 or a.max() >= len(loaded))
+        if a.shape != (self.n_envs,) or a.dtype.kind not in "iu" or out_of_range:
             raise ValueError(
                 f"Powertrain.set_designs: assignment = {assignment!r}, expected {self.n_envs} integers "
                 f"in [0, {len(loaded) - 1}]"

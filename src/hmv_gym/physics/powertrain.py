@@ -33,9 +33,10 @@ one pressure, p2 = p1.
 
 The kernels' data, each defined once here: ``ROW_DTYPE`` is one env's row
 (``state``, this step's energy ``book``, this step's outputs ``out``, the index
-``design`` of its parameters), ``PARAMS_DTYPE`` the parameters, the engine map's tables included
-(a record array with one record per design; env ``i`` reads ``params[rows[i].design]``). One compiled kernel loops over the envs; the single
-env is ``n_envs = 1``.
+``design`` of its parameters), ``PARAMS_DTYPE`` the parameters, the engine
+map's tables included (a record array with one record per design; env ``i``
+reads ``params[rows[i].design]``). One compiled kernel loops over the envs;
+the single env is ``n_envs = 1``.
 """
 
 from __future__ import annotations

@@ -55,7 +55,7 @@ class PPOConfig:
     eval_cycle: str = "nedc"
     eval_freq: int = 200_000
     checkpoint_freq: int = 200_000
-    residual: dict[str, float] | None = None
+    residual: dict[str, Any] | None = None
     payload_kg: list[float] | None = None  # [low, high]: each training episode's payload, drawn (HMVariatorSB3VecEnv)
     selection: dict[str, Any] | None = None  # {from_step, cycles}: choose the model on validation cycles (rl.select)
     oil_cost: list[float] | None = None  # [from_c, g_per_k_s]: training reward charged for oil above from_c

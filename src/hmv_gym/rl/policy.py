@@ -94,7 +94,7 @@ class PPOPolicy:
 
         pol = self.model.policy
         with torch.no_grad():
-            features = pol.extract_features(torch.as_tensor(normalized), pol.pi_features_extractor)
+            features: Any = pol.extract_features(torch.as_tensor(normalized), pol.pi_features_extractor)
             return pol.action_net(pol.mlp_extractor.forward_actor(features)).numpy().reshape(-1, 2)
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:

@@ -50,7 +50,6 @@ from hmv_gym.envs.spec import SPEED_SCALE_M_S, Obs, action_to_control
 from hmv_gym.physics.numerics import jit
 from hmv_gym.units import KMH_TO_M_S, RAD_S_TO_RPM
 
-
 REST_M_S = 0.1
 """Below this speed (m/s) the car counts as standing for ``hold_at_rest``."""
 

@@ -116,4 +116,3 @@ def select_checkpoint(
     record["selection"] = selection
     write_atomic(run / "run.yaml", yaml.safe_dump(record, sort_keys=False))
     return selection
-

@@ -36,8 +36,8 @@ from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
 from hmv_gym.envs.spec import EpisodeParams
 from hmv_gym.physics.params import load_params
-from hmv_gym.units import ZERO_CELSIUS_K
 from hmv_gym.rl.residual import Residual
+from hmv_gym.units import ZERO_CELSIUS_K
 
 PAYLOAD_STEPS = 9
 """The number of payloads, evenly spaced over ``payload_kg``, an episode draws from."""
