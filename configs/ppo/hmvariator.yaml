@@ -2,13 +2,14 @@
 # Train: python agents/train_ppo.py --config configs/ppo/hmvariator.yaml --run runs/ppo --seed 0
 # Numbers: 2e6, 2.0e6 and 2000000 all read as numbers. Unknown keys are an error.
 # The committed agents (agents/pretrained/ppo_hmvariator_seed0-2) were trained with this file when it was
-# configs/ppo/experiments/held_selected.yaml (their run.yaml holds the command and the resolved config).
+# configs/ppo/experiments/oil_cost.yaml (their run.yaml holds the command and the resolved config).
 # Over the previous default (now experiments/guarded.yaml) it adds, each for a reason in docs/agents.md:
 # a training cost on departures from the passive driver (residual.departure_cost_g_per_s; the env's reward
 # and every evaluation unchanged); a payload of 0 to 300 kg drawn for every training episode (payload_kg),
 # which the agent is not told; the residual held while the car and the trace stand still (hold_at_rest)
 # and the stall guard at 700 rpm; and the model chosen among the checkpoints from 10 M steps on by its
-# worst fuel change against passive on validation cycles no protocol uses (selection; hmv_gym.rl.select).
+# worst fuel change against passive on validation cycles no protocol uses (selection; hmv_gym.rl.select);
+# and a training cost on oil above 105 C (oil_cost: 0.1 g per K and s; the env's reward unchanged).
 HMVariator-v0:
   policy: MlpPolicy
   n_envs: 64
@@ -69,4 +70,5 @@ HMVariator-v0:
   payload_kg: [0.0, 300.0]  # one to four people with luggage on top of the 1500 kg test mass (an assumption)
   selection:
     from_step: 1.0e7
+  oil_cost: [105.0, 0.1]  # without it one seed of three ran its oil to 120.2 C on US06 (invalid)
   torch_threads: 1

@@ -3,9 +3,9 @@ package_version: 0.2.0
 results_hash: 706bc50e03f5104f
 algorithm: PPO (stable-baselines3)
 seed: 0
-command: python agents/train_ppo.py --config configs/ppo/experiments/held_selected.yaml
-  --run /work/runs/held_seed0 --seed 0
-commit: d20a15075193e0926d5d50c65041bdc17aff935c
+command: python agents/train_ppo.py --config configs/ppo/experiments/oil_cost.yaml
+  --run /work/runs/oil_seed0 --seed 0
+commit: f7c7ed6cb7a063590241040f0f7cf0dae53911df
 status: complete
 timesteps_done: 20004864
 config:
@@ -60,6 +60,9 @@ config:
   - 300.0
   selection:
     from_step: 10000000.0
+  oil_cost:
+  - 105.0
+  - 0.1
   torch_threads: 1
 environment:
   dt: 0.1
@@ -2593,9 +2596,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1274.4076340198517
-env_time_s: 113.71355502822553
-env_share_of_wall_time: 0.08922855763939515
+wall_time_s: 1370.6737534999847
+env_time_s: 142.63741581176146
+env_share_of_wall_time: 0.10406372446217782
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2616,485 +2619,485 @@ selection:
     markov_504: 10.68621575874767
     markov_505/2: 16.822959975021053
     markov_506/2: 19.001335631588358
-  chosen: final
+  chosen: 13000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: 0.048776347620983485
-    mean_change: -0.04043465199411605
+    worst_change: 0.011303887814379632
+    mean_change: -0.06229640660763269
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.827446821361818
+        fuel_l_per_100km: 11.654520575314947
         valid: true
         reason: ''
-        change: -0.02091329290534738
+        change: -0.03522828339902484
       markov_501:
-        fuel_l_per_100km: 11.47672530242206
+        fuel_l_per_100km: 11.196246098481042
         valid: true
         reason: ''
-        change: 0.0017004700235085934
+        change: -0.02278004536882594
       markov_502:
-        fuel_l_per_100km: 11.20923692393521
+        fuel_l_per_100km: 11.123105946197155
         valid: true
         reason: ''
-        change: -0.010629837392514885
+        change: -0.018232087218127857
       markov_503:
-        fuel_l_per_100km: 11.431198426974062
+        fuel_l_per_100km: 11.17311865197327
         valid: true
         reason: ''
-        change: 0.028817182169168287
+        change: 0.005589791918936049
       markov_504:
-        fuel_l_per_100km: 11.207450333349177
+        fuel_l_per_100km: 10.807011542844808
         valid: true
         reason: ''
-        change: 0.048776347620983485
+        change: 0.011303887814379632
       markov_505/2:
-        fuel_l_per_100km: 15.065767729628195
+        fuel_l_per_100km: 14.59356092705082
         valid: true
         reason: ''
-        change: -0.10445202556517752
+        change: -0.1325212121576984
       markov_506/2:
-        fuel_l_per_100km: 14.700546572574975
+        fuel_l_per_100km: 14.361078402123221
         valid: true
         reason: ''
-        change: -0.2263414079094329
+        change: -0.24420689784306748
   - step: 11000000
     valid: true
-    worst_change: 0.0338448499111792
-    mean_change: -0.05449628651045307
+    worst_change: 0.010644046777099847
+    mean_change: -0.062403247044028824
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.659246758636453
+        fuel_l_per_100km: 11.672609341854384
         valid: true
         reason: ''
-        change: -0.03483704568430346
+        change: -0.03373087900279337
       markov_501:
-        fuel_l_per_100km: 11.325904817559813
+        fuel_l_per_100km: 11.239118214352175
         valid: true
         reason: ''
-        change: -0.011463298089317453
+        change: -0.019038122695992366
       markov_502:
-        fuel_l_per_100km: 11.098249134561739
+        fuel_l_per_100km: 11.10394987004254
         valid: true
         reason: ''
-        change: -0.020426044571025148
+        change: -0.019922875833679687
       markov_503:
-        fuel_l_per_100km: 11.276641571733474
+        fuel_l_per_100km: 11.15363963514819
         valid: true
         reason: ''
-        change: 0.01490693913477803
+        change: 0.0038366645168155245
       markov_504:
-        fuel_l_per_100km: 11.047889127220962
+        fuel_l_per_100km: 10.79996033915396
         valid: true
         reason: ''
-        change: 0.0338448499111792
+        change: 0.010644046777099847
       markov_505/2:
-        fuel_l_per_100km: 14.755872244470703
+        fuel_l_per_100km: 14.601499609531642
         valid: true
         reason: ''
-        change: -0.1228730100778691
+        change: -0.13204931645726226
       markov_506/2:
-        fuel_l_per_100km: 14.429112715636949
+        fuel_l_per_100km: 14.316323629627886
         valid: true
         reason: ''
-        change: -0.24062639619661352
+        change: -0.24656224661238946
   - step: 12000000
     valid: true
-    worst_change: 0.019349379135450206
-    mean_change: -0.06501442386932736
+    worst_change: 0.0010566946895413931
+    mean_change: -0.07337036080329364
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.520097217463551
+        fuel_l_per_100km: 11.453830938616193
         valid: true
         reason: ''
-        change: -0.046355970108012845
+        change: -0.05184155239200117
       markov_501:
-        fuel_l_per_100km: 11.288699899139838
+        fuel_l_per_100km: 11.124420206764805
         valid: true
         reason: ''
-        change: -0.014710581899500697
+        change: -0.029049083582786572
       markov_502:
-        fuel_l_per_100km: 10.981441530768253
+        fuel_l_per_100km: 10.960223154075011
         valid: true
         reason: ''
-        change: -0.030735930849919213
+        change: -0.032608746006001055
       markov_503:
-        fuel_l_per_100km: 11.182318999470597
+        fuel_l_per_100km: 11.063910083017888
         valid: true
         reason: ''
-        change: 0.006417830697865945
+        change: -0.004239068361914344
       markov_504:
-        fuel_l_per_100km: 10.8929873989869
+        fuel_l_per_100km: 10.69750782619123
         valid: true
         reason: ''
-        change: 0.019349379135450206
+        change: 0.0010566946895413931
       markov_505/2:
-        fuel_l_per_100km: 14.519191314749396
+        fuel_l_per_100km: 14.380469100791741
         valid: true
         reason: ''
-        change: -0.13694193314923908
+        change: -0.1451879382615161
       markov_506/2:
-        fuel_l_per_100km: 14.210647429802327
+        fuel_l_per_100km: 14.218265620163642
         valid: true
         reason: ''
-        change: -0.2521237609119359
+        change: -0.2517228317083776
   - step: 13000000
     valid: true
-    worst_change: 0.01857624670179181
-    mean_change: -0.065246196307898
+    worst_change: -0.004832454504362871
+    mean_change: -0.0798920957820801
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.55254111906042
+        fuel_l_per_100km: 11.33697909661886
         valid: true
         reason: ''
-        change: -0.04367023469448228
+        change: -0.06151465318265348
       markov_501:
-        fuel_l_per_100km: 11.300792004133946
+        fuel_l_per_100km: 11.02005363446579
         valid: true
         reason: ''
-        change: -0.01365517045268183
+        change: -0.03815830609808046
       markov_502:
-        fuel_l_per_100km: 11.02624088095842
+        fuel_l_per_100km: 10.853997019532192
         valid: true
         reason: ''
-        change: -0.02678176869926352
+        change: -0.04198467130037853
       markov_503:
-        fuel_l_per_100km: 11.175176633305922
+        fuel_l_per_100km: 11.043833989143126
         valid: true
         reason: ''
-        change: 0.005775011917446449
+        change: -0.006045933185505947
       markov_504:
-        fuel_l_per_100km: 10.884725538990741
+        fuel_l_per_100km: 10.634575107269717
         valid: true
         reason: ''
-        change: 0.01857624670179181
+        change: -0.004832454504362871
       markov_505/2:
-        fuel_l_per_100km: 14.444578706769851
+        fuel_l_per_100km: 14.324041678213229
         valid: true
         reason: ''
-        change: -0.14137709842873392
+        change: -0.14854212935881972
       markov_506/2:
-        fuel_l_per_100km: 14.144777407541302
+        fuel_l_per_100km: 14.095826882174954
         valid: true
         reason: ''
-        change: -0.2555903604993628
+        change: -0.2581665228447597
   - step: 14000000
     valid: true
-    worst_change: 0.009333088270044865
-    mean_change: -0.07193130098568747
+    worst_change: -0.0029838775586135124
+    mean_change: -0.07834949159363548
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.476326724924744
+        fuel_l_per_100km: 11.377207866667037
         valid: true
         reason: ''
-        change: -0.04997933092755413
+        change: -0.0581844793427847
       markov_501:
-        fuel_l_per_100km: 11.19811769566174
+        fuel_l_per_100km: 11.052595748495035
         valid: true
         reason: ''
-        change: -0.022616690428614583
+        change: -0.035317996684055
       markov_502:
-        fuel_l_per_100km: 10.962857942682648
+        fuel_l_per_100km: 10.848478635690562
         valid: true
         reason: ''
-        change: -0.032376189476875816
+        change: -0.04247174498396411
       markov_503:
-        fuel_l_per_100km: 11.155208008119358
+        fuel_l_per_100km: 11.064482776792655
         valid: true
         reason: ''
-        change: 0.0039778193634480985
+        change: -0.004187525455073393
       markov_504:
-        fuel_l_per_100km: 10.785951153696807
+        fuel_l_per_100km: 10.654329399358641
         valid: true
         reason: ''
-        change: 0.009333088270044865
+        change: -0.0029838775586135124
       markov_505/2:
-        fuel_l_per_100km: 14.314342308547138
+        fuel_l_per_100km: 14.373960251416458
         valid: true
         reason: ''
-        change: -0.14911868483303437
+        change: -0.1455748410054415
       markov_506/2:
-        fuel_l_per_100km: 14.0089414504444
+        fuel_l_per_100km: 14.06619518698552
         valid: true
         reason: ''
-        change: -0.26273911886722634
+        change: -0.2597259761255162
   - step: 15000000
     valid: true
-    worst_change: 0.005426712678311185
-    mean_change: -0.07525419328592863
+    worst_change: 0.0011629428095905059
+    mean_change: -0.07354648503363588
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.456879105858597
+        fuel_l_per_100km: 11.463440304015156
         valid: true
         reason: ''
-        change: -0.051589222360582276
+        change: -0.051046080464048904
       markov_501:
-        fuel_l_per_100km: 11.126176011460293
+        fuel_l_per_100km: 11.161557354918966
         valid: true
         reason: ''
-        change: -0.028895835130602232
+        change: -0.02580771483158839
       markov_502:
-        fuel_l_per_100km: 10.917870812330603
+        fuel_l_per_100km: 10.891694740442283
         valid: true
         reason: ''
-        change: -0.036346925823486975
+        change: -0.03865732613675665
       markov_503:
-        fuel_l_per_100km: 11.1257794966789
+        fuel_l_per_100km: 11.123931885410421
         valid: true
         reason: ''
-        change: 0.001329229330738979
+        change: 0.0011629428095905059
       markov_504:
-        fuel_l_per_100km: 10.744206781288835
+        fuel_l_per_100km: 10.680064514886338
         valid: true
         reason: ''
-        change: 0.005426712678311185
+        change: -0.0005756241498583448
       markov_505/2:
-        fuel_l_per_100km: 14.257870561812547
+        fuel_l_per_100km: 14.40773103299746
         valid: true
         reason: ''
-        change: -0.15247551067215181
+        change: -0.14356741890902402
       markov_506/2:
-        fuel_l_per_100km: 13.980654501139972
+        fuel_l_per_100km: 14.130643966047442
         valid: true
         reason: ''
-        change: -0.2642278010237272
+        change: -0.2563341735537653
   - step: 16000000
     valid: true
-    worst_change: 0.0021673376841941927
-    mean_change: -0.07794153469935357
+    worst_change: -0.0018791576357193307
+    mean_change: -0.07583922939662936
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.431479899622053
+        fuel_l_per_100km: 11.440107566030502
         valid: true
         reason: ''
-        change: -0.05369179154331083
+        change: -0.05297758554252774
       markov_501:
-        fuel_l_per_100km: 11.067159359420344
+        fuel_l_per_100km: 11.150581729932831
         valid: true
         reason: ''
-        change: -0.03404686963999792
+        change: -0.02676567874705238
       markov_502:
-        fuel_l_per_100km: 10.888615189487698
+        fuel_l_per_100km: 10.860494785716657
         valid: true
         reason: ''
-        change: -0.03892913909328266
+        change: -0.041411153581899174
       markov_503:
-        fuel_l_per_100km: 11.109269470528158
+        fuel_l_per_100km: 11.090131075676856
         valid: true
         reason: ''
-        change: -0.00015668648906386196
+        change: -0.0018791576357193307
       markov_504:
-        fuel_l_per_100km: 10.709376396863034
+        fuel_l_per_100km: 10.65002182886413
         valid: true
         reason: ''
-        change: 0.0021673376841941927
+        change: -0.0033869735274539847
       markov_505/2:
-        fuel_l_per_100km: 14.232447881043461
+        fuel_l_per_100km: 14.371641686215963
         valid: true
         reason: ''
-        change: -0.1539867001897417
+        change: -0.14571266248298986
       markov_506/2:
-        fuel_l_per_100km: 13.92898811002365
+        fuel_l_per_100km: 14.084903557492472
         valid: true
         reason: ''
-        change: -0.26694689362427215
+        change: -0.2587413942587631
   - step: 17000000
     valid: true
-    worst_change: -0.0010574652975829935
-    mean_change: -0.077048338166141
+    worst_change: 0.0015329920192517221
+    mean_change: -0.07287357913953593
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.502155294329018
+        fuel_l_per_100km: 11.47101654417577
         valid: true
         reason: ''
-        change: -0.04784121867484703
+        change: -0.050418912475636124
       markov_501:
-        fuel_l_per_100km: 11.089003829295923
+        fuel_l_per_100km: 11.191341279324856
         valid: true
         reason: ''
-        change: -0.032140261686493754
+        change: -0.02320814306435015
       markov_502:
-        fuel_l_per_100km: 10.937246397395127
+        fuel_l_per_100km: 10.907903823983213
         valid: true
         reason: ''
-        change: -0.03463676251121295
+        change: -0.03722665037109718
       markov_503:
-        fuel_l_per_100km: 11.08833691621567
+        fuel_l_per_100km: 11.128043506033304
         valid: true
         reason: ''
-        change: -0.0020406334506141155
+        change: 0.0015329920192517221
       markov_504:
-        fuel_l_per_100km: 10.67491545642031
+        fuel_l_per_100km: 10.689396066673964
         valid: true
         reason: ''
-        change: -0.0010574652975829935
+        change: 0.0002976084329657791
       markov_505/2:
-        fuel_l_per_100km: 14.194953673851355
+        fuel_l_per_100km: 14.40908804492197
         valid: true
         reason: ''
-        change: -0.156215452279016
+        change: -0.14348675463076832
       markov_506/2:
-        fuel_l_per_100km: 13.958256254184167
+        fuel_l_per_100km: 14.10649288209885
         valid: true
         reason: ''
-        change: -0.26540657326322015
+        change: -0.2576051938871172
   - step: 18000000
     valid: true
-    worst_change: -0.0011868455428473146
-    mean_change: -0.07900761821923429
+    worst_change: 0.0008765270869437458
+    mean_change: -0.07261783837466174
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.451370581127506
+        fuel_l_per_100km: 11.444347586044223
         valid: true
         reason: ''
-        change: -0.05204522300225689
+        change: -0.0526265928645685
       markov_501:
-        fuel_l_per_100km: 11.048019246041829
+        fuel_l_per_100km: 11.175951210438349
         valid: true
         reason: ''
-        change: -0.03571743855772891
+        change: -0.02455140421516422
       markov_502:
-        fuel_l_per_100km: 10.90243301354879
+        fuel_l_per_100km: 10.904902765468956
         valid: true
         reason: ''
-        change: -0.03770952504364
+        change: -0.037491535284351674
       markov_503:
-        fuel_l_per_100km: 11.068185983622397
+        fuel_l_per_100km: 11.115700586666586
         valid: true
         reason: ''
-        change: -0.003854233819913233
+        change: 0.00042211920886958687
       markov_504:
-        fuel_l_per_100km: 10.673532871204495
+        fuel_l_per_100km: 10.695582516317137
         valid: true
         reason: ''
-        change: -0.0011868455428473146
+        change: 0.0008765270869437458
       markov_505/2:
-        fuel_l_per_100km: 14.19642671538666
+        fuel_l_per_100km: 14.472753234481013
         valid: true
         reason: ''
-        change: -0.15612789090233248
+        change: -0.13970233205272187
       markov_506/2:
-        fuel_l_per_100km: 13.939148560425192
+        fuel_l_per_100km: 14.151213349889822
         valid: true
         reason: ''
-        change: -0.26641217066592116
+        change: -0.2552516505016392
   - step: 19000000
     valid: true
-    worst_change: 0.0010723169976756264
-    mean_change: -0.0768179688617392
+    worst_change: 0.004183973674394714
+    mean_change: -0.07177253535567595
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.479976793648078
+        fuel_l_per_100km: 11.46777778882612
         valid: true
         reason: ''
-        change: -0.04967717494909374
+        change: -0.05068701956233601
       markov_501:
-        fuel_l_per_100km: 11.075914745628886
+        fuel_l_per_100km: 11.175549855077552
         valid: true
         reason: ''
-        change: -0.0332826904643857
+        change: -0.024586434926709866
       markov_502:
-        fuel_l_per_100km: 10.910030518076395
+        fuel_l_per_100km: 10.90989347428617
         valid: true
         reason: ''
-        change: -0.03703894020892773
+        change: -0.03705103621849015
       markov_503:
-        fuel_l_per_100km: 11.073321947553897
+        fuel_l_per_100km: 11.145399292589968
         valid: true
         reason: ''
-        change: -0.00339199287698122
+        change: 0.0030950269654232976
       markov_504:
-        fuel_l_per_100km: 10.697674769546603
+        fuel_l_per_100km: 10.730926604161173
         valid: true
         reason: ''
-        change: 0.0010723169976756264
+        change: 0.004183973674394714
       markov_505/2:
-        fuel_l_per_100km: 14.24670333857686
+        fuel_l_per_100km: 14.446619532586901
         valid: true
         reason: ''
-        change: -0.15313931913702772
+        change: -0.14125578649432524
       markov_506/2:
-        fuel_l_per_100km: 14.01789369171255
+        fuel_l_per_100km: 14.134970620069726
         valid: true
         reason: ''
-        change: -0.2622679813934339
+        change: -0.25610647092768835
   - step: 20000000
     valid: true
-    worst_change: -0.003854171279214391
-    mean_change: -0.08089000609447124
+    worst_change: 0.000304901615806763
+    mean_change: -0.07568851118439075
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.40979957147388
+        fuel_l_per_100km: 11.39942847268614
         valid: true
         reason: ''
-        change: -0.0554865086463282
+        change: -0.05634503755069842
       markov_501:
-        fuel_l_per_100km: 11.00259159648226
+        fuel_l_per_100km: 11.11775313906205
         valid: true
         reason: ''
-        change: -0.039682410857473704
+        change: -0.0296309921564909
       markov_502:
-        fuel_l_per_100km: 10.855867735351238
+        fuel_l_per_100km: 10.852730770159031
         valid: true
         reason: ''
-        change: -0.041819554760631816
+        change: -0.04209643531756613
       markov_503:
-        fuel_l_per_100km: 11.032349782615947
+        fuel_l_per_100km: 11.104966179701334
         valid: true
         reason: ''
-        change: -0.007079521139929046
+        change: -0.0005439861734136686
       markov_504:
-        fuel_l_per_100km: 10.645029252886816
+        fuel_l_per_100km: 10.689474003199372
         valid: true
         reason: ''
-        change: -0.003854171279214391
+        change: 0.000304901615806763
       markov_505/2:
-        fuel_l_per_100km: 14.2122002078691
+        fuel_l_per_100km: 14.393516869610716
         valid: true
         reason: ''
-        change: -0.15519027394872498
+        change: -0.14441234533147584
       markov_506/2:
-        fuel_l_per_100km: 14.001749764856703
+        fuel_l_per_100km: 14.116174262311365
         valid: true
         reason: ''
-        change: -0.2631176020289965
+        change: -0.25709568337689703
   - step: final
     valid: true
-    worst_change: -0.0038590069860536813
-    mean_change: -0.08089483825310535
+    worst_change: 0.0002752695258654292
+    mean_change: -0.07569401979110145
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.40978977598913
+        fuel_l_per_100km: 11.399392604752096
         valid: true
         reason: ''
-        change: -0.05548731952538366
+        change: -0.056348006730603695
       markov_501:
-        fuel_l_per_100km: 11.002576140809607
+        fuel_l_per_100km: 11.117740923767581
         valid: true
         reason: ''
-        change: -0.03968375984458916
+        change: -0.029632058320042565
       markov_502:
-        fuel_l_per_100km: 10.855828981602382
+        fuel_l_per_100km: 10.852735640408339
         valid: true
         reason: ''
-        change: -0.04182297531486456
+        change: -0.04209600545071768
       markov_503:
-        fuel_l_per_100km: 11.032301527409972
+        fuel_l_per_100km: 11.104894212486828
         valid: true
         reason: ''
-        change: -0.007083864147825691
+        change: -0.0005504632814185006
       markov_504:
-        fuel_l_per_100km: 10.644977577480185
+        fuel_l_per_100km: 10.689157348292877
         valid: true
         reason: ''
-        change: -0.0038590069860536813
+        change: 0.0002752695258654292
       markov_505/2:
-        fuel_l_per_100km: 14.212039061221702
+        fuel_l_per_100km: 14.393541935841736
         valid: true
         reason: ''
-        change: -0.15519985291982386
+        change: -0.144410855330248
       markov_506/2:
-        fuel_l_per_100km: 14.001569499105752
+        fuel_l_per_100km: 14.116167885963849
         valid: true
         reason: ''
-        change: -0.2631270890331968
+        change: -0.2570960189505451

@@ -3,9 +3,9 @@ package_version: 0.2.0
 results_hash: 706bc50e03f5104f
 algorithm: PPO (stable-baselines3)
 seed: 1
-command: python agents/train_ppo.py --config configs/ppo/experiments/held_selected.yaml
-  --run /work/runs/held_seed1 --seed 1
-commit: d20a15075193e0926d5d50c65041bdc17aff935c
+command: python agents/train_ppo.py --config configs/ppo/experiments/oil_cost.yaml
+  --run /work/runs/oil_seed1 --seed 1
+commit: f7c7ed6cb7a063590241040f0f7cf0dae53911df
 status: complete
 timesteps_done: 20004864
 config:
@@ -60,6 +60,9 @@ config:
   - 300.0
   selection:
     from_step: 10000000.0
+  oil_cost:
+  - 105.0
+  - 0.1
   torch_threads: 1
 environment:
   dt: 0.1
@@ -2593,9 +2596,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1275.2726345062256
-env_time_s: 112.94507730996702
-env_share_of_wall_time: 0.0885654363262475
+wall_time_s: 1494.843512058258
+env_time_s: 145.63058576808544
+env_share_of_wall_time: 0.09742196062219644
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2616,485 +2619,485 @@ selection:
     markov_504: 10.68621575874767
     markov_505/2: 16.822959975021053
     markov_506/2: 19.001335631588358
-  chosen: 20000000
+  chosen: 13000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: -0.010443276142387381
-    mean_change: -0.08531224697344986
+    worst_change: -0.0164852613158476
+    mean_change: -0.09471618733477816
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.3819417326053
+        fuel_l_per_100km: 11.298572056705204
         valid: true
         reason: ''
-        change: -0.05779260565412436
+        change: -0.06469402256019285
       markov_501:
-        fuel_l_per_100km: 11.056769005788372
+        fuel_l_per_100km: 10.805583147519433
         valid: true
         reason: ''
-        change: -0.03495375046554683
+        change: -0.056877512310587464
       markov_502:
-        fuel_l_per_100km: 10.727064634336902
+        fuel_l_per_100km: 10.736532388487154
         valid: true
         reason: ''
-        change: -0.05318820954593573
+        change: -0.05235254931975564
       markov_503:
-        fuel_l_per_100km: 10.992802462004533
+        fuel_l_per_100km: 10.92784250555357
         valid: true
         reason: ''
-        change: -0.010638812251328789
+        change: -0.0164852613158476
       markov_504:
-        fuel_l_per_100km: 10.574616656661936
+        fuel_l_per_100km: 10.494874384025648
         valid: true
         reason: ''
-        change: -0.010443276142387381
+        change: -0.017905438093498205
       markov_505/2:
-        fuel_l_per_100km: 14.347697746219584
+        fuel_l_per_100km: 14.011041333331734
         valid: true
         reason: ''
-        change: -0.1471359518465698
+        change: -0.1671476747174393
       markov_506/2:
-        fuel_l_per_100km: 13.623328268351983
+        fuel_l_per_100km: 13.537485362089402
         valid: true
         reason: ''
-        change: -0.2830331229082561
+        change: -0.28755085302612604
   - step: 11000000
     valid: true
-    worst_change: -0.01363392950608655
-    mean_change: -0.09152003809960041
+    worst_change: -0.022711557727774556
+    mean_change: -0.10332297797874011
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.26881873982168
+        fuel_l_per_100km: 11.109128562685116
         valid: true
         reason: ''
-        change: -0.06715702894632336
+        change: -0.08037632572689413
       markov_501:
-        fuel_l_per_100km: 10.954557307331742
+        fuel_l_per_100km: 10.66366612488595
         valid: true
         reason: ''
-        change: -0.04387489336022765
+        change: -0.06926417701940435
       markov_502:
-        fuel_l_per_100km: 10.696331317506298
+        fuel_l_per_100km: 10.60303662449799
         valid: true
         reason: ''
-        change: -0.05590084974405973
+        change: -0.06413539650387967
       markov_503:
-        fuel_l_per_100km: 10.959523682990557
+        fuel_l_per_100km: 10.858662061269165
         valid: true
         reason: ''
-        change: -0.01363392950608655
+        change: -0.022711557727774556
       markov_504:
-        fuel_l_per_100km: 10.519300689669043
+        fuel_l_per_100km: 10.425874473699631
         valid: true
         reason: ''
-        change: -0.015619661145433228
+        change: -0.024362345934754837
       markov_505/2:
-        fuel_l_per_100km: 14.125876808961804
+        fuel_l_per_100km: 13.949948196516303
         valid: true
         reason: ''
-        change: -0.16032155875445897
+        change: -0.17077920786654877
       markov_506/2:
-        fuel_l_per_100km: 13.602441575881127
+        fuel_l_per_100km: 13.4599412525307
         valid: true
         reason: ''
-        change: -0.28413234524061337
+        change: -0.2916318350719245
   - step: 12000000
     valid: true
-    worst_change: -0.015417479678058177
-    mean_change: -0.09401069218242299
+    worst_change: -0.02635979051600712
+    mean_change: -0.1074997056274896
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.171093281557567
+        fuel_l_per_100km: 11.021265519786123
         valid: true
         reason: ''
-        change: -0.07524683045431357
+        change: -0.0876497076026781
       markov_501:
-        fuel_l_per_100km: 10.895490506031154
+        fuel_l_per_100km: 10.597199552312924
         valid: true
         reason: ''
-        change: -0.04903030494902805
+        change: -0.07506544830827977
       markov_502:
-        fuel_l_per_100km: 10.63665758029088
+        fuel_l_per_100km: 10.561617093914833
         valid: true
         reason: ''
-        change: -0.06116788223635605
+        change: -0.06779124283724425
       markov_503:
-        fuel_l_per_100km: 10.939706638452785
+        fuel_l_per_100km: 10.818126508760068
         valid: true
         reason: ''
-        change: -0.015417479678058177
+        change: -0.02635979051600712
       markov_504:
-        fuel_l_per_100km: 10.508980731410558
+        fuel_l_per_100km: 10.395679033023555
         valid: true
         reason: ''
-        change: -0.0165853873193631
+        change: -0.027187989863135864
       markov_505/2:
-        fuel_l_per_100km: 14.164012788025952
+        fuel_l_per_100km: 13.870094777092376
         valid: true
         reason: ''
-        change: -0.15805465809483832
+        change: -0.17552590045468386
       markov_506/2:
-        fuel_l_per_100km: 13.632084470740015
+        fuel_l_per_100km: 13.435505064844433
         valid: true
         reason: ''
-        change: -0.28257230254500365
+        change: -0.2929178598103983
   - step: 13000000
     valid: true
-    worst_change: -0.017241022627430436
-    mean_change: -0.09769759182369228
+    worst_change: -0.028151655212097948
+    mean_change: -0.10864822332198212
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.15771546397038
+        fuel_l_per_100km: 10.992467874265369
         valid: true
         reason: ''
-        change: -0.07635425825064024
+        change: -0.09003360265212113
       markov_501:
-        fuel_l_per_100km: 10.79350585065758
+        fuel_l_per_100km: 10.588531417265996
         valid: true
         reason: ''
-        change: -0.05793163128828738
+        change: -0.07582201211214668
       markov_502:
-        fuel_l_per_100km: 10.567250156156886
+        fuel_l_per_100km: 10.52600948462766
         valid: true
         reason: ''
-        change: -0.06729404719902043
+        change: -0.07093410674756884
       markov_503:
-        fuel_l_per_100km: 10.91944523374876
+        fuel_l_per_100km: 10.798217081458207
         valid: true
         reason: ''
-        change: -0.017241022627430436
+        change: -0.028151655212097948
       markov_504:
-        fuel_l_per_100km: 10.47238980223266
+        fuel_l_per_100km: 10.384696623697852
         valid: true
         reason: ''
-        change: -0.020009511443746852
+        change: -0.028215707211694308
       markov_505/2:
-        fuel_l_per_100km: 14.129205779511988
+        fuel_l_per_100km: 13.855162731931147
         valid: true
         reason: ''
-        change: -0.16012367618473722
+        change: -0.17641349961579467
       markov_506/2:
-        fuel_l_per_100km: 13.587304151753482
+        fuel_l_per_100km: 13.472574392552522
         valid: true
         reason: ''
-        change: -0.2849289957719834
+        change: -0.29096697970245133
   - step: 14000000
     valid: true
-    worst_change: -0.01783624541557216
-    mean_change: -0.09957035218611134
+    worst_change: -0.024802239372983426
+    mean_change: -0.10691472278363172
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.054766505075612
+        fuel_l_per_100km: 11.015073656518087
         valid: true
         reason: ''
-        change: -0.08487646584839936
+        change: -0.08816227562428458
       markov_501:
-        fuel_l_per_100km: 10.770986356520101
+        fuel_l_per_100km: 10.575695214215893
         valid: true
         reason: ''
-        change: -0.05989715605844492
+        change: -0.0769423692079022
       markov_502:
-        fuel_l_per_100km: 10.523284987421386
+        fuel_l_per_100km: 10.568859799624324
         valid: true
         reason: ''
-        change: -0.07117458130103649
+        change: -0.06715197390447547
       markov_503:
-        fuel_l_per_100km: 10.912831707150032
+        fuel_l_per_100km: 10.809906886338087
         valid: true
         reason: ''
-        change: -0.01783624541557216
+        change: -0.027099563238237367
       markov_504:
-        fuel_l_per_100km: 10.460876772674467
+        fuel_l_per_100km: 10.421173677507863
         valid: true
         reason: ''
-        change: -0.02108688343567655
+        change: -0.024802239372983426
       markov_505/2:
-        fuel_l_per_100km: 14.144365234619615
+        fuel_l_per_100km: 13.942479312175239
         valid: true
         reason: ''
-        change: -0.1592225591916434
+        change: -0.17122317755750405
       markov_506/2:
-        fuel_l_per_100km: 13.62588487632843
+        fuel_l_per_100km: 13.433536511848876
         valid: true
         reason: ''
-        change: -0.28289857405200647
+        change: -0.293021460580035
   - step: 15000000
     valid: true
-    worst_change: -0.018758875299963562
-    mean_change: -0.10078988818944577
+    worst_change: -0.022385853253162113
+    mean_change: -0.10453705073688369
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.072761244526511
+        fuel_l_per_100km: 11.078374415225573
         valid: true
         reason: ''
-        change: -0.08338684509929684
+        change: -0.08292218177008381
       markov_501:
-        fuel_l_per_100km: 10.74902754753178
+        fuel_l_per_100km: 10.665947556807463
         valid: true
         reason: ''
-        change: -0.0618137436481222
+        change: -0.06906505127857787
       markov_502:
-        fuel_l_per_100km: 10.522279849337256
+        fuel_l_per_100km: 10.591015264459132
         valid: true
         reason: ''
-        change: -0.07126329863625624
+        change: -0.06519644776161615
       markov_503:
-        fuel_l_per_100km: 10.902580356894687
+        fuel_l_per_100km: 10.832187856127586
         valid: true
         reason: ''
-        change: -0.018758875299963562
+        change: -0.025094257783934593
       markov_504:
-        fuel_l_per_100km: 10.443579472866665
+        fuel_l_per_100km: 10.446995700940716
         valid: true
         reason: ''
-        change: -0.022705538738761133
+        change: -0.022385853253162113
       markov_505/2:
-        fuel_l_per_100km: 14.082069893145244
+        fuel_l_per_100km: 13.867879104472257
         valid: true
         reason: ''
-        change: -0.16292555447706691
+        change: -0.17565760573267353
       markov_506/2:
-        fuel_l_per_100km: 13.592123543076793
+        fuel_l_per_100km: 13.463625183861552
         valid: true
         reason: ''
-        change: -0.2846753614266535
+        change: -0.29143795757813773
   - step: 16000000
     valid: true
-    worst_change: -0.02426680280297222
-    mean_change: -0.10749151744494621
+    worst_change: -0.0237242163898691
+    mean_change: -0.10422701061800639
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.929674395746444
+        fuel_l_per_100km: 11.075316593733444
         valid: true
         reason: ''
-        change: -0.09523170339513787
+        change: -0.08317531098899555
       markov_501:
-        fuel_l_per_100km: 10.639272770566194
+        fuel_l_per_100km: 10.649134481923491
         valid: true
         reason: ''
-        change: -0.0713932542468948
+        change: -0.07053251386655679
       markov_502:
-        fuel_l_per_100km: 10.442666812959107
+        fuel_l_per_100km: 10.6275276858372
         valid: true
         reason: ''
-        change: -0.07829025000516987
+        change: -0.06197372167230719
       markov_503:
-        fuel_l_per_100km: 10.841381717039615
+        fuel_l_per_100km: 10.833355764857815
         valid: true
         reason: ''
-        change: -0.02426680280297222
+        change: -0.024989145045620997
       markov_504:
-        fuel_l_per_100km: 10.374283249733391
+        fuel_l_per_100km: 10.432693663698311
         valid: true
         reason: ''
-        change: -0.029190175086904135
+        change: -0.0237242163898691
       markov_505/2:
-        fuel_l_per_100km: 14.036398068374282
+        fuel_l_per_100km: 13.875380666173257
         valid: true
         reason: ''
-        change: -0.16564040518340972
+        change: -0.1752116936154161
       markov_506/2:
-        fuel_l_per_100km: 13.520817801510098
+        fuel_l_per_100km: 13.491281339639386
         valid: true
         reason: ''
-        change: -0.28842803139413487
+        change: -0.28998247274727895
   - step: 17000000
     valid: true
-    worst_change: -0.02765466337081912
-    mean_change: -0.11128997994786986
+    worst_change: -0.025361511487320132
+    mean_change: -0.10603415318679665
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.831329301393508
+        fuel_l_per_100km: 11.034988293843165
         valid: true
         reason: ''
-        change: -0.10337279893699403
+        change: -0.08651372399889246
       markov_501:
-        fuel_l_per_100km: 10.593690705072556
+        fuel_l_per_100km: 10.647723880539639
         valid: true
         reason: ''
-        change: -0.07537170412928273
+        change: -0.070655632616199
       markov_502:
-        fuel_l_per_100km: 10.38793031880972
+        fuel_l_per_100km: 10.57865961815571
         valid: true
         reason: ''
-        change: -0.08312150252348405
+        change: -0.06628700440479274
       markov_503:
-        fuel_l_per_100km: 10.803739162983193
+        fuel_l_per_100km: 10.818676089348392
         valid: true
         reason: ''
-        change: -0.02765466337081912
+        change: -0.02631032781479814
       markov_504:
-        fuel_l_per_100km: 10.352035398973008
+        fuel_l_per_100km: 10.41519717502621
         valid: true
         reason: ''
-        change: -0.03127209550313481
+        change: -0.025361511487320132
       markov_505/2:
-        fuel_l_per_100km: 14.008201182829149
+        fuel_l_per_100km: 13.847885729437348
         valid: true
         reason: ''
-        change: -0.16731650056656466
+        change: -0.17684606335633768
       markov_506/2:
-        fuel_l_per_100km: 13.473455771361117
+        fuel_l_per_100km: 13.485916580785473
         valid: true
         reason: ''
-        change: -0.2909205946048097
+        change: -0.2902648086292364
   - step: 18000000
     valid: true
-    worst_change: -0.02939349476300024
-    mean_change: -0.1134863566008396
+    worst_change: -0.022743923195251647
+    mean_change: -0.10365101304852668
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.797890899912495
+        fuel_l_per_100km: 11.090096120781626
         valid: true
         reason: ''
-        change: -0.1061408599472049
+        change: -0.0819518484202284
       markov_501:
-        fuel_l_per_100km: 10.555499275129549
+        fuel_l_per_100km: 10.686850366189091
         valid: true
         reason: ''
-        change: -0.07870509168685602
+        change: -0.06724063242819645
       markov_502:
-        fuel_l_per_100km: 10.34272573546075
+        fuel_l_per_100km: 10.616207890250562
         valid: true
         reason: ''
-        change: -0.08711143210406735
+        change: -0.0629728501657304
       markov_503:
-        fuel_l_per_100km: 10.784418989273453
+        fuel_l_per_100km: 10.855014681853486
         valid: true
         reason: ''
-        change: -0.02939349476300024
+        change: -0.023039824850133783
       markov_504:
-        fuel_l_per_100km: 10.321131785864125
+        fuel_l_per_100km: 10.443169288282824
         valid: true
         reason: ''
-        change: -0.034164009142777174
+        change: -0.022743923195251647
       markov_505/2:
-        fuel_l_per_100km: 13.962059575760728
+        fuel_l_per_100km: 13.84129155811439
         valid: true
         reason: ''
-        change: -0.1700592763406812
+        change: -0.17723803785623238
       markov_506/2:
-        fuel_l_per_100km: 13.513173548468451
+        fuel_l_per_100km: 13.483918290223846
         valid: true
         reason: ''
-        change: -0.2888303322212903
+        change: -0.29036997442391377
   - step: 19000000
     valid: true
-    worst_change: -0.028522851516156855
-    mean_change: -0.11132264109946723
+    worst_change: -0.022271661293057354
+    mean_change: -0.103194525747263
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.853503350125635
+        fuel_l_per_100km: 11.09150426520312
         valid: true
         reason: ''
-        change: -0.10153721119908232
+        change: -0.08183528095595827
       markov_501:
-        fuel_l_per_100km: 10.562093493476931
+        fuel_l_per_100km: 10.69443741226125
         valid: true
         reason: ''
-        change: -0.07812954148033346
+        change: -0.06657842718965445
       markov_502:
-        fuel_l_per_100km: 10.361411773490758
+        fuel_l_per_100km: 10.652246863474408
         valid: true
         reason: ''
-        change: -0.08546213085281418
+        change: -0.059791912422988314
       markov_503:
-        fuel_l_per_100km: 10.794092715457523
+        fuel_l_per_100km: 10.856035140718099
         valid: true
         reason: ''
-        change: -0.028522851516156855
+        change: -0.022947982719991766
       markov_504:
-        fuel_l_per_100km: 10.334353348039292
+        fuel_l_per_100km: 10.44821598086431
         valid: true
         reason: ''
-        change: -0.032926755237965843
+        change: -0.022271661293057354
       markov_505/2:
-        fuel_l_per_100km: 14.035495260858752
+        fuel_l_per_100km: 13.816590523201572
         valid: true
         reason: ''
-        change: -0.16569407038364026
+        change: -0.178706330888463
       markov_506/2:
-        fuel_l_per_100km: 13.54821971061953
+        fuel_l_per_100km: 13.486576380665431
         valid: true
         reason: ''
-        change: -0.2869859270262777
+        change: -0.29023008476072787
   - step: 20000000
     valid: true
-    worst_change: -0.02990145099910868
-    mean_change: -0.11286441906753393
+    worst_change: -0.023454352384115307
+    mean_change: -0.10387061469110669
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.803857375026086
+        fuel_l_per_100km: 11.087344799882281
         valid: true
         reason: ''
-        change: -0.10564694976014943
+        change: -0.0821796052438426
       markov_501:
-        fuel_l_per_100km: 10.535496781943626
+        fuel_l_per_100km: 10.68482642815952
         valid: true
         reason: ''
-        change: -0.08045093000728276
+        change: -0.06741728383546619
       markov_502:
-        fuel_l_per_100km: 10.350590852016964
+        fuel_l_per_100km: 10.639092352088445
         valid: true
         reason: ''
-        change: -0.08641722680722574
+        change: -0.06095297995660087
       markov_503:
-        fuel_l_per_100km: 10.778775082243312
+        fuel_l_per_100km: 10.850408862105807
         valid: true
         reason: ''
-        change: -0.02990145099910868
+        change: -0.023454352384115307
       markov_504:
-        fuel_l_per_100km: 10.342715891642259
+        fuel_l_per_100km: 10.426641686206349
         valid: true
         reason: ''
-        change: -0.032144200983797666
+        change: -0.024290551342165734
       markov_505/2:
-        fuel_l_per_100km: 14.033168275191
+        fuel_l_per_100km: 13.833917623078936
         valid: true
         reason: ''
-        change: -0.16583239239541503
+        change: -0.17767636351630667
       markov_506/2:
-        fuel_l_per_100km: 13.497450887628805
+        fuel_l_per_100km: 13.46960663366526
         valid: true
         reason: ''
-        change: -0.28965778251975816
+        change: -0.2911231665592494
   - step: final
     valid: true
-    worst_change: -0.029900931242988427
-    mean_change: -0.11280020604374334
+    worst_change: -0.023452464808851325
+    mean_change: -0.10385830832922294
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.804136670884084
+        fuel_l_per_100km: 11.087621637137
         valid: true
         reason: ''
-        change: -0.10562382939731518
+        change: -0.08215668840640367
       markov_501:
-        fuel_l_per_100km: 10.535478579144948
+        fuel_l_per_100km: 10.684816982055507
         valid: true
         reason: ''
-        change: -0.08045251876640269
+        change: -0.06741810830120698
       markov_502:
-        fuel_l_per_100km: 10.354812636595474
+        fuel_l_per_100km: 10.63944872100567
         valid: true
         reason: ''
-        change: -0.08604459593830227
+        change: -0.06092152547169927
       markov_503:
-        fuel_l_per_100km: 10.778780857258978
+        fuel_l_per_100km: 10.850429834974225
         valid: true
         reason: ''
-        change: -0.029900931242988427
+        change: -0.023452464808851325
       markov_504:
-        fuel_l_per_100km: 10.342721899396233
+        fuel_l_per_100km: 10.426701516017761
         valid: true
         reason: ''
-        change: -0.0321436387872156
+        change: -0.024284952558390138
       markov_505/2:
-        fuel_l_per_100km: 14.033936314783405
+        fuel_l_per_100km: 13.834146224709958
         valid: true
         reason: ''
-        change: -0.16578673814708145
+        change: -0.17766277484752535
       markov_506/2:
-        fuel_l_per_100km: 13.497614156469556
+        fuel_l_per_100km: 13.46982557938182
         valid: true
         reason: ''
-        change: -0.2896491900268978
+        change: -0.29111164391048383

@@ -3,9 +3,9 @@ package_version: 0.2.0
 results_hash: 706bc50e03f5104f
 algorithm: PPO (stable-baselines3)
 seed: 2
-command: python agents/train_ppo.py --config configs/ppo/experiments/held_selected.yaml
-  --run /work/runs/held_seed2 --seed 2
-commit: d20a15075193e0926d5d50c65041bdc17aff935c
+command: python agents/train_ppo.py --config configs/ppo/experiments/oil_cost.yaml
+  --run /work/runs/oil_seed2 --seed 2
+commit: f7c7ed6cb7a063590241040f0f7cf0dae53911df
 status: complete
 timesteps_done: 20004864
 config:
@@ -60,6 +60,9 @@ config:
   - 300.0
   selection:
     from_step: 10000000.0
+  oil_cost:
+  - 105.0
+  - 0.1
   torch_threads: 1
 environment:
   dt: 0.1
@@ -2593,9 +2596,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1104.8148324489594
-env_time_s: 113.12549469533405
-env_share_of_wall_time: 0.10239317157299323
+wall_time_s: 1606.559233903885
+env_time_s: 143.37179460200423
+env_share_of_wall_time: 0.08924152410715389
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2616,485 +2619,485 @@ selection:
     markov_504: 10.68621575874767
     markov_505/2: 16.822959975021053
     markov_506/2: 19.001335631588358
-  chosen: 15000000
+  chosen: 18000000
   candidates:
   - step: 10000000
-    valid: false
-    worst_change: 0.04393924286139406
-    mean_change: -0.0441782622266516
+    valid: true
+    worst_change: 0.005324364098885814
+    mean_change: -0.06284953709637778
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.800893767908237
+        fuel_l_per_100km: 11.626829546617785
         valid: true
         reason: ''
-        change: -0.10589227982824967
+        change: -0.037520571710497275
       markov_501:
-        fuel_l_per_100km: 10.559865803237278
+        fuel_l_per_100km: 11.166835786780613
         valid: true
         reason: ''
-        change: -0.0783239765915108
+        change: -0.025347007832207447
       markov_502:
-        fuel_l_per_100km: 10.485201044505208
+        fuel_l_per_100km: 10.91471141025979
         valid: true
         reason: ''
-        change: -0.07453601589746783
+        change: -0.0366257867452211
       markov_503:
-        fuel_l_per_100km: 11.599219800832838
+        fuel_l_per_100km: 11.08057737456134
         valid: true
         reason: ''
-        change: 0.04393924286139406
+        change: -0.002738998528495573
       markov_504:
-        fuel_l_per_100km: 10.831156834016314
+        fuel_l_per_100km: 10.743113062286493
         valid: true
         reason: ''
-        change: 0.013563367850775165
+        change: 0.005324364098885814
       markov_505/2:
-        fuel_l_per_100km: 15.924212166844084
+        fuel_l_per_100km: 14.99716361071856
         valid: true
         reason: ''
-        change: -0.05342388078622562
+        change: -0.10853003080394052
       markov_506/2:
-        fuel_l_per_100km: 17.9643511697282
-        valid: false
-        reason: oil over its limit
-        change: -0.05457429319527651
+        fuel_l_per_100km: 14.545356579413092
+        valid: true
+        reason: ''
+        change: -0.23450872815316837
   - step: 11000000
-    valid: false
-    worst_change: -0.024741834210869396
-    mean_change: -0.08628083656034972
+    valid: true
+    worst_change: 0.0045742820885463775
+    mean_change: -0.05836518600358685
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.856171632897945
+        fuel_l_per_100km: 11.742679435790116
         valid: true
         reason: ''
-        change: -0.1013163283464602
+        change: -0.02793041347768621
       markov_501:
-        fuel_l_per_100km: 10.592701403981776
+        fuel_l_per_100km: 11.241835449567933
         valid: true
         reason: ''
-        change: -0.07545805135303474
+        change: -0.01880095959231376
       markov_502:
-        fuel_l_per_100km: 10.466560640672958
+        fuel_l_per_100km: 10.950209794105131
         valid: true
         reason: ''
-        change: -0.076181289299728
+        change: -0.0334925634905342
       markov_503:
-        fuel_l_per_100km: 10.785375427947237
+        fuel_l_per_100km: 11.077554873887227
         valid: true
         reason: ''
-        change: -0.029307414502250162
+        change: -0.0030110260544379264
       markov_504:
-        fuel_l_per_100km: 10.421819180103155
+        fuel_l_per_100km: 10.735097524087251
         valid: true
         reason: ''
-        change: -0.024741834210869396
+        change: 0.0045742820885463775
       markov_505/2:
-        fuel_l_per_100km: 15.804447322052681
-        valid: false
-        reason: oil over its limit
-        change: -0.06054301112768934
-      markov_506/2:
-        fuel_l_per_100km: 14.509079249770984
+        fuel_l_per_100km: 15.152108385087882
         valid: true
         reason: ''
-        change: -0.23641792708241627
+        change: -0.09931971498559544
+      markov_506/2:
+        fuel_l_per_100km: 14.620085443375455
+        valid: true
+        reason: ''
+        change: -0.2305759065130868
   - step: 12000000
-    valid: false
-    worst_change: -0.016936921631730995
-    mean_change: -0.08217228335817328
+    valid: true
+    worst_change: 0.0022423069382284666
+    mean_change: -0.06342347656054177
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.861165318971231
+        fuel_l_per_100km: 11.714176203114416
         valid: true
         reason: ''
-        change: -0.10090294651286558
+        change: -0.030289936766482506
       markov_501:
-        fuel_l_per_100km: 10.629935030459933
+        fuel_l_per_100km: 11.211172777840686
         valid: true
         reason: ''
-        change: -0.07220826187380247
+        change: -0.021477229335816084
       markov_502:
-        fuel_l_per_100km: 10.496262477164239
+        fuel_l_per_100km: 10.904928422127776
         valid: true
         reason: ''
-        change: -0.07355969150511177
+        change: -0.03748927072942421
       markov_503:
-        fuel_l_per_100km: 10.799536659141378
+        fuel_l_per_100km: 11.066135220141092
         valid: true
         reason: ''
-        change: -0.02803289214431226
+        change: -0.004038804205915292
       markov_504:
-        fuel_l_per_100km: 10.505224159901992
+        fuel_l_per_100km: 10.710177534486917
         valid: true
         reason: ''
-        change: -0.016936921631730995
+        change: 0.0022423069382284666
       markov_505/2:
-        fuel_l_per_100km: 15.744217493153984
-        valid: false
-        reason: oil over its limit
-        change: -0.06412322703429119
-      markov_506/2:
-        fuel_l_per_100km: 14.831643724567298
+        fuel_l_per_100km: 14.96575146555531
         valid: true
         reason: ''
-        change: -0.2194420428050987
+        change: -0.11039724948661533
+      markov_506/2:
+        fuel_l_per_100km: 14.39324282760829
+        valid: true
+        reason: ''
+        change: -0.2425141523377674
   - step: 13000000
-    valid: false
-    worst_change: -0.029792226985209114
-    mean_change: -0.08875192295199903
+    valid: true
+    worst_change: -0.0007148669401939589
+    mean_change: -0.06958499428301064
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.803085462129626
+        fuel_l_per_100km: 11.515181714520345
         valid: true
         reason: ''
-        change: -0.10571084940538755
+        change: -0.04676287987163863
       markov_501:
-        fuel_l_per_100km: 10.558519954173578
+        fuel_l_per_100km: 11.077401190423512
         valid: true
         reason: ''
-        change: -0.07844144369159067
+        change: -0.03315295202330559
       markov_502:
-        fuel_l_per_100km: 10.440566083843606
+        fuel_l_per_100km: 10.790850114015875
         valid: true
         reason: ''
-        change: -0.07847566839900899
+        change: -0.0475582589230501
       markov_503:
-        fuel_l_per_100km: 10.742041634995813
+        fuel_l_per_100km: 11.0340404326355
         valid: true
         reason: ''
-        change: -0.033207491212648654
+        change: -0.006927361259207787
       markov_504:
-        fuel_l_per_100km: 10.36784959325014
+        fuel_l_per_100km: 10.678576536385961
         valid: true
         reason: ''
-        change: -0.029792226985209114
+        change: -0.0007148669401939589
       markov_505/2:
-        fuel_l_per_100km: 15.751296475892897
-        valid: false
-        reason: oil over its limit
-        change: -0.06370243409717291
-      markov_506/2:
-        fuel_l_per_100km: 14.59429226349735
+        fuel_l_per_100km: 14.896820585891465
         valid: true
         reason: ''
-        change: -0.2319333468729753
+        change: -0.11449467822485127
+      markov_506/2:
+        fuel_l_per_100km: 14.48882314846828
+        valid: true
+        reason: ''
+        change: -0.2374839627388271
   - step: 14000000
-    valid: false
-    worst_change: -0.017737220674272636
-    mean_change: -0.08306478071771199
+    valid: true
+    worst_change: -0.001906871457931003
+    mean_change: -0.07508590104222834
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.775710637324124
+        fuel_l_per_100km: 11.433012384141804
         valid: true
         reason: ''
-        change: -0.10797696207373653
+        change: -0.05356493109364835
       markov_501:
-        fuel_l_per_100km: 10.552266914530554
+        fuel_l_per_100km: 11.033829580505426
         valid: true
         reason: ''
-        change: -0.07898721546746224
+        change: -0.03695592726097352
       markov_502:
-        fuel_l_per_100km: 11.128712620569852
-        valid: false
-        reason: engine stalled
-        change: -0.017737220674272636
+        fuel_l_per_100km: 10.76344597245045
+        valid: true
+        reason: ''
+        change: -0.049977053367372015
       markov_503:
-        fuel_l_per_100km: 10.728191157041893
+        fuel_l_per_100km: 11.036364592323759
         valid: true
         reason: ''
-        change: -0.03445404552550391
+        change: -0.006718184991587051
       markov_504:
-        fuel_l_per_100km: 10.359374177105703
+        fuel_l_per_100km: 10.665838518924021
         valid: true
         reason: ''
-        change: -0.030585343682062227
+        change: -0.001906871457931003
       markov_505/2:
-        fuel_l_per_100km: 15.651178907137954
-        valid: false
-        reason: oil over its limit
-        change: -0.06965367982941018
-      markov_506/2:
-        fuel_l_per_100km: 14.401891372285498
+        fuel_l_per_100km: 14.701022300933966
         valid: true
         reason: ''
-        change: -0.24205899777153628
+        change: -0.12613343176455083
+      markov_506/2:
+        fuel_l_per_100km: 14.244448023190927
+        valid: true
+        reason: ''
+        change: -0.25034490735953563
   - step: 15000000
-    valid: false
-    worst_change: -0.029873178924416988
-    mean_change: -0.09186889627042495
+    valid: true
+    worst_change: -0.006702716344989423
+    mean_change: -0.0797661071454705
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.822308925053893
+        fuel_l_per_100km: 11.398955048173029
         valid: true
         reason: ''
-        change: -0.10411951381980011
+        change: -0.05638422805855703
       markov_501:
-        fuel_l_per_100km: 10.574832263287552
+        fuel_l_per_100km: 10.979497062712277
         valid: true
         reason: ''
-        change: -0.07701768845862467
+        change: -0.041698125682283815
       markov_502:
-        fuel_l_per_100km: 10.424721152377538
+        fuel_l_per_100km: 10.717778096504514
         valid: true
         reason: ''
-        change: -0.07987420270847778
+        change: -0.05400787492616088
       markov_503:
-        fuel_l_per_100km: 10.722253571564375
+        fuel_l_per_100km: 11.002136826525025
         valid: true
         reason: ''
-        change: -0.03498843306141208
+        change: -0.009798711831004558
       markov_504:
-        fuel_l_per_100km: 10.366984523361676
+        fuel_l_per_100km: 10.614589085715428
         valid: true
         reason: ''
-        change: -0.029873178924416988
+        change: -0.006702716344989423
       markov_505/2:
-        fuel_l_per_100km: 15.582044997460896
-        valid: false
-        reason: oil over its limit
-        change: -0.07376317719370928
-      markov_506/2:
-        fuel_l_per_100km: 14.375534962510072
+        fuel_l_per_100km: 14.607573622630893
         valid: true
         reason: ''
-        change: -0.24344607972653376
+        change: -0.13168826149973578
+      markov_506/2:
+        fuel_l_per_100km: 14.097417126170281
+        valid: true
+        reason: ''
+        change: -0.258082831675562
   - step: 16000000
     valid: false
-    worst_change: -0.029245169956152117
-    mean_change: -0.09222271484847876
+    worst_change: -0.00741776985125242
+    mean_change: -0.07162114478091462
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.789696248973991
-        valid: true
-        reason: ''
-        change: -0.10681922053714044
-      markov_501:
-        fuel_l_per_100km: 10.580978045247948
-        valid: true
-        reason: ''
-        change: -0.07648127824437212
-      markov_502:
-        fuel_l_per_100km: 10.415244530089312
-        valid: true
-        reason: ''
-        change: -0.08071064567046493
-      markov_503:
-        fuel_l_per_100km: 10.716202981558245
-        valid: true
-        reason: ''
-        change: -0.035532991097066424
-      markov_504:
-        fuel_l_per_100km: 10.373695562694984
-        valid: true
-        reason: ''
-        change: -0.029245169956152117
-      markov_505/2:
-        fuel_l_per_100km: 15.553996528322822
+        fuel_l_per_100km: 11.977819349814588
         valid: false
-        reason: oil over its limit
-        change: -0.0754304503239861
-      markov_506/2:
-        fuel_l_per_100km: 14.415567577171856
+        reason: engine stalled
+        change: -0.00846531948014384
+      markov_501:
+        fuel_l_per_100km: 10.996308133395328
         valid: true
         reason: ''
-        change: -0.24133924811016916
+        change: -0.04023083802303695
+      markov_502:
+        fuel_l_per_100km: 10.731811220149998
+        valid: true
+        reason: ''
+        change: -0.05276925771098029
+      markov_503:
+        fuel_l_per_100km: 11.007116754670827
+        valid: true
+        reason: ''
+        change: -0.009350514236054153
+      markov_504:
+        fuel_l_per_100km: 10.606947869668453
+        valid: true
+        reason: ''
+        change: -0.00741776985125242
+      markov_505/2:
+        fuel_l_per_100km: 14.62488139592181
+        valid: true
+        reason: ''
+        change: -0.13065944294957477
+      markov_506/2:
+        fuel_l_per_100km: 14.20435589179589
+        valid: true
+        reason: ''
+        change: -0.2524548712153599
   - step: 17000000
     valid: false
-    worst_change: -0.029583291679643353
-    mean_change: -0.08858298863894984
+    worst_change: -0.010084236034657912
+    mean_change: -0.07968730372579005
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.770638828934583
-        valid: true
-        reason: ''
-        change: -0.10839681094307685
-      markov_501:
-        fuel_l_per_100km: 10.623044587672188
-        valid: true
-        reason: ''
-        change: -0.07280966685625834
-      markov_502:
-        fuel_l_per_100km: 10.445192723395408
-        valid: true
-        reason: ''
-        change: -0.07806730348025892
-      markov_503:
-        fuel_l_per_100km: 10.73505775945686
-        valid: true
-        reason: ''
-        change: -0.033836045707482
-      markov_504:
-        fuel_l_per_100km: 10.370082321005036
-        valid: true
-        reason: ''
-        change: -0.029583291679643353
-      markov_505/2:
-        fuel_l_per_100km: 15.641377647439494
+        fuel_l_per_100km: 11.889293369294798
         valid: false
-        reason: oil over its limit
-        change: -0.07023629190915204
-      markov_506/2:
-        fuel_l_per_100km: 14.685153552817626
+        reason: engine stalled
+        change: -0.01579357992963515
+      markov_501:
+        fuel_l_per_100km: 10.462633267613437
+        valid: false
+        reason: engine stalled
+        change: -0.08681053299758101
+      markov_502:
+        fuel_l_per_100km: 10.694974666462377
         valid: true
         reason: ''
-        change: -0.22715150989677735
+        change: -0.05602059295878825
+      markov_503:
+        fuel_l_per_100km: 10.988245993202861
+        valid: true
+        reason: ''
+        change: -0.011048898159917053
+      markov_504:
+        fuel_l_per_100km: 10.578453436719178
+        valid: true
+        reason: ''
+        change: -0.010084236034657912
+      markov_505/2:
+        fuel_l_per_100km: 14.656369379604048
+        valid: true
+        reason: ''
+        change: -0.12878771623031782
+      markov_506/2:
+        fuel_l_per_100km: 14.264956878996452
+        valid: true
+        reason: ''
+        change: -0.2492655697696332
   - step: 18000000
-    valid: false
-    worst_change: -0.026583460331543796
-    mean_change: -0.08582174475600356
+    valid: true
+    worst_change: -0.013124286980782829
+    mean_change: -0.08626748654559223
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.804127753732025
+        fuel_l_per_100km: 11.269035377682904
         valid: true
         reason: ''
-        change: -0.10562456756719896
+        change: -0.06713909546893126
       markov_501:
-        fuel_l_per_100km: 10.649460716234994
+        fuel_l_per_100km: 10.890837516747903
         valid: true
         reason: ''
-        change: -0.07050403979799114
+        change: -0.049436422672440195
       markov_502:
-        fuel_l_per_100km: 10.47811582172133
+        fuel_l_per_100km: 10.631037087059322
         valid: true
         reason: ''
-        change: -0.07516138478433898
+        change: -0.0616639684855963
       markov_503:
-        fuel_l_per_100km: 10.741872992687162
+        fuel_l_per_100km: 10.949819223666465
         valid: true
         reason: ''
-        change: -0.03322266915797867
+        change: -0.014507338760599064
       markov_504:
-        fuel_l_per_100km: 10.402139166030683
+        fuel_l_per_100km: 10.545966796391301
         valid: true
         reason: ''
-        change: -0.026583460331543796
+        change: -0.013124286980782829
       markov_505/2:
-        fuel_l_per_100km: 15.628896180408903
-        valid: false
-        reason: oil over its limit
-        change: -0.07097822240468454
-      markov_506/2:
-        fuel_l_per_100km: 14.846164042801027
+        fuel_l_per_100km: 14.51704538014115
         valid: true
         reason: ''
-        change: -0.2186778692482888
+        change: -0.13706949302047644
+      markov_506/2:
+        fuel_l_per_100km: 14.043282914657226
+        valid: true
+        reason: ''
+        change: -0.2609318004303195
   - step: 19000000
     valid: false
-    worst_change: -0.02008948043033465
-    mean_change: -0.08419948595150009
+    worst_change: -0.009234152683193608
+    mean_change: -0.07255672805015449
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.857170383051933
-        valid: true
-        reason: ''
-        change: -0.1012336509086118
-      markov_501:
-        fuel_l_per_100km: 10.749390038823412
-        valid: true
-        reason: ''
-        change: -0.06178210503278214
-      markov_502:
-        fuel_l_per_100km: 10.517966994282926
-        valid: true
-        reason: ''
-        change: -0.0716439677340156
-      markov_503:
-        fuel_l_per_100km: 10.800959879406024
-        valid: true
-        reason: ''
-        change: -0.027904801159658876
-      markov_504:
-        fuel_l_per_100km: 10.471535236387975
-        valid: true
-        reason: ''
-        change: -0.02008948043033465
-      markov_505/2:
-        fuel_l_per_100km: 15.719680871414615
+        fuel_l_per_100km: 11.96853178237273
         valid: false
-        reason: oil over its limit
-        change: -0.06558174692471486
-      markov_506/2:
-        fuel_l_per_100km: 14.418961189869785
+        reason: engine stalled
+        change: -0.009234152683193608
+      markov_501:
+        fuel_l_per_100km: 10.911912592230122
         valid: true
         reason: ''
-        change: -0.24116064947038274
+        change: -0.04759696825839543
+      markov_502:
+        fuel_l_per_100km: 10.63982632739566
+        valid: true
+        reason: ''
+        change: -0.06088819648614907
+      markov_503:
+        fuel_l_per_100km: 10.969265398251745
+        valid: true
+        reason: ''
+        change: -0.01275716718684805
+      markov_504:
+        fuel_l_per_100km: 10.571884638757554
+        valid: true
+        reason: ''
+        change: -0.010698934269273486
+      markov_505/2:
+        fuel_l_per_100km: 14.800010736229568
+        valid: true
+        reason: ''
+        change: -0.12024930462862571
+      markov_506/2:
+        fuel_l_per_100km: 14.31803135136821
+        valid: true
+        reason: ''
+        change: -0.24647237283859613
   - step: 20000000
     valid: false
-    worst_change: -0.02469530230625694
-    mean_change: -0.0911468073854403
+    worst_change: 0.03197024827656669
+    mean_change: -0.07159297619685544
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.84290142953191
+        fuel_l_per_100km: 11.202816267935914
         valid: true
         reason: ''
-        change: -0.10241484774057508
+        change: -0.07262077305228098
       markov_501:
-        fuel_l_per_100km: 10.678730243365198
-        valid: true
-        reason: ''
-        change: -0.06794936515769956
-      markov_502:
-        fuel_l_per_100km: 10.454979790996777
-        valid: true
-        reason: ''
-        change: -0.07720345942647322
-      markov_503:
-        fuel_l_per_100km: 10.754556280487598
-        valid: true
-        reason: ''
-        change: -0.03208116291094387
-      markov_504:
-        fuel_l_per_100km: 10.42231643007551
-        valid: true
-        reason: ''
-        change: -0.02469530230625694
-      markov_505/2:
-        fuel_l_per_100km: 15.518926888043097
+        fuel_l_per_100km: 11.823533495461467
         valid: false
-        reason: oil over its limit
-        change: -0.07751507992138129
-      markov_506/2:
-        fuel_l_per_100km: 14.133793234475364
+        reason: engine stalled
+        change: 0.03197024827656669
+      markov_502:
+        fuel_l_per_100km: 10.61743779218431
         valid: true
         reason: ''
-        change: -0.2561684342347521
+        change: -0.06286429431269236
+      markov_503:
+        fuel_l_per_100km: 10.957428769161144
+        valid: true
+        reason: ''
+        change: -0.013822473459429108
+      markov_504:
+        fuel_l_per_100km: 10.547152577948022
+        valid: true
+        reason: ''
+        change: -0.01301332332596894
+      markov_505/2:
+        fuel_l_per_100km: 14.763155056768989
+        valid: true
+        reason: ''
+        change: -0.12244010098760794
+      markov_506/2:
+        fuel_l_per_100km: 14.282161700156516
+        valid: true
+        reason: ''
+        change: -0.2483601165165754
   - step: final
     valid: false
-    worst_change: -0.02358862958153285
-    mean_change: -0.09099005561705531
+    worst_change: 0.03198691663858799
+    mean_change: -0.0716211852284764
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.841054679960108
+        fuel_l_per_100km: 11.203015787625842
         valid: true
         reason: ''
-        change: -0.10256772333447073
+        change: -0.072604256632536
       markov_501:
-        fuel_l_per_100km: 10.67874917400786
-        valid: true
-        reason: ''
-        change: -0.06794771287160284
-      markov_502:
-        fuel_l_per_100km: 10.454993658307622
-        valid: true
-        reason: ''
-        change: -0.07720223544453064
-      markov_503:
-        fuel_l_per_100km: 10.754218207228613
-        valid: true
-        reason: ''
-        change: -0.03211158977999862
-      markov_504:
-        fuel_l_per_100km: 10.434142573586232
-        valid: true
-        reason: ''
-        change: -0.02358862958153285
-      markov_505/2:
-        fuel_l_per_100km: 15.521388528094914
+        fuel_l_per_100km: 11.82372446892897
         valid: false
-        reason: oil over its limit
-        change: -0.07736875370676322
-      markov_506/2:
-        fuel_l_per_100km: 14.134262370502631
+        reason: engine stalled
+        change: 0.03198691663858799
+      markov_502:
+        fuel_l_per_100km: 10.61746994045744
         valid: true
         reason: ''
-        change: -0.2561437446004883
+        change: -0.06286145678303445
+      markov_503:
+        fuel_l_per_100km: 10.955024562912286
+        valid: true
+        reason: ''
+        change: -0.01403885398279281
+      markov_504:
+        fuel_l_per_100km: 10.547232261465648
+        valid: true
+        reason: ''
+        change: -0.013005866662223253
+      markov_505/2:
+        fuel_l_per_100km: 14.762972106330565
+        valid: true
+        reason: ''
+        change: -0.1224509760321123
+      markov_506/2:
+        fuel_l_per_100km: 14.281901635931902
+        valid: true
+        reason: ''
+        change: -0.24837380314522395

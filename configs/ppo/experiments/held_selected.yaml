@@ -1,9 +1,7 @@
-# An experiment of docs/agents.md ("What was tried"); the default is configs/ppo/hmvariator.yaml.
-# Train: python agents/train_ppo.py --config configs/ppo/experiments/oil_cost.yaml --run runs/oil_cost --seed 0
-# Then:  hmv-gym evaluate --agent runs/oil_cost
-# The default config with the training reward also charged 0.1 g of fuel per second per kelvin the oil is
-# above 105 C (oil_cost; the env's oil part charges only above the 120 C limit): the default's seed-2
-# agent ran its oil to 120.2 C on US06.
+# Experiment 6 of docs/agents.md ("What was tried under 0.2.0"): the default without the oil cost;
+# the default is configs/ppo/hmvariator.yaml (the agents of item 6 were trained with this file when it
+# was configs/ppo/experiments/held_selected.yaml, then the default).
+# Train: python agents/train_ppo.py --config configs/ppo/experiments/held_selected.yaml --run runs/held_selected --seed 0
 HMVariator-v0:
   policy: MlpPolicy
   n_envs: 64
@@ -64,5 +62,4 @@ HMVariator-v0:
   payload_kg: [0.0, 300.0]  # one to four people with luggage on top of the 1500 kg test mass (an assumption)
   selection:
     from_step: 1.0e7
-  oil_cost: [105.0, 0.1]  # the experiment: 0.1 g per K and s above 105 C, in training only
   torch_threads: 1
