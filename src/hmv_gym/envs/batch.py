@@ -33,7 +33,7 @@ from hmv_gym.metrics import j2951_from_record
 from hmv_gym.physics import base
 from hmv_gym.physics.base import FieldView
 from hmv_gym.physics.energy import BOOK_NAMES, shares
-from hmv_gym.physics.model import Powertrain
+from hmv_gym.physics.model import Powertrain, check_assignment
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 from hmv_gym.physics.params import PowertrainParams, load_params
 from hmv_gym.units import ZERO_CELSIUS_K, co2_g_per_km, fuel_l_per_100km
@@ -317,9 +317,4 @@ def _assignment(who: str, assignment: Sequence[int] | np.ndarray | None, n_envs:
         raise ValueError(f"DriveBatch.{who}: the list is empty, expected at least one item")
     if assignment is None:
         return np.arange(n_envs, dtype=np.int64) % count
-    a = np.asarray(assignment)
-    if a.shape != (n_envs,) or a.dtype.kind not in "iu" or a.min() < 0 or a.max() >= count:
-        raise ValueError(
-            f"DriveBatch.{who}: assignment = {assignment!r}, expected {n_envs} integers in [0, {count - 1}]"
-        )
-    return a.astype(np.int64)
+    return check_assignment(f"DriveBatch.{who}", assignment, n_envs, count)

@@ -89,6 +89,14 @@ def kernel_params(
     return rec
 
 
+def check_assignment(who: str, assignment: Any, n_envs: int, count: int) -> np.ndarray:
+    """``assignment`` as ``n_envs`` int64 indices into a list of ``count`` items, or a one-line error naming it."""
+    a = np.asarray(assignment)
+    if a.shape != (n_envs,) or a.dtype.kind not in "iu" or (a.size > 0 and (a.min() < 0 or a.max() >= count)):
+        raise ValueError(f"{who}: assignment = {assignment!r}, expected {n_envs} integers in [0, {count - 1}]")
+    return a.astype(np.int64)
+
+
 class Powertrain:
     """Engine, variator and vehicle for ``n_envs`` independent envs.
 
@@ -143,13 +151,7 @@ class Powertrain:
                     f"{d.solver.substep_s!r} s, expected those of the batch ({self.params.drivetrain!r}, "
                     f"{self.params.solver.substep_s!r} s)"
                 )
-        a = np.asarray(assignment)
-        out_of_range = a.size > 0 and (a.min() < 0 or a.max() >= len(loaded))
-        if a.shape != (self.n_envs,) or a.dtype.kind not in "iu" or out_of_range:
-            raise ValueError(
-                f"Powertrain.set_designs: assignment = {assignment!r}, expected {self.n_envs} integers "
-                f"in [0, {len(loaded) - 1}]"
-            )
+        a = check_assignment("Powertrain.set_designs", assignment, self.n_envs, len(loaded))
         maps: dict[tuple[Any, Any], EngineMap] = {}
         for d in loaded:
             key = (d.engine.fuel_map_csv, d.engine.curves_csv)
