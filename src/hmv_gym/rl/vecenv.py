@@ -44,29 +44,25 @@ PAYLOAD_STEPS = 9
 PAYLOAD_LIMIT_KG = 1000.0
 
 
-def check_oil_cost(value: Any, who: str) -> tuple[float, float]:
-    """``value`` = [from_c, g_per_k_s] as ``(from_k, g_per_k_s)``, or a one-line error naming it."""
-    ok = (
+def _finite_pair(value: Any) -> bool:
+    """Whether ``value`` is a list or tuple of two finite numbers (bools are not numbers here)."""
+    return (
         isinstance(value, (list, tuple))
         and len(value) == 2
         and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in value)
-        and 20.0 <= value[0] <= 200.0
-        and 0.0 <= value[1] <= 10.0
     )
-    if not ok:
+
+
+def check_oil_cost(value: Any, who: str) -> tuple[float, float]:
+    """``value`` = [from_c, g_per_k_s] as ``(from_k, g_per_k_s)``, or a one-line error naming it."""
+    if not (_finite_pair(value) and 20.0 <= value[0] <= 200.0 and 0.0 <= value[1] <= 10.0):
         raise ValueError(f"{who} = {value!r}, expected [from_c in [20, 200] °C, g_per_k_s in [0, 10]]")
     return float(value[0]) + ZERO_CELSIUS_K, float(value[1])
 
 
 def check_payload(value: Any, who: str) -> tuple[float, float]:
     """``value`` as ``(low, high)`` in kg, or a one-line error naming it."""
-    ok = (
-        isinstance(value, (list, tuple))
-        and len(value) == 2
-        and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in value)
-        and 0.0 <= value[0] <= value[1] <= PAYLOAD_LIMIT_KG
-    )
-    if not ok:
+    if not (_finite_pair(value) and 0.0 <= value[0] <= value[1] <= PAYLOAD_LIMIT_KG):
         raise ValueError(f"{who} = {value!r}, expected [low, high] in kg with 0 <= low <= high <= {PAYLOAD_LIMIT_KG:g}")
     return float(value[0]), float(value[1])
 
@@ -120,7 +116,7 @@ class HMVariatorSB3VecEnv(VecEnv):
         self._rng = np.random.default_rng(seed)
         return [seed] * self.num_envs
 
-    def _draw_cycles(self, mask: np.ndarray) -> None:
+    def _draw(self, mask: np.ndarray) -> None:
         """Draw the next cycle (if shuffling) and payload (if any) of the envs in ``mask``."""
         if self.shuffle and len(self.batch.cycles) > 1:
             self.batch.env_cycle[mask] = self._rng.integers(0, len(self.batch.cycles), size=int(mask.sum()))
@@ -130,7 +126,7 @@ class HMVariatorSB3VecEnv(VecEnv):
     def reset(self) -> np.ndarray:
         """Reset every env; returns the batch of first observations."""
         everyone = np.ones(self.num_envs, dtype=np.bool_)
-        self._draw_cycles(everyone)
+        self._draw(everyone)
         self.batch.reset()
         if self.residual is not None:
             self.residual.reset(everyone)
@@ -175,7 +171,7 @@ class HMVariatorSB3VecEnv(VecEnv):
                     "clipped_actions": int(self.clipped_actions[i]),
                     "TimeLimit.truncated": False,
                 }
-            self._draw_cycles(dones)
+            self._draw(dones)
             b.reset(dones)
             if self.residual is not None:
                 self.residual.reset(dones)
