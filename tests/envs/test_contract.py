@@ -140,3 +140,31 @@ def test_streaming_j2951_equals_the_offline_one_on_a_recorded_trace() -> None:
     offline = j2951(driven, target, 0.1, v.coast_a_n, v.coast_b_n_s_m, v.coast_c_n_s2_m2, v.mass_kg)
     for key, value in ep.summary["j2951"].items():
         assert value == pytest.approx(offline[key], rel=1e-9, abs=1e-9), key
+
+
+def test_trace_lookups_from_a_hint_equal_the_searched_ones() -> None:
+    """trace_near from any interval hint gives trace_at's value bit for bit, and its interval; the band window too."""
+    from hmv_gym.envs.kernel import cycle_table, trace_at, trace_near, trace_range
+
+    rng = np.random.default_rng(3)
+    uneven = np.concatenate([[0.0], np.cumsum(rng.uniform(0.05, 3.0, 200))])  # an irregular time column
+    speed, grade = rng.uniform(0.0, 30.0, uneven.size), rng.uniform(-0.05, 0.05, uneven.size)
+    odd = cycles.Cycle(name="uneven", time_s=uneven, speed_mps=speed, grade=grade)
+    batch = [cycles.load("udds"), odd]
+    table, index = cycle_table(batch, [np.zeros(c.time_s.size) for c in batch])
+    for c, cyc in enumerate(batch):
+        n = cyc.time_s.size
+        times = np.concatenate([rng.uniform(-5.0, cyc.time_s[-1] + 5.0, 3000), cyc.time_s, [cyc.time_s[-1] + 1.0]])
+        for t in times.tolist():
+            hint = int(rng.integers(-3, n + 3))
+            for col in (1, 2):
+                value, k = trace_near(table, index, c, col, t, hint)
+                assert value == trace_at(table, index, c, col, t)
+                assert 0 <= k <= n - 2
+                if cyc.time_s[0] < t < cyc.time_s[-1]:
+                    assert cyc.time_s[k] < t <= cyc.time_s[k + 1]
+            t0, t1 = t - 1.0, t + 1.0
+            inside = cyc.speed_mps[(cyc.time_s >= t0) & (cyc.time_s <= t1)]
+            ends = [trace_at(table, index, c, 1, t0), trace_at(table, index, c, 1, t1)]
+            lo, hi = trace_range(table, index, c, t0, t1, hint)
+            assert (lo, hi) == (min(ends + inside.tolist()), max(ends + inside.tolist()))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import pickle
 import warnings
 
@@ -54,17 +55,20 @@ def test_seeded_runs_are_identical() -> None:
         assert np.array_equal(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
 
 
-def test_pickle_round_trip_mid_episode_continues_identically() -> None:
+@pytest.mark.parametrize(
+    "clone_of", [lambda e: pickle.loads(pickle.dumps(e)), copy.deepcopy], ids=["pickle", "deepcopy"]
+)
+def test_copy_mid_episode_continues_identically(clone_of) -> None:
     env = gym.make("HMVariator-v0", cycle="udds").unwrapped
     env.reset(seed=0)
     actions = _random_actions(5, 300)
     for a in actions[:100]:
         env.step(a)
-    clone = pickle.loads(pickle.dumps(env))
+    clone = clone_of(env)
     for a in actions[100:]:
-        o1, r1, *_ = env.step(a)
-        o2, r2, *_ = clone.step(a)
-        assert np.array_equal(o1, o2) and r1 == r2
+        o1, r1, _, _, i1 = env.step(a)
+        o2, r2, _, _, i2 = clone.step(a)
+        assert np.array_equal(o1, o2) and r1 == r2 and i1["fuel_g"] == i2["fuel_g"]
 
 
 def test_vector_env_equals_single_env_step_by_step() -> None:

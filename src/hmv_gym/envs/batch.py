@@ -105,6 +105,7 @@ class DriveBatch:
         del state["_step_args"]
         del state["_kernel"]
         del state["_step_all"]
+        del state["_step_all_args"]
         return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
@@ -196,6 +197,7 @@ class DriveBatch:
             self.controls, pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs, self.info,
         )  # fmt: skip
         self._all_active = np.ones(self.n_envs, dtype=np.bool_)
+        self._step_all_args = (self._all_active, *self._step_args)
         self._step_all: Any = None  # the compiled step's entry point, resolved at the first step_all()
 
     def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:
@@ -212,8 +214,8 @@ class DriveBatch:
         batch owns and never replaces.
         """
         if self._step_all is None:
-            self._step_all = self._kernel.compile(tuple(numba.typeof(a) for a in (self._all_active, *self._step_args)))
-        self._step_all(self._all_active, *self._step_args)
+            self._step_all = self._kernel.compile(tuple(numba.typeof(a) for a in self._step_all_args))
+        self._step_all(*self._step_all_args)
 
     def drive_passive(self, driver: Any = None, mask: np.ndarray | None = None) -> None:
         """Reset the envs in ``mask`` (all by default) and drive each whole episode with the passive driver.

@@ -172,10 +172,21 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         require_variator(self.batch, "HMVariator-v0")
         self.action_space = spec.action_space()
         self.observation_space = spec.observation_space()
-        self._controls = self.batch.controls
+        self._bind_rows()
         self._clipped = 0
         self._needs_reset = True
         self._history: list[tuple[float, ...]] = []
+
+    def _bind_rows(self) -> None:
+        """This env's rows of the batch's arrays (which the batch never replaces), bound once."""
+        self._controls = self.batch.controls
+        self._obs_row = self.batch.obs[0]
+        self._info_row = self.batch.info[0]
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        # a copy or an unpickled env: its row views must be views of its own batch's arrays again
+        self.__dict__.update(state)
+        self._bind_rows()
 
     @property
     def cycle(self):
@@ -202,7 +213,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def step(self, action: Any):
         """Advance 0.1 s (``dt``); see the class docstring."""
-        throttle, valve, clipped = parse_action(action)
+        throttle, valve, clipped = spec.parse_action(action, ENV_ID)
         if self._needs_reset:
             raise RuntimeError(f"{ENV_ID}: step() called before reset() or after the episode ended; call reset()")
         self._clipped += clipped
@@ -210,7 +221,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         self._controls[0, 1] = valve
         b = self.batch
         b.step_all()
-        values = b.info[0].tolist()
+        values = self._info_row.tolist()
         terminated = values[TERMINATED_AT] > 0.0
         info = info_from_values(values)
         info["valve_command"] = valve
@@ -222,7 +233,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
             self._record()
             if self.render_mode == "human":
                 self.render()
-        return b.obs[0].copy(), values[REWARD_AT], terminated, False, info
+        return self._obs_row.copy(), values[REWARD_AT], terminated, False, info
 
     def drive_passive(self, driver: Any = None) -> dict[str, Any]:
         """Reset and drive the whole episode with the passive driver in one compiled call; returns its summary.

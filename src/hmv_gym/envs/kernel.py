@@ -41,14 +41,15 @@ from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, j2951_flush, j29
 from hmv_gym.physics import base
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_DTYPE, add_book
-from hmv_gym.physics.numerics import interp_in, jit, jit_parallel, locate_in
+from hmv_gym.physics.numerics import interp_in, jit, jit_inline, jit_parallel
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.physics.powertrain import step_env
 
 EPISODE_DTYPE = np.dtype(
     [
         ("t_s", np.float64),  # time since the start of the episode
-        ("ref_mps", np.float64),  # trace speed now
+        ("ref_mps", np.float64),  # trace speed now (at t_s)
+        ("trace_k", np.int64),  # the interval of the cycle's time column t_s lies in: where lookups start
         ("steps", np.int64),
         ("cycle", np.int64),  # index of this env's cycle in the batch's cycle table
         ("last_throttle", np.float64),
@@ -73,7 +74,6 @@ EPISODE_DTYPE = np.dtype(
     ]
 )
 
-PREVIEW = np.array(PREVIEW_S)
 _FUEL, _BAND, _STALL, _OIL, _OVERSPEED = range(len(REWARD_PARTS))
 _CVT = 2  # the drivetrain code of the CVT, whose accelerator demands a power
 
@@ -137,11 +137,45 @@ def cycle_duration(table: np.ndarray, index: np.ndarray, c: int) -> float:
     return table[off + n - 1, 0] - table[off, 0]
 
 
+@jit_inline
+def trace_seek(table: np.ndarray, off: int, n: int, t: float, k: int) -> int:
+    """The interval ``k`` of a cycle's time column with ``time[k] < t <= time[k + 1]``, searched from ``k``.
+
+    For ``t`` strictly after the cycle's first point and at most its last: the one interval
+    :func:`~hmv_gym.physics.numerics.locate_in` finds, so values interpolated in it are
+    bit-identical. A drive moves forward a fraction of a point per step, so a search from the
+    last step's interval takes a comparison or two.
+    """
+    k = min(max(k, 0), n - 2)
+    while k > 0 and t <= table[off + k, 0]:
+        k -= 1
+    while t > table[off + k + 1, 0]:
+        k += 1
+    return k
+
+
+@jit_inline
+def trace_near(table: np.ndarray, index: np.ndarray, c: int, col: int, t: float, k: int) -> tuple[float, int]:
+    """:func:`trace_at` (bit-identical) searched from the interval ``k``; returns the value and ``t``'s interval."""
+    off, n = index[c, 0], index[c, 1]
+    if t <= table[off, 0]:
+        return table[off, col], 0
+    if t >= table[off + n - 1, 0]:
+        return table[off + n - 1, col], n - 2
+    k = trace_seek(table, off, n, t, k)
+    lo = table[off + k, 0]
+    f = (t - lo) / (table[off + k + 1, 0] - lo)
+    v = table[off + k, col]
+    return v + f * (table[off + k + 1, col] - v), k
+
+
 @jit
-def trace_range(table: np.ndarray, index: np.ndarray, c: int, t0: float, t1: float) -> tuple[float, float]:
-    """Lowest and highest trace speed of cycle ``c`` over the time window [t0, t1]."""
-    a = trace_at(table, index, c, 1, t0)
-    b = trace_at(table, index, c, 1, t1)
+def trace_range(
+    table: np.ndarray, index: np.ndarray, c: int, t0: float, t1: float, k: int = 0
+) -> tuple[float, float]:  # fmt: skip
+    """Lowest and highest trace speed of cycle ``c`` over the time window [t0, t1] (lookups from interval ``k``)."""
+    a, k0 = trace_near(table, index, c, 1, t0, k)
+    b, _ = trace_near(table, index, c, 1, t1, k0)
     lo = min(a, b)
     hi = max(a, b)
     off, n = index[c, 0], index[c, 1]
@@ -150,7 +184,7 @@ def trace_range(table: np.ndarray, index: np.ndarray, c: int, t0: float, t1: flo
     elif t0 > table[off + n - 1, 0]:
         j = n
     else:
-        j = locate_in(table, off, 0, False, n, t0)[0] + 1  # the first point at or after t0
+        j = trace_seek(table, off, n, t0, k0) + 1  # the first point at or after t0
     while j < n and table[off + j, 0] <= t1:
         lo = min(lo, table[off + j, 1])
         hi = max(hi, table[off + j, 1])
@@ -229,27 +263,37 @@ def episode_end(k: Kernel, ep: Kernel, s: Kernel, table: np.ndarray, index: np.n
 
 
 @jit
-def observe(obs: np.ndarray, ep: Kernel, s: Kernel, table: np.ndarray, index: np.ndarray, k: Kernel) -> None:
-    """Write the normalised observation of one env into the float32 row ``obs`` (layout: ``spec.Obs``)."""
+def observe(
+    obs: np.ndarray, i: int, ep: Kernel, s: Kernel, table: np.ndarray, index: np.ndarray, k: Kernel
+) -> None:  # fmt: skip
+    """Write the normalised observation of one env into row ``i`` of the float32 ``obs`` (layout: ``spec.Obs``).
+
+    ``ep.ref_mps`` is the trace at ``ep.t_s`` and ``ep.trace_k`` its interval (both kept by the
+    kernels); the row is written in place, no view of it made (a view costs two atomic
+    reference-count updates, which the cores contend for).
+    """
     c = ep.cycle
     t = ep.t_s
+    kt = ep.trace_k
     duration = cycle_duration(table, index, c)
-    obs[Obs.speed] = s.w8 * k.r_over_i / SPEED_SCALE_M_S
-    obs[Obs.ref_speed_now] = trace_at(table, index, c, 1, t) / SPEED_SCALE_M_S
-    for m in range(PREVIEW.shape[0]):
-        obs[Obs.ref_speed_plus_1s + m] = trace_at(table, index, c, 1, t + PREVIEW[m]) / SPEED_SCALE_M_S
-    obs[Obs.engine_speed] = s.w1 / k.w_max
-    obs[Obs.carrier_speed] = s.wc / k.w_max
-    obs[Obs.output_speed] = s.w8 * k.k / k.w_max
-    obs[Obs.p1] = s.p1 / k.p_max
-    obs[Obs.p2] = s.p2 / k.p_max
-    obs[Obs.oil_temp] = (s.oil_temp_k - k.t_amb) / (k.t_max - k.t_amb)
-    obs[Obs.valve_position] = s.valve
-    obs[Obs.last_throttle] = ep.last_throttle
-    obs[Obs.grade] = trace_at(table, index, c, 2, t) / GRADE_SCALE
-    obs[Obs.cycle_fraction] = t / duration if duration > 0.0 else 1.0
-    for m in range(obs.shape[0]):
-        obs[m] = min(max(obs[m], OBS_LOW[m]), OBS_HIGH[m])
+    obs[i, Obs.speed] = s.w8 * k.r_over_i / SPEED_SCALE_M_S
+    obs[i, Obs.ref_speed_now] = ep.ref_mps / SPEED_SCALE_M_S
+    kp = kt
+    for m in range(len(PREVIEW_S)):
+        v, kp = trace_near(table, index, c, 1, t + PREVIEW_S[m], kp)
+        obs[i, Obs.ref_speed_plus_1s + m] = v / SPEED_SCALE_M_S
+    obs[i, Obs.engine_speed] = s.w1 / k.w_max
+    obs[i, Obs.carrier_speed] = s.wc / k.w_max
+    obs[i, Obs.output_speed] = s.w8 * k.k / k.w_max
+    obs[i, Obs.p1] = s.p1 / k.p_max
+    obs[i, Obs.p2] = s.p2 / k.p_max
+    obs[i, Obs.oil_temp] = (s.oil_temp_k - k.t_amb) / (k.t_max - k.t_amb)
+    obs[i, Obs.valve_position] = s.valve
+    obs[i, Obs.last_throttle] = ep.last_throttle
+    obs[i, Obs.grade] = trace_near(table, index, c, 2, t, kt)[0] / GRADE_SCALE
+    obs[i, Obs.cycle_fraction] = t / duration if duration > 0.0 else 1.0
+    for m in range(obs.shape[1]):
+        obs[i, m] = min(max(obs[i, m], OBS_LOW[m]), OBS_HIGH[m])
 
 
 # --- episodes -----------------------------------------------------------------------------------
@@ -270,34 +314,37 @@ def start_kernel(
         v = s.w8 * k.r_over_i
         ep.max_oil_k = s.oil_temp_k
         ep.max_engine_rad_s = s.w1
-        ep.ref_mps = trace_at(table, index, ep.cycle, 1, 0.0)
+        ep.ref_mps = trace_at(table, index, ep.cycle, 1, ep.t_s)
+        ep.trace_k = 0
         j2951_push(ep, v, ep.ref_mps, k.dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
-        observe(obs[i], ep, s, table, index, k)
+        observe(obs, i, ep, s, table, index, k)
 
 
 @jit
 def episode_env_step(
     r: Kernel, ep: Kernel, throttle: float, valve: float, p: Kernel, table: np.ndarray, index: np.ndarray,
-    k: Kernel, obs: np.ndarray,
+    k: Kernel, obs: np.ndarray, i: int,
 ) -> None:  # fmt: skip
-    """Advance one env (physics row ``r``, episode record ``ep``) by one control step."""
+    """Advance one env (physics row ``r``, episode record ``ep``, observation row ``obs[i]``) by one control step."""
     s = r.state
     c = ep.cycle
     dt = k.dt
     t = ep.t_s
+    t1 = t + dt
+    kt = ep.trace_k
     v0 = s.w8 * k.r_over_i
-    brake = auto_brake(k, v0, trace_at(table, index, c, 1, t), trace_at(table, index, c, 1, t + dt))
+    ref, k1 = trace_near(table, index, c, 1, t1, kt)  # the trace at the step's end
+    brake = auto_brake(k, v0, ep.ref_mps, ref)
     ep.brake_n = brake
-    grade = trace_at(table, index, c, 2, t + 0.5 * dt)
+    grade = trace_near(table, index, c, 2, t + 0.5 * dt, kt)[0]
     step_env(r, throttle, valve, brake, grade, dt, int(k.n_sub), p)
 
-    t1 = t + dt
     ep.t_s = t1
+    ep.trace_k = k1
     ep.steps += 1
     v1 = s.w8 * k.r_over_i
-    ref = trace_at(table, index, c, 1, t1)
     ep.ref_mps = ref
-    lo, hi = trace_range(table, index, c, t1 - k.band_time_s, t1 + k.band_time_s)
+    lo, hi = trace_range(table, index, c, t1 - k.band_time_s, t1 + k.band_time_s, k1)
     violation, outside, excused = band_check(k, v1, lo, hi, throttle)
     if outside:
         ep.outside_s += dt
@@ -324,7 +371,7 @@ def episode_env_step(
     if done:
         j2951_flush(ep, dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
         ep.done = True
-    observe(obs, ep, s, table, index, k)
+    observe(obs, i, ep, s, table, index, k)
 
 
 @jit
@@ -339,7 +386,7 @@ def _step_env_i(
     """
     d = rows[i].design
     episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params[d], table, index, k_rec[d],
-                     obs[i])  # fmt: skip
+                     obs, i)  # fmt: skip
     if info.shape[0] > 0:
         gather(rows[i], episodes[i], k_rec[d].r_over_i, info[i])
 
@@ -392,7 +439,7 @@ def _drive_env_i(
         a0, a1, ep.driver_integral = passive_action(obs[i], ep.driver_integral, drv, curves, ratio, pedal_w)
         throttle, _ = action_to_control(a0)
         valve, _ = action_to_control(a1)
-        episode_env_step(rows[i], ep, throttle, valve, p, table, index, k, obs[i])
+        episode_env_step(rows[i], ep, throttle, valve, p, table, index, k, obs, i)
 
 
 @jit_parallel

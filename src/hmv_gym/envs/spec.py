@@ -149,11 +149,12 @@ def parse_action(action: Any, env_id: str = "HMVariator-v0") -> tuple[float, flo
             raise action_error(env_id, action, f"has shape {arr.shape}")
         a0 = float(arr[0])
         a1 = float(arr[1])
-    if not (math.isfinite(a0) and math.isfinite(a1)):
-        raise action_error(env_id, action, "contains NaN or inf")
     # the same definition run as plain Python: a compiled call per entry would cost more than the mapping
     throttle, c0 = action_to_control.py_func(a0)
     valve, c1 = action_to_control.py_func(a1)
+    # NaN fails the box test, so it is always among the clipped: only then is finiteness checked
+    if (c0 or c1) and not (math.isfinite(a0) and math.isfinite(a1)):
+        raise action_error(env_id, action, "contains NaN or inf")
     return throttle, valve, c0 + c1
 
 
