@@ -219,8 +219,32 @@ def kernel_us(n_envs: int, calls: int) -> float:
     return (time.perf_counter() - start) / calls * 1.0e6
 
 
-def profile() -> list[str]:
+def physics_us(n_envs: int, calls: int) -> float:
+    """Microseconds per call of the physics alone (``Powertrain.step``, unchecked) on the inputs of :func:`kernel_us`.
+
+    The same random throttle and valve commands, no brake, a level road; engines that stall stay stalled
+    (the physics has no episodes), which :func:`kernel_us`'s resets avoid, so this is the physics' share of
+    a batch of running cars only roughly.
+    """
+    b = DriveBatch(n_envs)
+    b.reset()
+    pt = b.pt
+    rng = np.random.default_rng(0)
+    thr, valve = rng.uniform(0.0, 1.0, size=(2, calls, n_envs))
+    zero = np.zeros(n_envs)
+    pt.step(thr[0], valve[0], zero, zero, b.dt, check=False)  # the first call loads the compiled kernel
+    b.reset()
+    start = time.perf_counter()
+    for k in range(calls):
+        pt.step(thr[k], valve[k], zero, zero, b.dt, check=False)
+    return (time.perf_counter() - start) / calls * 1.0e6
+
+
+def profile(cart_rate_1024: float) -> list[str]:
     """Where one step of the single env goes, and the compiled step's cost per env-substep.
+
+    ``cart_rate_1024``: CartPole-v1's vector env rate at N = 1024 (env-steps/s), for the budget the
+    vector target leaves.
 
     Each piece is timed alone with one fixed action (throttle 0.6, valve 17 open: the engine revs in
     neutral and nothing ends the episode before the cycle does); the pieces take turns, five rounds,
@@ -254,14 +278,27 @@ def profile() -> list[str]:
         f"| **one step through `gym.make`** | **{made:.2f}** |",
         "",
         "The compiled step alone over a batch (random inputs; the vector env's rate above adds the",
-        "Python around it):",
+        "Python around it), and the physics alone on the same inputs (`Powertrain.step`: the substeps,",
+        "without the episode's brake, band, reward, metrics and observation):",
         "",
-        "| batch of N | µs per call | ns per env-step | ns per env-substep |",
-        "|---|---:|---:|---:|",
+        "| batch of N | µs per call | ns per env-step | ns per env-substep | physics alone, ns per env-step |",
+        "|---|---:|---:|---:|---:|",
     ]
     for n in (1, 64, 1024):
-        us = kernel_us(n, max(200, 200_000 // n))
-        lines.append(f"| N = {n} | {us:,.1f} | {us * 1e3 / n:,.0f} | {us * 1e3 / n / b.n_sub:,.0f} |")
+        calls = max(200, 200_000 // n)
+        us = min(kernel_us(n, calls) for _ in range(3))
+        phys = min(physics_us(n, calls) for _ in range(3))
+        lines.append(
+            f"| N = {n} | {us:,.1f} | {us * 1e3 / n:,.0f} | {us * 1e3 / n / b.n_sub:,.0f} | {phys * 1e3 / n:,.0f} |"
+        )
+    budget = 1.0e9 / (0.3 * cart_rate_1024)
+    lines += [
+        "",
+        f"At N = 1 both columns are mostly the call's own overhead. At N = 1024 the physics alone takes "
+        f"{phys * 1e3 / n:,.0f} ns per env-step, while 0.3x CartPole-v1's vector env leaves {budget:,.0f} ns per "
+        "env-step for everything (physics, episode and the Python around them): the vector target needs a "
+        "cheaper substep or fewer of them, a physics change (docs/physics.md §6).",
+    ]
     return lines
 
 
@@ -364,7 +401,7 @@ def main(argv: list[str] | None = None) -> int:
         f"| env share of PPO training wall time ({ppo_steps:,} steps of `configs/ppo/hmvariator.yaml`, "
         f"{ppo_wall:.1f} s wall, after a warm-up run) | {100 * share:.1f} % | <= 10 % |",
         "",
-        *profile(),
+        *profile(next(t for label, _, t in rows if "N = 1024" in label and t)),
         "",
     ]
     text = "\n".join(lines)
