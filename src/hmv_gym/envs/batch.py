@@ -106,6 +106,7 @@ class DriveBatch:
         del state["_kernel"]
         del state["_step_all"]
         del state["_step_all_args"]
+        del state["_episode_bytes"]
         return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
@@ -182,10 +183,10 @@ class DriveBatch:
                     f"DriveBatch.reset: {name} = {value!r}, expected {self.n_envs} indices in [0, {count - 1}]"
                 )
         idx = np.flatnonzero(mask)
-        self.episodes[idx] = np.zeros((), dtype=EPISODE_DTYPE)
+        self._episode_bytes[idx] = 0  # every field of the records zero, as np.zeros makes them (30x faster)
         self.episodes["cycle"][idx] = self.env_cycle[idx]
         self.pt.rows["design"][idx] = self.env_design[idx]
-        self.pt.reset(mask, speed_m_s=self._start_speed[self.env_cycle])
+        self.pt.reset(mask, speed_m_s=self._start_speed[self.env_cycle], check=False)
         start_kernel(mask, self.episodes, self.pt.rows, self._table, self._index, self._k_ep, self.obs)
 
     def _bind(self) -> None:
@@ -198,6 +199,7 @@ class DriveBatch:
         )  # fmt: skip
         self._all_active = np.ones(self.n_envs, dtype=np.bool_)
         self._step_all_args = (self._all_active, *self._step_args)
+        self._episode_bytes = self.episodes.view(np.uint8).reshape(self.n_envs, -1)  # the records as raw bytes
         self._step_all: Any = None  # the compiled step's entry point, resolved at the first step_all()
 
     def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:

@@ -171,14 +171,22 @@ class Powertrain:
         """Every env's design: the index of its parameter set in ``designs``."""
         return self.rows["design"]
 
-    def reset(self, mask: np.ndarray | None = None, speed_m_s: np.ndarray | float = 0.0) -> None:
+    def reset(
+        self, mask: np.ndarray | None = None, speed_m_s: np.ndarray | float = 0.0, *, check: bool = True
+    ) -> None:  # fmt: skip
         """Put the envs in ``mask`` (all by default) at their start, the car at ``speed_m_s`` (m/s).
 
         At rest: engine at idle, valve 17 open. A moving start (a cycle that starts with the car
         moving) sets the output speed and puts the engine where the held carrier puts it (or the
         reference drivetrain's gear or belt), or at idle if that is higher, with valve 17 shut; one
-        compiled call (:func:`~hmv_gym.physics.powertrain.reset_kernel`).
+        compiled call (:func:`~hmv_gym.physics.powertrain.reset_kernel`). With ``check=False`` and
+        arrays for both, ``mask`` must be bool and ``speed_m_s`` float64, both of shape ``(n_envs,)``,
+        the speeds finite and >= 0 (the envs pass their checked cycles' start speeds), and they go
+        to the kernel unchecked.
         """
+        if not check and isinstance(mask, np.ndarray) and isinstance(speed_m_s, np.ndarray):
+            reset_kernel(self.rows, mask, speed_m_s, self.kernel.params)
+            return
         n = self.n_envs
         chosen = np.ones(n, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
         if chosen.shape != (n,):
