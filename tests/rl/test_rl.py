@@ -223,8 +223,27 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
     assert uh[0] == up[0] and vh[0] == vp[0] and held.departure[0] == 0.0  # held: the passive controls
     assert uf[0] > up[0] and vf[0] < vp[0]  # without the hold the agent moves them
     assert uh[1] == uf[1] and vh[1] == vf[1]  # launching: the agent acts
+    # the lug guard: below its speed the agent cannot shut valve 17 further than the passive driver, only open it
+    lugged = np.zeros((2, spec.OBS_DIM), dtype=np.float32)
+    lugged[:, spec.Obs.speed] = lugged[:, spec.Obs.ref_speed_now] = 1.0 / spec.SPEED_SCALE_M_S  # a launch
+    lugged[:, spec.Obs.engine_speed] = np.array([900.0, 1200.0]) * np.pi / 30.0 / w_max  # env 0 below 1000 rpm
+    lug = Residual(0.3, 0.5, lug_guard_rpm=1000.0).bind(DriveBatch(2))
+    free2 = Residual(0.3, 0.5).bind(DriveBatch(2))
+    for r in (lug, free2):
+        r.reset()
+    (_, v_pass) = free2.combine(lugged, np.zeros((2, 2)))
+    (_, v_lug), (_, v_free) = (
+        lug.combine(lugged, np.array([[0.0, -1.0]] * 2)),
+        free2.combine(lugged, np.array([[0.0, -1.0]] * 2)),
+    )
+    assert v_free[0] < v_pass[0] and v_lug[0] == v_pass[0]  # below: held at the passive opening
+    assert v_lug[1] == v_free[1] < v_pass[1]  # above: the agent shuts it
+    (_, v_open) = lug.combine(lugged, np.array([[0.0, 1.0]] * 2))
+    assert v_open[0] > v_pass[0]  # opening further is allowed
     with pytest.raises(ValueError, match=r"residual.stall_guard_rpm = 5000.0: expected null or a number"):
         Residual(0.3, 0.5, stall_guard_rpm=5000.0)
+    with pytest.raises(ValueError, match=r"residual.lug_guard_rpm = 50.0: expected null or a number in \[100, 3000\]"):
+        Residual(0.3, 0.5, lug_guard_rpm=50.0)
     with pytest.raises(ValueError, match="residual has unknown key"):
         ppo_config({"residual": {"throttle_scale": 0.3, "guard": 1}})
 

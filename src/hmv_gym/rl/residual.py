@@ -14,6 +14,10 @@ a mistake would end or spoil the episode, from the observation alone:
   that the engine is let go before the held carrier pulls it under its stall speed (an agent
   that shuts the valve too early in a steep launch stalls; the passive ramp has no such
   feedback either);
+* ``lug_guard_rpm``: below this engine speed valve 17 is at least as open as the passive driver
+  opens it: the agent may open it further, never shut it further, so that it cannot lug the engine
+  in a launch faster than the stall guard can act (a wide-throttle agent shut the valve at 840 rpm
+  and the engine fell to 341 rpm in one 0.1 s step; experiments/wide_throttle.yaml);
 * ``catch_up_kmh``: this far behind the trace's speed now, the throttle goes to its stop, the
   one case the regulations (and the leaderboard's gate) do not count as outside the band;
 * ``hold_at_rest``: while the car and the trace stand still, the passive driver's controls pass
@@ -57,13 +61,13 @@ REST_M_S = 0.1
 @jit
 def _combine(
     passive: np.ndarray, agent: np.ndarray, obs: np.ndarray, throttle_scale: float, valve_scale: float,
-    w_max: float, guard_rpm: float, catch_up_m_s: float, hold_at_rest: bool, throttle: np.ndarray,
-    valve: np.ndarray, departure: np.ndarray,
+    w_max: float, guard_rpm: float, lug_rpm: float, catch_up_m_s: float, hold_at_rest: bool,
+    throttle: np.ndarray, valve: np.ndarray, departure: np.ndarray,
 ) -> None:  # fmt: skip
     """:meth:`Residual.combine` for a batch, in one compiled call: writes ``throttle``, ``valve`` and ``departure``.
 
     ``passive``: the passive driver's actions (n, 2); ``agent``: the agent's, clipped to the box;
-    ``guard_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the two guards off.
+    ``guard_rpm`` = ``lug_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the guards off.
     """
     for i in range(passive.shape[0]):
         u = action_to_control(passive[i, 0])[0]
@@ -75,7 +79,10 @@ def _combine(
             throttle[i] = u
             valve[i] = v
         departure[i] = abs(throttle[i] - u) / throttle_scale + abs(valve[i] - v) / valve_scale
-        if obs[i, Obs.engine_speed] * w_max * RAD_S_TO_RPM < guard_rpm:
+        rpm = obs[i, Obs.engine_speed] * w_max * RAD_S_TO_RPM
+        if rpm < lug_rpm:
+            valve[i] = max(valve[i], v)
+        if rpm < guard_rpm:
             valve[i] = 1.0
         if obs[i, Obs.ref_speed_now] * SPEED_SCALE_M_S - obs[i, Obs.speed] * SPEED_SCALE_M_S > catch_up_m_s:
             throttle[i] = 1.0
@@ -88,6 +95,7 @@ class Residual:
     throttle_scale: float = 0.5
     valve_scale: float = 1.0
     stall_guard_rpm: float | None = None
+    lug_guard_rpm: float | None = None
     catch_up_kmh: float | None = None
     departure_cost_g_per_s: float = 0.0
     hold_at_rest: bool = False
@@ -98,7 +106,8 @@ class Residual:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 < value <= 1.0:
                 raise ValueError(f"residual.{name} = {value!r}: expected a number in (0, 1]")
-        for name, lo, hi in (("stall_guard_rpm", 100.0, 2000.0), ("catch_up_kmh", 0.5, 20.0)):
+        for name, lo, hi in (("stall_guard_rpm", 100.0, 2000.0), ("lug_guard_rpm", 100.0, 3000.0),
+                             ("catch_up_kmh", 0.5, 20.0)):  # fmt: skip
             value = getattr(self, name)
             if value is not None and (
                 isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi
@@ -137,7 +146,8 @@ class Residual:
         valve = np.empty(passive.shape[0])
         self.departure = np.empty(passive.shape[0])
         guard = -math.inf if self.stall_guard_rpm is None else float(self.stall_guard_rpm)
+        lug = -math.inf if self.lug_guard_rpm is None else float(self.lug_guard_rpm)
         catch_up = math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S
-        _combine(passive, a, o, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard, catch_up,
-                 self.hold_at_rest, throttle, valve, self.departure)  # fmt: skip
+        _combine(passive, a, o, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard, lug,
+                 catch_up, self.hold_at_rest, throttle, valve, self.departure)  # fmt: skip
         return throttle, valve
