@@ -61,10 +61,10 @@ PROTOCOL = {
 ROOT = Path(__file__).resolve().parents[2]
 PPO_RUNS = tuple(f"agents/pretrained/ppo_hmvariator_seed{s}" for s in (0, 1, 2))
 """configs/ppo/hmvariator.yaml trained with seeds 0, 1, 2: the leaderboard's ``ppo`` row."""
-PPO_AGENT = PPO_RUNS[1]
+PPO_AGENT = PPO_RUNS[2]
 """The committed ``ppo`` agent (``hmv-gym evaluate --agent ppo``): of the three seeds, the one with the least worst
 fuel change against passive on the validation cycles (``hmv_gym.rl.select.VALIDATION_CYCLES``, which neither
-training nor the protocol uses) among those valid on all of them: seed 1, -2.82 % (seed 0 -0.48 %, seed 2 -1.31 %);
+training nor the protocol uses) among those valid on all of them: seed 2, -2.73 % (seed 0 -2.45 %, seed 1 -0.86 %);
 no protocol cycle took part in the choice (docs/agents.md)."""
 DEFAULT_AGENTS: dict[str, str | tuple[str, ...]] = {
     "passive": "passive",

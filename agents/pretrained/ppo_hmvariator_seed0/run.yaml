@@ -3,9 +3,9 @@ package_version: 0.2.0
 results_hash: 706bc50e03f5104f
 algorithm: PPO (stable-baselines3)
 seed: 0
-command: python agents/train_ppo.py --config configs/ppo/experiments/oil_cost.yaml
-  --run /work/runs/oil_seed0 --seed 0
-commit: f7c7ed6cb7a063590241040f0f7cf0dae53911df
+command: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml
+  --run /work/runs/mid_lug_seed0 --seed 0
+commit: 16d1991ea34bb8f91affe8cc0a581c45f47d0915
 status: complete
 timesteps_done: 20004864
 config:
@@ -49,8 +49,9 @@ config:
   eval_freq: 1000000
   checkpoint_freq: 1000000
   residual:
-    throttle_scale: 0.3
+    throttle_scale: 0.5
     valve_scale: 0.5
+    lug_guard_rpm: 1000
     stall_guard_rpm: 700
     catch_up_kmh: 2.0
     departure_cost_g_per_s: 0.05
@@ -2596,9 +2597,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1370.6737534999847
-env_time_s: 142.63741581176146
-env_share_of_wall_time: 0.10406372446217782
+wall_time_s: 2350.5119194984436
+env_time_s: 234.8246189804995
+env_share_of_wall_time: 0.09990360696856487
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2619,485 +2620,485 @@ selection:
     markov_504: 10.68621575874767
     markov_505/2: 16.822959975021053
     markov_506/2: 19.001335631588358
-  chosen: 13000000
+  chosen: 19000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: 0.011303887814379632
-    mean_change: -0.06229640660763269
+    worst_change: -0.006769946148052153
+    mean_change: -0.09366527754491412
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.654520575314947
+        fuel_l_per_100km: 11.127577371732547
         valid: true
         reason: ''
-        change: -0.03522828339902484
+        change: -0.07884911668737071
       markov_501:
-        fuel_l_per_100km: 11.196246098481042
+        fuel_l_per_100km: 10.839008230948597
         valid: true
         reason: ''
-        change: -0.02278004536882594
+        change: -0.05396013641290853
       markov_502:
-        fuel_l_per_100km: 11.123105946197155
+        fuel_l_per_100km: 10.605022258886168
         valid: true
         reason: ''
-        change: -0.018232087218127857
+        change: -0.06396013681128498
       markov_503:
-        fuel_l_per_100km: 11.17311865197327
+        fuel_l_per_100km: 11.035789473575145
         valid: true
         reason: ''
-        change: 0.005589791918936049
+        change: -0.006769946148052153
       markov_504:
-        fuel_l_per_100km: 10.807011542844808
+        fuel_l_per_100km: 10.596934066412148
         valid: true
         reason: ''
-        change: 0.011303887814379632
+        change: -0.008354846500496338
       markov_505/2:
-        fuel_l_per_100km: 14.59356092705082
+        fuel_l_per_100km: 14.148840694592675
         valid: true
         reason: ''
-        change: -0.1325212121576984
+        change: -0.15895652634250723
       markov_506/2:
-        fuel_l_per_100km: 14.361078402123221
+        fuel_l_per_100km: 13.589636791061986
         valid: true
         reason: ''
-        change: -0.24420689784306748
+        change: -0.28480623391177884
   - step: 11000000
     valid: true
-    worst_change: 0.010644046777099847
-    mean_change: -0.062403247044028824
+    worst_change: -0.011984127609678041
+    mean_change: -0.09591479990055873
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.672609341854384
+        fuel_l_per_100km: 11.121967059546277
         valid: true
         reason: ''
-        change: -0.03373087900279337
+        change: -0.07931354338631869
       markov_501:
-        fuel_l_per_100km: 11.239118214352175
+        fuel_l_per_100km: 10.848390203798408
         valid: true
         reason: ''
-        change: -0.019038122695992366
+        change: -0.053141268106335016
       markov_502:
-        fuel_l_per_100km: 11.10394987004254
+        fuel_l_per_100km: 10.594579240152008
         valid: true
         reason: ''
-        change: -0.019922875833679687
+        change: -0.0648818776231922
       markov_503:
-        fuel_l_per_100km: 11.15363963514819
+        fuel_l_per_100km: 10.97785464904546
         valid: true
         reason: ''
-        change: 0.0038366645168155245
+        change: -0.011984127609678041
       markov_504:
-        fuel_l_per_100km: 10.79996033915396
+        fuel_l_per_100km: 10.549448931366117
         valid: true
         reason: ''
-        change: 0.010644046777099847
+        change: -0.012798434026525918
       markov_505/2:
-        fuel_l_per_100km: 14.601499609531642
+        fuel_l_per_100km: 14.096422696518273
         valid: true
         reason: ''
-        change: -0.13204931645726226
+        change: -0.16207238693732717
       markov_506/2:
-        fuel_l_per_100km: 14.316323629627886
+        fuel_l_per_100km: 13.543924751543724
         valid: true
         reason: ''
-        change: -0.24656224661238946
+        change: -0.2872119616145341
   - step: 12000000
     valid: true
-    worst_change: 0.0010566946895413931
-    mean_change: -0.07337036080329364
+    worst_change: -0.01470439294421344
+    mean_change: -0.10007484455248827
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.453830938616193
+        fuel_l_per_100km: 11.02838481524414
         valid: true
         reason: ''
-        change: -0.05184155239200117
+        change: -0.08706036590855748
       markov_501:
-        fuel_l_per_100km: 11.124420206764805
+        fuel_l_per_100km: 10.74438096807292
         valid: true
         reason: ''
-        change: -0.029049083582786572
+        change: -0.062219301915423464
       markov_502:
-        fuel_l_per_100km: 10.960223154075011
+        fuel_l_per_100km: 10.53114858136517
         valid: true
         reason: ''
-        change: -0.032608746006001055
+        change: -0.07048051039579684
       markov_503:
-        fuel_l_per_100km: 11.063910083017888
+        fuel_l_per_100km: 10.94762975257986
         valid: true
         reason: ''
-        change: -0.004239068361914344
+        change: -0.01470439294421344
       markov_504:
-        fuel_l_per_100km: 10.69750782619123
+        fuel_l_per_100km: 10.486443278431238
         valid: true
         reason: ''
-        change: 0.0010566946895413931
+        change: -0.01869440827571711
       markov_505/2:
-        fuel_l_per_100km: 14.380469100791741
+        fuel_l_per_100km: 14.081245785908168
         valid: true
         reason: ''
-        change: -0.1451879382615161
+        change: -0.16297454153037383
       markov_506/2:
-        fuel_l_per_100km: 14.218265620163642
+        fuel_l_per_100km: 13.59753836374947
         valid: true
         reason: ''
-        change: -0.2517228317083776
+        change: -0.28439039089733575
   - step: 13000000
     valid: true
-    worst_change: -0.004832454504362871
-    mean_change: -0.0798920957820801
+    worst_change: -0.01776525112150884
+    mean_change: -0.09973332472032648
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.33697909661886
+        fuel_l_per_100km: 11.05913960685589
         valid: true
         reason: ''
-        change: -0.06151465318265348
+        change: -0.08451445654186762
       markov_501:
-        fuel_l_per_100km: 11.02005363446579
+        fuel_l_per_100km: 10.771142395312726
         valid: true
         reason: ''
-        change: -0.03815830609808046
+        change: -0.05988353683102632
       markov_502:
-        fuel_l_per_100km: 10.853997019532192
+        fuel_l_per_100km: 10.556170173965105
         valid: true
         reason: ''
-        change: -0.04198467130037853
+        change: -0.0682720088441493
       markov_503:
-        fuel_l_per_100km: 11.043833989143126
+        fuel_l_per_100km: 10.913620525490828
         valid: true
         reason: ''
-        change: -0.006045933185505947
+        change: -0.01776525112150884
       markov_504:
-        fuel_l_per_100km: 10.634575107269717
+        fuel_l_per_100km: 10.467323216866077
         valid: true
         reason: ''
-        change: -0.004832454504362871
+        change: -0.02048363488285443
       markov_505/2:
-        fuel_l_per_100km: 14.324041678213229
+        fuel_l_per_100km: 14.079942784054372
         valid: true
         reason: ''
-        change: -0.14854212935881972
+        change: -0.16305199531114312
       markov_506/2:
-        fuel_l_per_100km: 14.095826882174954
+        fuel_l_per_100km: 13.601870694639727
         valid: true
         reason: ''
-        change: -0.2581665228447597
+        change: -0.2841623895097357
   - step: 14000000
     valid: true
-    worst_change: -0.0029838775586135124
-    mean_change: -0.07834949159363548
+    worst_change: -0.019895066043078002
+    mean_change: -0.10210591631440302
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.377207866667037
+        fuel_l_per_100km: 10.995915245529714
         valid: true
         reason: ''
-        change: -0.0581844793427847
+        change: -0.08974822615199218
       markov_501:
-        fuel_l_per_100km: 11.052595748495035
+        fuel_l_per_100km: 10.737009325920168
         valid: true
         reason: ''
-        change: -0.035317996684055
+        change: -0.06286270647680103
       markov_502:
-        fuel_l_per_100km: 10.848478635690562
+        fuel_l_per_100km: 10.494278108703275
         valid: true
         reason: ''
-        change: -0.04247174498396411
+        change: -0.07373483946212434
       markov_503:
-        fuel_l_per_100km: 11.064482776792655
+        fuel_l_per_100km: 10.889956129713674
         valid: true
         reason: ''
-        change: -0.004187525455073393
+        change: -0.019895066043078002
       markov_504:
-        fuel_l_per_100km: 10.654329399358641
+        fuel_l_per_100km: 10.452053993599112
         valid: true
         reason: ''
-        change: -0.0029838775586135124
+        change: -0.02191250583321558
       markov_505/2:
-        fuel_l_per_100km: 14.373960251416458
+        fuel_l_per_100km: 14.07418602027102
         valid: true
         reason: ''
-        change: -0.1455748410054415
+        change: -0.16339419215354778
       markov_506/2:
-        fuel_l_per_100km: 14.06619518698552
+        fuel_l_per_100km: 13.620273705377983
         valid: true
         reason: ''
-        change: -0.2597259761255162
+        change: -0.28319387808006224
   - step: 15000000
     valid: true
-    worst_change: 0.0011629428095905059
-    mean_change: -0.07354648503363588
+    worst_change: -0.019775897709651935
+    mean_change: -0.10168368236678714
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.463440304015156
+        fuel_l_per_100km: 11.031022831953399
         valid: true
         reason: ''
-        change: -0.051046080464048904
+        change: -0.08684198850791136
       markov_501:
-        fuel_l_per_100km: 11.161557354918966
+        fuel_l_per_100km: 10.736909480952622
         valid: true
         reason: ''
-        change: -0.02580771483158839
+        change: -0.06287142104897081
       markov_502:
-        fuel_l_per_100km: 10.891694740442283
+        fuel_l_per_100km: 10.511329377925033
         valid: true
         reason: ''
-        change: -0.03865732613675665
+        change: -0.0722298291641823
       markov_503:
-        fuel_l_per_100km: 11.123931885410421
+        fuel_l_per_100km: 10.891280210307597
         valid: true
         reason: ''
-        change: 0.0011629428095905059
+        change: -0.019775897709651935
       markov_504:
-        fuel_l_per_100km: 10.680064514886338
+        fuel_l_per_100km: 10.429104252318659
         valid: true
         reason: ''
-        change: -0.0005756241498583448
+        change: -0.02406010810876069
       markov_505/2:
-        fuel_l_per_100km: 14.40773103299746
+        fuel_l_per_100km: 14.09952660904924
         valid: true
         reason: ''
-        change: -0.14356741890902402
+        change: -0.16188788239498886
       markov_506/2:
-        fuel_l_per_100km: 14.130643966047442
+        fuel_l_per_100km: 13.60270181071723
         valid: true
         reason: ''
-        change: -0.2563341735537653
+        change: -0.284118649633044
   - step: 16000000
     valid: true
-    worst_change: -0.0018791576357193307
-    mean_change: -0.07583922939662936
+    worst_change: -0.023459993302414217
+    mean_change: -0.10381798198897298
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.440107566030502
+        fuel_l_per_100km: 11.011849046710141
         valid: true
         reason: ''
-        change: -0.05297758554252774
+        change: -0.08842921173029394
       markov_501:
-        fuel_l_per_100km: 11.150581729932831
+        fuel_l_per_100km: 10.710644301668884
         valid: true
         reason: ''
-        change: -0.02676567874705238
+        change: -0.06516387309783356
       markov_502:
-        fuel_l_per_100km: 10.860494785716657
+        fuel_l_per_100km: 10.492533452537874
         valid: true
         reason: ''
-        change: -0.041411153581899174
+        change: -0.07388882949425324
       markov_503:
-        fuel_l_per_100km: 11.090131075676856
+        fuel_l_per_100km: 10.850346185803833
         valid: true
         reason: ''
-        change: -0.0018791576357193307
+        change: -0.023459993302414217
       markov_504:
-        fuel_l_per_100km: 10.65002182886413
+        fuel_l_per_100km: 10.3755304437756
         valid: true
         reason: ''
-        change: -0.0033869735274539847
+        change: -0.029073464544054684
       markov_505/2:
-        fuel_l_per_100km: 14.371641686215963
+        fuel_l_per_100km: 14.088119932465421
         valid: true
         reason: ''
-        change: -0.14571266248298986
+        change: -0.16256592458261554
       markov_506/2:
-        fuel_l_per_100km: 14.084903557492472
+        fuel_l_per_100km: 13.60220915285986
         valid: true
         reason: ''
-        change: -0.2587413942587631
+        change: -0.28414457717134567
   - step: 17000000
     valid: true
-    worst_change: 0.0015329920192517221
-    mean_change: -0.07287357913953593
+    worst_change: -0.023185108656611275
+    mean_change: -0.10290134620756826
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.47101654417577
+        fuel_l_per_100km: 11.029676901153465
         valid: true
         reason: ''
-        change: -0.050418912475636124
+        change: -0.08695340587251998
       markov_501:
-        fuel_l_per_100km: 11.191341279324856
+        fuel_l_per_100km: 10.727284827371381
         valid: true
         reason: ''
-        change: -0.02320814306435015
+        change: -0.06371147078111061
       markov_502:
-        fuel_l_per_100km: 10.907903823983213
+        fuel_l_per_100km: 10.498295783702385
         valid: true
         reason: ''
-        change: -0.03722665037109718
+        change: -0.07338022408606015
       markov_503:
-        fuel_l_per_100km: 11.128043506033304
+        fuel_l_per_100km: 10.853400431966477
         valid: true
         reason: ''
-        change: 0.0015329920192517221
+        change: -0.023185108656611275
       markov_504:
-        fuel_l_per_100km: 10.689396066673964
+        fuel_l_per_100km: 10.385338935523501
         valid: true
         reason: ''
-        change: 0.0002976084329657791
+        change: -0.02815560063700495
       markov_505/2:
-        fuel_l_per_100km: 14.40908804492197
+        fuel_l_per_100km: 14.091596596962583
         valid: true
         reason: ''
-        change: -0.14348675463076832
+        change: -0.16235926270490053
       markov_506/2:
-        fuel_l_per_100km: 14.10649288209885
+        fuel_l_per_100km: 13.632235566135165
         valid: true
         reason: ''
-        change: -0.2576051938871172
+        change: -0.28256435071477026
   - step: 18000000
     valid: true
-    worst_change: 0.0008765270869437458
-    mean_change: -0.07261783837466174
+    worst_change: -0.02422915651799462
+    mean_change: -0.10375275303984124
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.444347586044223
+        fuel_l_per_100km: 11.03000728409441
         valid: true
         reason: ''
-        change: -0.0526265928645685
+        change: -0.08692605647491825
       markov_501:
-        fuel_l_per_100km: 11.175951210438349
+        fuel_l_per_100km: 10.706112672215866
         valid: true
         reason: ''
-        change: -0.02455140421516422
+        change: -0.06555939840957925
       markov_502:
-        fuel_l_per_100km: 10.904902765468956
+        fuel_l_per_100km: 10.496940404664974
         valid: true
         reason: ''
-        change: -0.037491535284351674
+        change: -0.07349985502862455
       markov_503:
-        fuel_l_per_100km: 11.115700586666586
+        fuel_l_per_100km: 10.841800005304115
         valid: true
         reason: ''
-        change: 0.00042211920886958687
+        change: -0.02422915651799462
       markov_504:
-        fuel_l_per_100km: 10.695582516317137
+        fuel_l_per_100km: 10.370879720381808
         valid: true
         reason: ''
-        change: 0.0008765270869437458
+        change: -0.029508672245151857
       markov_505/2:
-        fuel_l_per_100km: 14.472753234481013
+        fuel_l_per_100km: 14.071081799389534
         valid: true
         reason: ''
-        change: -0.13970233205272187
+        change: -0.16357871502503385
       markov_506/2:
-        fuel_l_per_100km: 14.151213349889822
+        fuel_l_per_100km: 13.624576757392823
         valid: true
         reason: ''
-        change: -0.2552516505016392
+        change: -0.28296741757758637
   - step: 19000000
     valid: true
-    worst_change: 0.004183973674394714
-    mean_change: -0.07177253535567595
+    worst_change: -0.024514820423517825
+    mean_change: -0.1039356566095712
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.46777778882612
+        fuel_l_per_100km: 10.992100570156577
         valid: true
         reason: ''
-        change: -0.05068701956233601
+        change: -0.09006400841727147
       markov_501:
-        fuel_l_per_100km: 11.175549855077552
+        fuel_l_per_100km: 10.710380953708663
         valid: true
         reason: ''
-        change: -0.024586434926709866
+        change: -0.0651868583805324
       markov_502:
-        fuel_l_per_100km: 10.90989347428617
+        fuel_l_per_100km: 10.481327836885045
         valid: true
         reason: ''
-        change: -0.03705103621849015
+        change: -0.07487788002960971
       markov_503:
-        fuel_l_per_100km: 11.145399292589968
+        fuel_l_per_100km: 10.838625990674446
         valid: true
         reason: ''
-        change: 0.0030950269654232976
+        change: -0.024514820423517825
       markov_504:
-        fuel_l_per_100km: 10.730926604161173
+        fuel_l_per_100km: 10.38743621675408
         valid: true
         reason: ''
-        change: 0.004183973674394714
+        change: -0.027959340213490447
       markov_505/2:
-        fuel_l_per_100km: 14.446619532586901
+        fuel_l_per_100km: 14.076072777832888
         valid: true
         reason: ''
-        change: -0.14125578649432524
+        change: -0.16328203843240308
       markov_506/2:
-        fuel_l_per_100km: 14.134970620069726
+        fuel_l_per_100km: 13.649331074350703
         valid: true
         reason: ''
-        change: -0.25610647092768835
+        change: -0.2816646503701735
   - step: 20000000
     valid: true
-    worst_change: 0.000304901615806763
-    mean_change: -0.07568851118439075
+    worst_change: -0.023420064529565576
+    mean_change: -0.10282972480976983
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.39942847268614
+        fuel_l_per_100km: 11.012550538311249
         valid: true
         reason: ''
-        change: -0.05634503755069842
+        change: -0.08837114162335058
       markov_501:
-        fuel_l_per_100km: 11.11775313906205
+        fuel_l_per_100km: 10.736274141878585
         valid: true
         reason: ''
-        change: -0.0296309921564909
+        change: -0.06292687410132825
       markov_502:
-        fuel_l_per_100km: 10.852730770159031
+        fuel_l_per_100km: 10.498231549789574
         valid: true
         reason: ''
-        change: -0.04209643531756613
+        change: -0.07338589361710801
       markov_503:
-        fuel_l_per_100km: 11.104966179701334
+        fuel_l_per_100km: 10.850789834814842
         valid: true
         reason: ''
-        change: -0.0005439861734136686
+        change: -0.023420064529565576
       markov_504:
-        fuel_l_per_100km: 10.689474003199372
+        fuel_l_per_100km: 10.400687507970616
         valid: true
         reason: ''
-        change: 0.000304901615806763
+        change: -0.02671930430969649
       markov_505/2:
-        fuel_l_per_100km: 14.393516869610716
+        fuel_l_per_100km: 14.073905240110523
         valid: true
         reason: ''
-        change: -0.14441234533147584
+        change: -0.1634108824482946
       markov_506/2:
-        fuel_l_per_100km: 14.116174262311365
+        fuel_l_per_100km: 13.651055204833785
         valid: true
         reason: ''
-        change: -0.25709568337689703
+        change: -0.28157391303904533
   - step: final
     valid: true
-    worst_change: 0.0002752695258654292
-    mean_change: -0.07569401979110145
+    worst_change: -0.023419637036833474
+    mean_change: -0.10283002856789422
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.399392604752096
+        fuel_l_per_100km: 11.012949387587632
         valid: true
         reason: ''
-        change: -0.056348006730603695
+        change: -0.08833812452079759
       markov_501:
-        fuel_l_per_100km: 11.117740923767581
+        fuel_l_per_100km: 10.736358279691137
         valid: true
         reason: ''
-        change: -0.029632058320042565
+        change: -0.06291953046591314
       markov_502:
-        fuel_l_per_100km: 10.852735640408339
+        fuel_l_per_100km: 10.498337866424077
         valid: true
         reason: ''
-        change: -0.04209600545071768
+        change: -0.07337650970394072
       markov_503:
-        fuel_l_per_100km: 11.104894212486828
+        fuel_l_per_100km: 10.850794584691041
         valid: true
         reason: ''
-        change: -0.0005504632814185006
+        change: -0.023419637036833474
       markov_504:
-        fuel_l_per_100km: 10.689157348292877
+        fuel_l_per_100km: 10.400693322912572
         valid: true
         reason: ''
-        change: 0.0002752695258654292
+        change: -0.02671876015617325
       markov_505/2:
-        fuel_l_per_100km: 14.393541935841736
+        fuel_l_per_100km: 14.073075101343107
         valid: true
         reason: ''
-        change: -0.144410855330248
+        change: -0.16346022803127458
       markov_506/2:
-        fuel_l_per_100km: 14.116167885963849
+        fuel_l_per_100km: 13.650988756758705
         valid: true
         reason: ''
-        change: -0.2570960189505451
+        change: -0.28157741006032677

@@ -3,9 +3,9 @@ package_version: 0.2.0
 results_hash: 706bc50e03f5104f
 algorithm: PPO (stable-baselines3)
 seed: 1
-command: python agents/train_ppo.py --config configs/ppo/experiments/oil_cost.yaml
-  --run /work/runs/oil_seed1 --seed 1
-commit: f7c7ed6cb7a063590241040f0f7cf0dae53911df
+command: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml
+  --run /work/runs/mid_lug_seed1 --seed 1
+commit: 16d1991ea34bb8f91affe8cc0a581c45f47d0915
 status: complete
 timesteps_done: 20004864
 config:
@@ -49,8 +49,9 @@ config:
   eval_freq: 1000000
   checkpoint_freq: 1000000
   residual:
-    throttle_scale: 0.3
+    throttle_scale: 0.5
     valve_scale: 0.5
+    lug_guard_rpm: 1000
     stall_guard_rpm: 700
     catch_up_kmh: 2.0
     departure_cost_g_per_s: 0.05
@@ -2596,9 +2597,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1494.843512058258
-env_time_s: 145.63058576808544
-env_share_of_wall_time: 0.09742196062219644
+wall_time_s: 2490.57452750206
+env_time_s: 237.47902665357105
+env_share_of_wall_time: 0.09535110233852444
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2619,485 +2620,485 @@ selection:
     markov_504: 10.68621575874767
     markov_505/2: 16.822959975021053
     markov_506/2: 19.001335631588358
-  chosen: 13000000
+  chosen: 10000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: -0.0164852613158476
-    mean_change: -0.09471618733477816
+    worst_change: -0.008584727490293154
+    mean_change: -0.09446263705138565
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.298572056705204
+        fuel_l_per_100km: 11.164293711534592
         valid: true
         reason: ''
-        change: -0.06469402256019285
+        change: -0.07580970498877615
       markov_501:
-        fuel_l_per_100km: 10.805583147519433
+        fuel_l_per_100km: 10.789401615328424
         valid: true
         reason: ''
-        change: -0.056877512310587464
+        change: -0.05828985319828073
       markov_502:
-        fuel_l_per_100km: 10.736532388487154
+        fuel_l_per_100km: 10.703556093786219
         valid: true
         reason: ''
-        change: -0.05235254931975564
+        change: -0.055263163331382925
       markov_503:
-        fuel_l_per_100km: 10.92784250555357
+        fuel_l_per_100km: 10.808862309685793
         valid: true
         reason: ''
-        change: -0.0164852613158476
+        change: -0.02719357598894223
       markov_504:
-        fuel_l_per_100km: 10.494874384025648
+        fuel_l_per_100km: 10.594477508556345
         valid: true
         reason: ''
-        change: -0.017905438093498205
+        change: -0.008584727490293154
       markov_505/2:
-        fuel_l_per_100km: 14.011041333331734
+        fuel_l_per_100km: 14.132609332847407
         valid: true
         reason: ''
-        change: -0.1671476747174393
+        change: -0.1599213602224765
       markov_506/2:
-        fuel_l_per_100km: 13.537485362089402
+        fuel_l_per_100km: 13.75362135344838
         valid: true
         reason: ''
-        change: -0.28755085302612604
+        change: -0.2761760741395478
   - step: 11000000
     valid: true
-    worst_change: -0.022711557727774556
-    mean_change: -0.10332297797874011
+    worst_change: -0.00450663940405982
+    mean_change: -0.09136904595979209
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.109128562685116
+        fuel_l_per_100km: 11.208092275270518
         valid: true
         reason: ''
-        change: -0.08037632572689413
+        change: -0.07218402041023864
       markov_501:
-        fuel_l_per_100km: 10.66366612488595
+        fuel_l_per_100km: 10.80382738112452
         valid: true
         reason: ''
-        change: -0.06926417701940435
+        change: -0.05703075741985786
       markov_502:
-        fuel_l_per_100km: 10.60303662449799
+        fuel_l_per_100km: 10.726001452367292
         valid: true
         reason: ''
-        change: -0.06413539650387967
+        change: -0.053282050056694175
       markov_503:
-        fuel_l_per_100km: 10.858662061269165
+        fuel_l_per_100km: 10.85377344982825
         valid: true
         reason: ''
-        change: -0.022711557727774556
+        change: -0.023151536744803525
       markov_504:
-        fuel_l_per_100km: 10.425874473699631
+        fuel_l_per_100km: 10.638056837729012
         valid: true
         reason: ''
-        change: -0.024362345934754837
+        change: -0.00450663940405982
       markov_505/2:
-        fuel_l_per_100km: 13.949948196516303
+        fuel_l_per_100km: 14.222353076345069
         valid: true
         reason: ''
-        change: -0.17077920786654877
+        change: -0.1545867613391103
       markov_506/2:
-        fuel_l_per_100km: 13.4599412525307
+        fuel_l_per_100km: 13.778978973992086
         valid: true
         reason: ''
-        change: -0.2916318350719245
+        change: -0.27484155634378027
   - step: 12000000
     valid: true
-    worst_change: -0.02635979051600712
-    mean_change: -0.1074997056274896
+    worst_change: -0.004885162141990418
+    mean_change: -0.09235596776285297
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.021265519786123
+        fuel_l_per_100km: 11.177721788725515
         valid: true
         reason: ''
-        change: -0.0876497076026781
+        change: -0.07469811665715675
       markov_501:
-        fuel_l_per_100km: 10.597199552312924
+        fuel_l_per_100km: 10.796492934556774
         valid: true
         reason: ''
-        change: -0.07506544830827977
+        change: -0.05767091551205539
       markov_502:
-        fuel_l_per_100km: 10.561617093914833
+        fuel_l_per_100km: 10.72451673247421
         valid: true
         reason: ''
-        change: -0.06779124283724425
+        change: -0.053413097118328534
       markov_503:
-        fuel_l_per_100km: 10.818126508760068
+        fuel_l_per_100km: 10.844059772792026
         valid: true
         reason: ''
-        change: -0.02635979051600712
+        change: -0.024025775600926225
       markov_504:
-        fuel_l_per_100km: 10.395679033023555
+        fuel_l_per_100km: 10.634011862081895
         valid: true
         reason: ''
-        change: -0.027187989863135864
+        change: -0.004885162141990418
       markov_505/2:
-        fuel_l_per_100km: 13.870094777092376
+        fuel_l_per_100km: 14.195003957299718
         valid: true
         reason: ''
-        change: -0.17552590045468386
+        change: -0.15621246330154492
       markov_506/2:
-        fuel_l_per_100km: 13.435505064844433
+        fuel_l_per_100km: 13.76482891374414
         valid: true
         reason: ''
-        change: -0.2929178598103983
+        change: -0.2755862440079686
   - step: 13000000
     valid: true
-    worst_change: -0.028151655212097948
-    mean_change: -0.10864822332198212
+    worst_change: 4.9117151399435954e-05
+    mean_change: -0.09055779971222877
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.992467874265369
+        fuel_l_per_100km: 11.159396226625397
         valid: true
         reason: ''
-        change: -0.09003360265212113
+        change: -0.07621512320330814
       markov_501:
-        fuel_l_per_100km: 10.588531417265996
+        fuel_l_per_100km: 10.78458275401263
         valid: true
         reason: ''
-        change: -0.07582201211214668
+        change: -0.058710448404475146
       markov_502:
-        fuel_l_per_100km: 10.52600948462766
+        fuel_l_per_100km: 10.744629595760037
         valid: true
         reason: ''
-        change: -0.07093410674756884
+        change: -0.05163785880776073
       markov_503:
-        fuel_l_per_100km: 10.798217081458207
+        fuel_l_per_100km: 10.87723952383958
         valid: true
         reason: ''
-        change: -0.028151655212097948
+        change: -0.021039570943917618
       markov_504:
-        fuel_l_per_100km: 10.384696623697852
+        fuel_l_per_100km: 10.686740635224979
         valid: true
         reason: ''
-        change: -0.028215707211694308
+        change: 4.9117151399435954e-05
       markov_505/2:
-        fuel_l_per_100km: 13.855162731931147
+        fuel_l_per_100km: 14.295551637098013
         valid: true
         reason: ''
-        change: -0.17641349961579467
+        change: -0.1502356506628898
       markov_506/2:
-        fuel_l_per_100km: 13.472574392552522
+        fuel_l_per_100km: 13.754780644409701
         valid: true
         reason: ''
-        change: -0.29096697970245133
+        change: -0.2761150631146494
   - step: 14000000
     valid: true
-    worst_change: -0.024802239372983426
-    mean_change: -0.10691472278363172
+    worst_change: 0.007482593891847467
+    mean_change: -0.08531327592901523
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.015073656518087
+        fuel_l_per_100km: 11.131859411899846
         valid: true
         reason: ''
-        change: -0.08816227562428458
+        change: -0.0784946455432286
       markov_501:
-        fuel_l_per_100km: 10.575695214215893
+        fuel_l_per_100km: 10.774522161082404
         valid: true
         reason: ''
-        change: -0.0769423692079022
+        change: -0.05958854737446584
       markov_502:
-        fuel_l_per_100km: 10.568859799624324
+        fuel_l_per_100km: 10.796494944629215
         valid: true
         reason: ''
-        change: -0.06715197390447547
+        change: -0.047060024563324254
       markov_503:
-        fuel_l_per_100km: 10.809906886338087
+        fuel_l_per_100km: 10.916383894162916
         valid: true
         reason: ''
-        change: -0.027099563238237367
+        change: -0.017516545687107143
       markov_504:
-        fuel_l_per_100km: 10.421173677507863
+        fuel_l_per_100km: 10.766176371511039
         valid: true
         reason: ''
-        change: -0.024802239372983426
+        change: 0.007482593891847467
       markov_505/2:
-        fuel_l_per_100km: 13.942479312175239
+        fuel_l_per_100km: 14.587032087311693
         valid: true
         reason: ''
-        change: -0.17122317755750405
+        change: -0.1329093031802545
       markov_506/2:
-        fuel_l_per_100km: 13.433536511848876
+        fuel_l_per_100km: 13.887953482616123
         valid: true
         reason: ''
-        change: -0.293021460580035
+        change: -0.2691064590465737
   - step: 15000000
     valid: true
-    worst_change: -0.022385853253162113
-    mean_change: -0.10453705073688369
+    worst_change: 0.00593908869109816
+    mean_change: -0.08784377939064061
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.078374415225573
+        fuel_l_per_100km: 11.138311512322135
         valid: true
         reason: ''
-        change: -0.08292218177008381
+        change: -0.07796053485546017
       markov_501:
-        fuel_l_per_100km: 10.665947556807463
+        fuel_l_per_100km: 10.755395782850966
         valid: true
         reason: ''
-        change: -0.06906505127857787
+        change: -0.06125791747433529
       markov_502:
-        fuel_l_per_100km: 10.591015264459132
+        fuel_l_per_100km: 10.740046882106153
         valid: true
         reason: ''
-        change: -0.06519644776161615
+        change: -0.05204234665860141
       markov_503:
-        fuel_l_per_100km: 10.832187856127586
+        fuel_l_per_100km: 10.90233315696381
         valid: true
         reason: ''
-        change: -0.025094257783934593
+        change: -0.018781123495368535
       markov_504:
-        fuel_l_per_100km: 10.446995700940716
+        fuel_l_per_100km: 10.749682141911082
         valid: true
         reason: ''
-        change: -0.022385853253162113
+        change: 0.00593908869109816
       markov_505/2:
-        fuel_l_per_100km: 13.867879104472257
+        fuel_l_per_100km: 14.512951443077657
         valid: true
         reason: ''
-        change: -0.17565760573267353
+        change: -0.13731284716680814
       markov_506/2:
-        fuel_l_per_100km: 13.463625183861552
+        fuel_l_per_100km: 13.804645627945273
         valid: true
         reason: ''
-        change: -0.29143795757813773
+        change: -0.27349077477500894
   - step: 16000000
     valid: true
-    worst_change: -0.0237242163898691
-    mean_change: -0.10422701061800639
+    worst_change: 0.011644288309469175
+    mean_change: -0.08489594652704402
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.075316593733444
+        fuel_l_per_100km: 11.135412698321568
         valid: true
         reason: ''
-        change: -0.08317531098899555
+        change: -0.07820050129091838
       markov_501:
-        fuel_l_per_100km: 10.649134481923491
+        fuel_l_per_100km: 10.767831053349566
         valid: true
         reason: ''
-        change: -0.07053251386655679
+        change: -0.06017255418689227
       markov_502:
-        fuel_l_per_100km: 10.6275276858372
+        fuel_l_per_100km: 10.738104057360912
         valid: true
         reason: ''
-        change: -0.06197372167230719
+        change: -0.05221382780822481
       markov_503:
-        fuel_l_per_100km: 10.833355764857815
+        fuel_l_per_100km: 10.916852792643546
         valid: true
         reason: ''
-        change: -0.024989145045620997
+        change: -0.01747434444139817
       markov_504:
-        fuel_l_per_100km: 10.432693663698311
+        fuel_l_per_100km: 10.810649135979721
         valid: true
         reason: ''
-        change: -0.0237242163898691
+        change: 0.011644288309469175
       markov_505/2:
-        fuel_l_per_100km: 13.875380666173257
+        fuel_l_per_100km: 14.700413562634633
         valid: true
         reason: ''
-        change: -0.1752116936154161
+        change: -0.12616961673439187
       markov_506/2:
-        fuel_l_per_100km: 13.491281339639386
+        fuel_l_per_100km: 13.838956439225315
         valid: true
         reason: ''
-        change: -0.28998247274727895
+        change: -0.2716850695369518
   - step: 17000000
     valid: true
-    worst_change: -0.025361511487320132
-    mean_change: -0.10603415318679665
+    worst_change: 0.015282491212933236
+    mean_change: -0.07871559547040052
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.034988293843165
+        fuel_l_per_100km: 11.140694231352459
         valid: true
         reason: ''
-        change: -0.08651372399889246
+        change: -0.07776329122675762
       markov_501:
-        fuel_l_per_100km: 10.647723880539639
+        fuel_l_per_100km: 10.792989402790361
         valid: true
         reason: ''
-        change: -0.070655632616199
+        change: -0.05797670739298655
       markov_502:
-        fuel_l_per_100km: 10.57865961815571
+        fuel_l_per_100km: 10.757476804061413
         valid: true
         reason: ''
-        change: -0.06628700440479274
+        change: -0.050503915020825185
       markov_503:
-        fuel_l_per_100km: 10.818676089348392
+        fuel_l_per_100km: 10.951270044191817
         valid: true
         reason: ''
-        change: -0.02631032781479814
+        change: -0.01437676372997021
       markov_504:
-        fuel_l_per_100km: 10.41519717502621
+        fuel_l_per_100km: 10.84952775718024
         valid: true
         reason: ''
-        change: -0.025361511487320132
+        change: 0.015282491212933236
       markov_505/2:
-        fuel_l_per_100km: 13.847885729437348
+        fuel_l_per_100km: 15.053719725926976
         valid: true
         reason: ''
-        change: -0.17684606335633768
+        change: -0.10516818988579102
       markov_506/2:
-        fuel_l_per_100km: 13.485916580785473
+        fuel_l_per_100km: 14.051434643091454
         valid: true
         reason: ''
-        change: -0.2902648086292364
+        change: -0.2605027922494063
   - step: 18000000
     valid: true
-    worst_change: -0.022743923195251647
-    mean_change: -0.10365101304852668
+    worst_change: 0.014119121425155035
+    mean_change: -0.0791038200457477
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.090096120781626
+        fuel_l_per_100km: 11.152657951783846
         valid: true
         reason: ''
-        change: -0.0819518484202284
+        change: -0.07677292366741151
       markov_501:
-        fuel_l_per_100km: 10.686850366189091
+        fuel_l_per_100km: 10.814031219416412
         valid: true
         reason: ''
-        change: -0.06724063242819645
+        change: -0.05614015584635201
       markov_502:
-        fuel_l_per_100km: 10.616207890250562
+        fuel_l_per_100km: 10.744157431293324
         valid: true
         reason: ''
-        change: -0.0629728501657304
+        change: -0.05167953385115387
       markov_503:
-        fuel_l_per_100km: 10.855014681853486
+        fuel_l_per_100km: 10.944216048178552
         valid: true
         reason: ''
-        change: -0.023039824850133783
+        change: -0.015011629124684678
       markov_504:
-        fuel_l_per_100km: 10.443169288282824
+        fuel_l_per_100km: 10.837095736620833
         valid: true
         reason: ''
-        change: -0.022743923195251647
+        change: 0.014119121425155035
       markov_505/2:
-        fuel_l_per_100km: 13.84129155811439
+        fuel_l_per_100km: 15.08321357130751
         valid: true
         reason: ''
-        change: -0.17723803785623238
+        change: -0.10341499987497682
       markov_506/2:
-        fuel_l_per_100km: 13.483918290223846
+        fuel_l_per_100km: 13.969276152554682
         valid: true
         reason: ''
-        change: -0.29036997442391377
+        change: -0.2648266193808101
   - step: 19000000
     valid: true
-    worst_change: -0.022271661293057354
-    mean_change: -0.103194525747263
+    worst_change: 0.01216313279539083
+    mean_change: -0.07918037183759895
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.09150426520312
+        fuel_l_per_100km: 11.139900477687906
         valid: true
         reason: ''
-        change: -0.08183528095595827
+        change: -0.07782899887046202
       markov_501:
-        fuel_l_per_100km: 10.69443741226125
+        fuel_l_per_100km: 10.805659890445867
         valid: true
         reason: ''
-        change: -0.06657842718965445
+        change: -0.05687081410849115
       markov_502:
-        fuel_l_per_100km: 10.652246863474408
+        fuel_l_per_100km: 10.721880034137884
         valid: true
         reason: ''
-        change: -0.059791912422988314
+        change: -0.05364582220741887
       markov_503:
-        fuel_l_per_100km: 10.856035140718099
+        fuel_l_per_100km: 10.9506498236376
         valid: true
         reason: ''
-        change: -0.022947982719991766
+        change: -0.014432584085726452
       markov_504:
-        fuel_l_per_100km: 10.44821598086431
+        fuel_l_per_100km: 10.816193620101517
         valid: true
         reason: ''
-        change: -0.022271661293057354
+        change: 0.01216313279539083
       markov_505/2:
-        fuel_l_per_100km: 13.816590523201572
+        fuel_l_per_100km: 15.073043912571608
         valid: true
         reason: ''
-        change: -0.178706330888463
+        change: -0.10401951054081704
       markov_506/2:
-        fuel_l_per_100km: 13.486576380665431
+        fuel_l_per_100km: 14.068056753154838
         valid: true
         reason: ''
-        change: -0.29023008476072787
+        change: -0.2596280058456679
   - step: 20000000
     valid: true
-    worst_change: -0.023454352384115307
-    mean_change: -0.10387061469110669
+    worst_change: 0.00845530631027902
+    mean_change: -0.08375706339020458
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.087344799882281
+        fuel_l_per_100km: 11.164445784042497
         valid: true
         reason: ''
-        change: -0.0821796052438426
+        change: -0.0757971162895198
       markov_501:
-        fuel_l_per_100km: 10.68482642815952
+        fuel_l_per_100km: 10.805102708438683
         valid: true
         reason: ''
-        change: -0.06741728383546619
+        change: -0.056919445531111945
       markov_502:
-        fuel_l_per_100km: 10.639092352088445
+        fuel_l_per_100km: 10.734388085126623
         valid: true
         reason: ''
-        change: -0.06095297995660087
+        change: -0.052541813743273824
       markov_503:
-        fuel_l_per_100km: 10.850408862105807
+        fuel_l_per_100km: 10.907923664574177
         valid: true
         reason: ''
-        change: -0.023454352384115307
+        change: -0.018277973250594437
       markov_504:
-        fuel_l_per_100km: 10.426641686206349
+        fuel_l_per_100km: 10.776570986285613
         valid: true
         reason: ''
-        change: -0.024290551342165734
+        change: 0.00845530631027902
       markov_505/2:
-        fuel_l_per_100km: 13.833917623078936
+        fuel_l_per_100km: 14.773285695408202
         valid: true
         reason: ''
-        change: -0.17767636351630667
+        change: -0.12183790977665254
       markov_506/2:
-        fuel_l_per_100km: 13.46960663366526
+        fuel_l_per_100km: 13.882746500934077
         valid: true
         reason: ''
-        change: -0.2911231665592494
+        change: -0.26938049145055853
   - step: final
     valid: true
-    worst_change: -0.023452464808851325
-    mean_change: -0.10385830832922294
+    worst_change: 0.008373914518557068
+    mean_change: -0.08369760382866243
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.087621637137
+        fuel_l_per_100km: 11.164391785214168
         valid: true
         reason: ''
-        change: -0.08215668840640367
+        change: -0.07580158636119416
       markov_501:
-        fuel_l_per_100km: 10.684816982055507
+        fuel_l_per_100km: 10.804800240877647
         valid: true
         reason: ''
-        change: -0.06741810830120698
+        change: -0.056945845213083324
       markov_502:
-        fuel_l_per_100km: 10.63944872100567
+        fuel_l_per_100km: 10.739760732455935
         valid: true
         reason: ''
-        change: -0.06092152547169927
+        change: -0.05206760332218063
       markov_503:
-        fuel_l_per_100km: 10.850429834974225
+        fuel_l_per_100km: 10.907901310473381
         valid: true
         reason: ''
-        change: -0.023452464808851325
+        change: -0.01827998513789897
       markov_504:
-        fuel_l_per_100km: 10.426701516017761
+        fuel_l_per_100km: 10.77570121603828
         valid: true
         reason: ''
-        change: -0.024284952558390138
+        change: 0.008373914518557068
       markov_505/2:
-        fuel_l_per_100km: 13.834146224709958
+        fuel_l_per_100km: 14.774036956298696
         valid: true
         reason: ''
-        change: -0.17766277484752535
+        change: -0.12179325289750587
       markov_506/2:
-        fuel_l_per_100km: 13.46982557938182
+        fuel_l_per_100km: 13.88296735465953
         valid: true
         reason: ''
-        change: -0.29111164391048383
+        change: -0.2693688683873311

@@ -3,9 +3,9 @@ package_version: 0.2.0
 results_hash: 706bc50e03f5104f
 algorithm: PPO (stable-baselines3)
 seed: 2
-command: python agents/train_ppo.py --config configs/ppo/experiments/oil_cost.yaml
-  --run /work/runs/oil_seed2 --seed 2
-commit: f7c7ed6cb7a063590241040f0f7cf0dae53911df
+command: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml
+  --run /work/runs/mid_lug_seed2 --seed 2
+commit: 16d1991ea34bb8f91affe8cc0a581c45f47d0915
 status: complete
 timesteps_done: 20004864
 config:
@@ -49,8 +49,9 @@ config:
   eval_freq: 1000000
   checkpoint_freq: 1000000
   residual:
-    throttle_scale: 0.3
+    throttle_scale: 0.5
     valve_scale: 0.5
+    lug_guard_rpm: 1000
     stall_guard_rpm: 700
     catch_up_kmh: 2.0
     departure_cost_g_per_s: 0.05
@@ -2596,9 +2597,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1606.559233903885
-env_time_s: 143.37179460200423
-env_share_of_wall_time: 0.08924152410715389
+wall_time_s: 2386.8192603588104
+env_time_s: 237.6795877002951
+env_share_of_wall_time: 0.09958005268675632
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2619,485 +2620,485 @@ selection:
     markov_504: 10.68621575874767
     markov_505/2: 16.822959975021053
     markov_506/2: 19.001335631588358
-  chosen: 18000000
+  chosen: 10000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: 0.005324364098885814
-    mean_change: -0.06284953709637778
+    worst_change: -0.027259691190638313
+    mean_change: -0.10470891602214942
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.626829546617785
+        fuel_l_per_100km: 10.901295366436868
         valid: true
         reason: ''
-        change: -0.037520571710497275
+        change: -0.09758094501735104
       markov_501:
-        fuel_l_per_100km: 11.166835786780613
+        fuel_l_per_100km: 10.649005946968758
         valid: true
         reason: ''
-        change: -0.025347007832207447
+        change: -0.07054373253052038
       markov_502:
-        fuel_l_per_100km: 10.91471141025979
+        fuel_l_per_100km: 10.45966334555011
         valid: true
         reason: ''
-        change: -0.0366257867452211
+        change: -0.07679007097180357
       markov_503:
-        fuel_l_per_100km: 11.08057737456134
+        fuel_l_per_100km: 10.80812770299111
         valid: true
         reason: ''
-        change: -0.002738998528495573
+        change: -0.027259691190638313
       markov_504:
-        fuel_l_per_100km: 10.743113062286493
+        fuel_l_per_100km: 10.375103474048627
         valid: true
         reason: ''
-        change: 0.005324364098885814
+        change: -0.029113419728996948
       markov_505/2:
-        fuel_l_per_100km: 14.99716361071856
+        fuel_l_per_100km: 14.226119820367467
         valid: true
         reason: ''
-        change: -0.10853003080394052
+        change: -0.15436285638849567
       markov_506/2:
-        fuel_l_per_100km: 14.545356579413092
+        fuel_l_per_100km: 13.73204301510936
         valid: true
         reason: ''
-        change: -0.23450872815316837
+        change: -0.27731169632724006
   - step: 11000000
     valid: true
-    worst_change: 0.0045742820885463775
-    mean_change: -0.05836518600358685
+    worst_change: -0.02696837959699383
+    mean_change: -0.10526721543026575
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.742679435790116
+        fuel_l_per_100km: 10.886708742773818
         valid: true
         reason: ''
-        change: -0.02793041347768621
+        change: -0.09878843887004718
       markov_501:
-        fuel_l_per_100km: 11.241835449567933
+        fuel_l_per_100km: 10.629869981721482
         valid: true
         reason: ''
-        change: -0.01880095959231376
+        change: -0.07221393939506082
       markov_502:
-        fuel_l_per_100km: 10.950209794105131
+        fuel_l_per_100km: 10.435621222130084
         valid: true
         reason: ''
-        change: -0.0334925634905342
+        change: -0.07891212082398469
       markov_503:
-        fuel_l_per_100km: 11.077554873887227
+        fuel_l_per_100km: 10.811364469142319
         valid: true
         reason: ''
-        change: -0.0030110260544379264
+        change: -0.02696837959699383
       markov_504:
-        fuel_l_per_100km: 10.735097524087251
+        fuel_l_per_100km: 10.372335519177849
         valid: true
         reason: ''
-        change: 0.0045742820885463775
+        change: -0.02937244078315382
       markov_505/2:
-        fuel_l_per_100km: 15.152108385087882
+        fuel_l_per_100km: 14.217346159620325
         valid: true
         reason: ''
-        change: -0.09931971498559544
+        change: -0.15488438534417115
       markov_506/2:
-        fuel_l_per_100km: 14.620085443375455
+        fuel_l_per_100km: 13.762082096047196
         valid: true
         reason: ''
-        change: -0.2305759065130868
+        change: -0.2757308031984488
   - step: 12000000
     valid: true
-    worst_change: 0.0022423069382284666
-    mean_change: -0.06342347656054177
+    worst_change: -0.02702994969889283
+    mean_change: -0.10470436829003386
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.714176203114416
+        fuel_l_per_100km: 10.900924380939665
         valid: true
         reason: ''
-        change: -0.030289936766482506
+        change: -0.09761165553115181
       markov_501:
-        fuel_l_per_100km: 11.211172777840686
+        fuel_l_per_100km: 10.629392982297302
         valid: true
         reason: ''
-        change: -0.021477229335816084
+        change: -0.07225557239879765
       markov_502:
-        fuel_l_per_100km: 10.904928422127776
+        fuel_l_per_100km: 10.438527489916098
         valid: true
         reason: ''
-        change: -0.03748927072942421
+        change: -0.07865560250328707
       markov_503:
-        fuel_l_per_100km: 11.066135220141092
+        fuel_l_per_100km: 10.810680363098822
         valid: true
         reason: ''
-        change: -0.004038804205915292
+        change: -0.02702994969889283
       markov_504:
-        fuel_l_per_100km: 10.710177534486917
+        fuel_l_per_100km: 10.376031581016083
         valid: true
         reason: ''
-        change: 0.0022423069382284666
+        change: -0.02902656887473687
       markov_505/2:
-        fuel_l_per_100km: 14.96575146555531
+        fuel_l_per_100km: 14.23373819154426
         valid: true
         reason: ''
-        change: -0.11039724948661533
+        change: -0.15391000081562956
       markov_506/2:
-        fuel_l_per_100km: 14.39324282760829
+        fuel_l_per_100km: 13.78658574326773
         valid: true
         reason: ''
-        change: -0.2425141523377674
+        change: -0.2744412282077413
   - step: 13000000
     valid: true
-    worst_change: -0.0007148669401939589
-    mean_change: -0.06958499428301064
+    worst_change: -0.02724497256770253
+    mean_change: -0.10484355925780307
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.515181714520345
+        fuel_l_per_100km: 10.897222419352035
         valid: true
         reason: ''
-        change: -0.04676287987163863
+        change: -0.09791810724768613
       markov_501:
-        fuel_l_per_100km: 11.077401190423512
+        fuel_l_per_100km: 10.621144612232358
         valid: true
         reason: ''
-        change: -0.03315295202330559
+        change: -0.07297549868031616
       markov_502:
-        fuel_l_per_100km: 10.790850114015875
+        fuel_l_per_100km: 10.438272385364447
         valid: true
         reason: ''
-        change: -0.0475582589230501
+        change: -0.07867811900761834
       markov_503:
-        fuel_l_per_100km: 11.0340404326355
+        fuel_l_per_100km: 10.808291241763854
         valid: true
         reason: ''
-        change: -0.006927361259207787
+        change: -0.02724497256770253
       markov_504:
-        fuel_l_per_100km: 10.678576536385961
+        fuel_l_per_100km: 10.367575574408075
         valid: true
         reason: ''
-        change: -0.0007148669401939589
+        change: -0.029817869256360208
       markov_505/2:
-        fuel_l_per_100km: 14.896820585891465
+        fuel_l_per_100km: 14.247045641659462
         valid: true
         reason: ''
-        change: -0.11449467822485127
+        change: -0.15311897176158906
       markov_506/2:
-        fuel_l_per_100km: 14.48882314846828
+        fuel_l_per_100km: 13.79209331696657
         valid: true
         reason: ''
-        change: -0.2374839627388271
+        change: -0.27415137628334907
   - step: 14000000
-    valid: true
-    worst_change: -0.001906871457931003
-    mean_change: -0.07508590104222834
+    valid: false
+    worst_change: -0.02825321609731135
+    mean_change: -0.10591911684307674
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.433012384141804
+        fuel_l_per_100km: 10.906692060268698
         valid: true
         reason: ''
-        change: -0.05356493109364835
+        change: -0.09713420183830235
       markov_501:
-        fuel_l_per_100km: 11.033829580505426
-        valid: true
-        reason: ''
-        change: -0.03695592726097352
+        fuel_l_per_100km: 10.540626179876135
+        valid: false
+        reason: engine stalled
+        change: -0.08000323084358085
       markov_502:
-        fuel_l_per_100km: 10.76344597245045
+        fuel_l_per_100km: 10.440375285098659
         valid: true
         reason: ''
-        change: -0.049977053367372015
+        change: -0.07849250902666227
       markov_503:
-        fuel_l_per_100km: 11.036364592323759
+        fuel_l_per_100km: 10.797088637404768
         valid: true
         reason: ''
-        change: -0.006718184991587051
+        change: -0.02825321609731135
       markov_504:
-        fuel_l_per_100km: 10.665838518924021
+        fuel_l_per_100km: 10.363825096731176
         valid: true
         reason: ''
-        change: -0.001906871457931003
+        change: -0.030168833317125054
       markov_505/2:
-        fuel_l_per_100km: 14.701022300933966
+        fuel_l_per_100km: 14.246646928989298
         valid: true
         reason: ''
-        change: -0.12613343176455083
+        change: -0.15314267226796574
       markov_506/2:
-        fuel_l_per_100km: 14.244448023190927
+        fuel_l_per_100km: 13.790425413409627
         valid: true
         reason: ''
-        change: -0.25034490735953563
+        change: -0.27423915451058956
   - step: 15000000
     valid: true
-    worst_change: -0.006702716344989423
-    mean_change: -0.0797661071454705
+    worst_change: -0.02619255791453856
+    mean_change: -0.10257001637063289
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.398955048173029
+        fuel_l_per_100km: 10.923244697889354
         valid: true
         reason: ''
-        change: -0.05638422805855703
+        change: -0.09576395957836947
       markov_501:
-        fuel_l_per_100km: 10.979497062712277
+        fuel_l_per_100km: 10.67938924164565
         valid: true
         reason: ''
-        change: -0.041698125682283815
+        change: -0.06789184710530405
       markov_502:
-        fuel_l_per_100km: 10.717778096504514
+        fuel_l_per_100km: 10.469957059229824
         valid: true
         reason: ''
-        change: -0.05400787492616088
+        change: -0.07588150839557795
       markov_503:
-        fuel_l_per_100km: 11.002136826525025
+        fuel_l_per_100km: 10.819984631936837
         valid: true
         reason: ''
-        change: -0.009798711831004558
+        change: -0.02619255791453856
       markov_504:
-        fuel_l_per_100km: 10.614589085715428
+        fuel_l_per_100km: 10.39327585914054
         valid: true
         reason: ''
-        change: -0.006702716344989423
+        change: -0.02741287526104197
       markov_505/2:
-        fuel_l_per_100km: 14.607573622630893
+        fuel_l_per_100km: 14.26011941572605
         valid: true
         reason: ''
-        change: -0.13168826149973578
+        change: -0.15234183301276005
       markov_506/2:
-        fuel_l_per_100km: 14.097417126170281
+        fuel_l_per_100km: 13.823366531380119
         valid: true
         reason: ''
-        change: -0.258082831675562
+        change: -0.27250553332683813
   - step: 16000000
-    valid: false
-    worst_change: -0.00741776985125242
-    mean_change: -0.07162114478091462
+    valid: true
+    worst_change: -0.021854192405625583
+    mean_change: -0.10031422284620403
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.977819349814588
-        valid: false
-        reason: engine stalled
-        change: -0.00846531948014384
+        fuel_l_per_100km: 10.9782756570599
+        valid: true
+        reason: ''
+        change: -0.09120844718280863
       markov_501:
-        fuel_l_per_100km: 10.996308133395328
+        fuel_l_per_100km: 10.71609940377004
         valid: true
         reason: ''
-        change: -0.04023083802303695
+        change: -0.06468774613698347
       markov_502:
-        fuel_l_per_100km: 10.731811220149998
+        fuel_l_per_100km: 10.48509616614555
         valid: true
         reason: ''
-        change: -0.05276925771098029
+        change: -0.0745452728629914
       markov_503:
-        fuel_l_per_100km: 11.007116754670827
+        fuel_l_per_100km: 10.868188256293656
         valid: true
         reason: ''
-        change: -0.009350514236054153
+        change: -0.021854192405625583
       markov_504:
-        fuel_l_per_100km: 10.606947869668453
+        fuel_l_per_100km: 10.418702047657973
         valid: true
         reason: ''
-        change: -0.00741776985125242
+        change: -0.0250335307773204
       markov_505/2:
-        fuel_l_per_100km: 14.62488139592181
+        fuel_l_per_100km: 14.282284804576934
         valid: true
         reason: ''
-        change: -0.13065944294957477
+        change: -0.1510242653026903
       markov_506/2:
-        fuel_l_per_100km: 14.20435589179589
+        fuel_l_per_100km: 13.79789387423467
         valid: true
         reason: ''
-        change: -0.2524548712153599
+        change: -0.2738461052550084
   - step: 17000000
-    valid: false
-    worst_change: -0.010084236034657912
-    mean_change: -0.07968730372579005
+    valid: true
+    worst_change: -0.006226115779191743
+    mean_change: -0.09479129726859477
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.889293369294798
-        valid: false
-        reason: engine stalled
-        change: -0.01579357992963515
+        fuel_l_per_100km: 10.961515623516377
+        valid: true
+        reason: ''
+        change: -0.09259585786414748
       markov_501:
-        fuel_l_per_100km: 10.462633267613437
-        valid: false
-        reason: engine stalled
-        change: -0.08681053299758101
+        fuel_l_per_100km: 10.732267227885744
+        valid: true
+        reason: ''
+        change: -0.06327660170429916
       markov_502:
-        fuel_l_per_100km: 10.694974666462377
+        fuel_l_per_100km: 10.531732535508201
         valid: true
         reason: ''
-        change: -0.05602059295878825
+        change: -0.07042896836761359
       markov_503:
-        fuel_l_per_100km: 10.988245993202861
+        fuel_l_per_100km: 11.041831978467949
         valid: true
         reason: ''
-        change: -0.011048898159917053
+        change: -0.006226115779191743
       markov_504:
-        fuel_l_per_100km: 10.578453436719178
+        fuel_l_per_100km: 10.546236228855237
         valid: true
         reason: ''
-        change: -0.010084236034657912
+        change: -0.013099073895999735
       markov_505/2:
-        fuel_l_per_100km: 14.656369379604048
+        fuel_l_per_100km: 14.329230778193885
         valid: true
         reason: ''
-        change: -0.12878771623031782
+        change: -0.14823367591255576
       markov_506/2:
-        fuel_l_per_100km: 14.264956878996452
+        fuel_l_per_100km: 13.877078480310493
         valid: true
         reason: ''
-        change: -0.2492655697696332
+        change: -0.26967878735635586
   - step: 18000000
     valid: true
-    worst_change: -0.013124286980782829
-    mean_change: -0.08626748654559223
+    worst_change: -0.01200335411822373
+    mean_change: -0.0977990491842016
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.269035377682904
+        fuel_l_per_100km: 10.967121046598379
         valid: true
         reason: ''
-        change: -0.06713909546893126
+        change: -0.0921318358896569
       markov_501:
-        fuel_l_per_100km: 10.890837516747903
+        fuel_l_per_100km: 10.740896562293454
         valid: true
         reason: ''
-        change: -0.049436422672440195
+        change: -0.06252342446040648
       markov_502:
-        fuel_l_per_100km: 10.631037087059322
+        fuel_l_per_100km: 10.499625925599185
         valid: true
         reason: ''
-        change: -0.0616639684855963
+        change: -0.07326282067014012
       markov_503:
-        fuel_l_per_100km: 10.949819223666465
+        fuel_l_per_100km: 10.97764102310875
         valid: true
         reason: ''
-        change: -0.014507338760599064
+        change: -0.01200335411822373
       markov_504:
-        fuel_l_per_100km: 10.545966796391301
+        fuel_l_per_100km: 10.484244709638373
         valid: true
         reason: ''
-        change: -0.013124286980782829
+        change: -0.018900147036986836
       markov_505/2:
-        fuel_l_per_100km: 14.51704538014115
+        fuel_l_per_100km: 14.269771580993092
         valid: true
         reason: ''
-        change: -0.13706949302047644
+        change: -0.15176808348940785
       markov_506/2:
-        fuel_l_per_100km: 14.043282914657226
+        fuel_l_per_100km: 13.794899769752664
         valid: true
         reason: ''
-        change: -0.2609318004303195
+        change: -0.2740036786245893
   - step: 19000000
-    valid: false
-    worst_change: -0.009234152683193608
-    mean_change: -0.07255672805015449
+    valid: true
+    worst_change: -0.008604350701976737
+    mean_change: -0.09663914660782158
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.96853178237273
-        valid: false
-        reason: engine stalled
-        change: -0.009234152683193608
+        fuel_l_per_100km: 10.961660348691716
+        valid: true
+        reason: ''
+        change: -0.09258387738370255
       markov_501:
-        fuel_l_per_100km: 10.911912592230122
+        fuel_l_per_100km: 10.716861232011315
         valid: true
         reason: ''
-        change: -0.04759696825839543
+        change: -0.06462125297911359
       markov_502:
-        fuel_l_per_100km: 10.63982632739566
+        fuel_l_per_100km: 10.499764429189408
         valid: true
         reason: ''
-        change: -0.06088819648614907
+        change: -0.07325059581304127
       markov_503:
-        fuel_l_per_100km: 10.969265398251745
+        fuel_l_per_100km: 11.015407385469807
         valid: true
         reason: ''
-        change: -0.01275716718684805
+        change: -0.008604350701976737
       markov_504:
-        fuel_l_per_100km: 10.571884638757554
+        fuel_l_per_100km: 10.506822488797134
         valid: true
         reason: ''
-        change: -0.010698934269273486
+        change: -0.016787352417406143
       markov_505/2:
-        fuel_l_per_100km: 14.800010736229568
+        fuel_l_per_100km: 14.309354835281134
         valid: true
         reason: ''
-        change: -0.12024930462862571
+        change: -0.14941515306891018
       markov_506/2:
-        fuel_l_per_100km: 14.31803135136821
+        fuel_l_per_100km: 13.847955959095362
         valid: true
         reason: ''
-        change: -0.24647237283859613
+        change: -0.2712114438906006
   - step: 20000000
-    valid: false
-    worst_change: 0.03197024827656669
-    mean_change: -0.07159297619685544
+    valid: true
+    worst_change: -0.007972526074888187
+    mean_change: -0.09620295154438153
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.202816267935914
+        fuel_l_per_100km: 10.95634565005239
         valid: true
         reason: ''
-        change: -0.07262077305228098
+        change: -0.09302383292681937
       markov_501:
-        fuel_l_per_100km: 11.823533495461467
-        valid: false
-        reason: engine stalled
-        change: 0.03197024827656669
+        fuel_l_per_100km: 10.742557544668019
+        valid: true
+        reason: ''
+        change: -0.06237845219859306
       markov_502:
-        fuel_l_per_100km: 10.61743779218431
+        fuel_l_per_100km: 10.511691122598487
         valid: true
         reason: ''
-        change: -0.06286429431269236
+        change: -0.07219790019445615
       markov_503:
-        fuel_l_per_100km: 10.957428769161144
+        fuel_l_per_100km: 11.02242759548231
         valid: true
         reason: ''
-        change: -0.013822473459429108
+        change: -0.007972526074888187
       markov_504:
-        fuel_l_per_100km: 10.547152577948022
+        fuel_l_per_100km: 10.51875290089905
         valid: true
         reason: ''
-        change: -0.01301332332596894
+        change: -0.015670922394724784
       markov_505/2:
-        fuel_l_per_100km: 14.763155056768989
+        fuel_l_per_100km: 14.28076189701429
         valid: true
         reason: ''
-        change: -0.12244010098760794
+        change: -0.15111479084426593
       markov_506/2:
-        fuel_l_per_100km: 14.282161700156516
+        fuel_l_per_100km: 13.850791104941766
         valid: true
         reason: ''
-        change: -0.2483601165165754
+        change: -0.27106223617692327
   - step: final
-    valid: false
-    worst_change: 0.03198691663858799
-    mean_change: -0.0716211852284764
+    valid: true
+    worst_change: -0.008017000300759691
+    mean_change: -0.09625759648293783
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.203015787625842
+        fuel_l_per_100km: 10.956558036082315
         valid: true
         reason: ''
-        change: -0.072604256632536
+        change: -0.09300625141985397
       markov_501:
-        fuel_l_per_100km: 11.82372446892897
-        valid: false
-        reason: engine stalled
-        change: 0.03198691663858799
+        fuel_l_per_100km: 10.742606917813982
+        valid: true
+        reason: ''
+        change: -0.06237414285928122
       markov_502:
-        fuel_l_per_100km: 10.61746994045744
+        fuel_l_per_100km: 10.507770279118136
         valid: true
         reason: ''
-        change: -0.06286145678303445
+        change: -0.07254396884997993
       markov_503:
-        fuel_l_per_100km: 10.955024562912286
+        fuel_l_per_100km: 11.021933441895419
         valid: true
         reason: ''
-        change: -0.01403885398279281
+        change: -0.008017000300759691
       markov_504:
-        fuel_l_per_100km: 10.547232261465648
+        fuel_l_per_100km: 10.518553329192283
         valid: true
         reason: ''
-        change: -0.013005866662223253
+        change: -0.015689598014913653
       markov_505/2:
-        fuel_l_per_100km: 14.762972106330565
+        fuel_l_per_100km: 14.280846280091476
         valid: true
         reason: ''
-        change: -0.1224509760321123
+        change: -0.1511097748971727
       markov_506/2:
-        fuel_l_per_100km: 14.281901635931902
+        fuel_l_per_100km: 13.850787250298891
         valid: true
         reason: ''
-        change: -0.24837380314522395
+        change: -0.2710624390386036
