@@ -1,7 +1,7 @@
 # An experiment of docs/agents.md ("What was tried"); the default is configs/ppo/hmvariator.yaml.
 # Train: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml --run runs/mid_lug --seed 0
 # Then:  hmv-gym evaluate --agent runs/mid_lug
-# The default with a throttle residual of +-0.5, between the default's 0.3 and wide_throttle's 0.7, and the lug guard
+# experiments/oil_cost.yaml (the default then) with a throttle residual of +-0.5, between its 0.3 and wide_throttle's 0.7, and the lug guard
 # (hmv_gym.rl.residual): below 1000 rpm valve 17 is at least as open as the passive driver opens it, so
 # that the agent cannot lug the engine in a launch (a wide_throttle agent stalled so on WLTC 3a).
 HMVariator-v0:
@@ -55,7 +55,7 @@ HMVariator-v0:
   # while the car and the trace stand still (agents without it raced the idling engine at every stop,
   # or shut valve 17 against the held wheels and stalled).
   residual:
-    throttle_scale: 0.5  # the experiment: 0.3 in the default
+    throttle_scale: 0.5  # the experiment: 0.3 in experiments/oil_cost.yaml
     valve_scale: 0.5
     lug_guard_rpm: 1000  # the experiment: valve 17 no more shut than passive below 1000 rpm
     stall_guard_rpm: 700  # 600 was too late in a lugged launch: the engine went 850 -> 690 rpm in 0.2 s

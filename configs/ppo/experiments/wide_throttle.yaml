@@ -1,9 +1,9 @@
 # An experiment of docs/agents.md ("What was tried"); the default is configs/ppo/hmvariator.yaml.
 # Train: python agents/train_ppo.py --config configs/ppo/experiments/wide_throttle.yaml --run runs/wide_throttle --seed 0
 # Then:  hmv-gym evaluate --agent runs/wide_throttle
-# The default with a wider throttle residual, +-0.7 against +-0.3: the oracle's HWFET replay pulses at
+# experiments/oil_cost.yaml (the default then) with a wider throttle residual, +-0.7 against +-0.3: the oracle's HWFET replay pulses at
 # 0.7-0.8 throttle and glides at 0 where the passive driver cruises at 0.23-0.42 (median 0.32), out of
-# reach of +-0.3; every guard, cost and the selection as in the default.
+# reach of +-0.3; every guard, cost and the selection as there.
 HMVariator-v0:
   policy: MlpPolicy
   n_envs: 64
@@ -55,7 +55,7 @@ HMVariator-v0:
   # while the car and the trace stand still (agents without it raced the idling engine at every stop,
   # or shut valve 17 against the held wheels and stalled).
   residual:
-    throttle_scale: 0.7  # the experiment: 0.3 in the default
+    throttle_scale: 0.7  # the experiment: 0.3 in experiments/oil_cost.yaml
     valve_scale: 0.5
     stall_guard_rpm: 700  # 600 was too late in a lugged launch: the engine went 850 -> 690 rpm in 0.2 s
     catch_up_kmh: 2.0
