@@ -1,6 +1,8 @@
 """Figures of docs/agents.md: PPO against the passive baseline on every evaluation cycle.
 
-Usage:  python scripts/make_agent_figures.py [--agent agents/pretrained/ppo_hmvariator_seed1] [--out-dir docs/img]
+Usage:  python scripts/make_agent_figures.py [--agent RUN] [--out-dir docs/img]
+
+``--agent`` defaults to the committed ``ppo`` agent (``hmv_gym.leaderboard.PPO_AGENT``).
 
 One PNG per protocol cycle: speed trace, throttle and valve 17, engine operating points on the
 BSFC map, cumulative fuel. Also prints where each agent's fuel energy went.
@@ -17,7 +19,7 @@ import gymnasium as gym
 import hmv_gym  # noqa: F401
 from hmv_gym.baselines import PassiveDriver
 from hmv_gym.evaluation import run_episode
-from hmv_gym.leaderboard import PROTOCOL_CYCLES
+from hmv_gym.leaderboard import PPO_AGENT, PROTOCOL_CYCLES
 from hmv_gym.plots import episode_figure
 from hmv_gym.rl.policy import load_policy
 
@@ -26,7 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--agent", default=str(ROOT / "agents" / "pretrained" / "ppo_hmvariator_seed1"))
+    parser.add_argument("--agent", default=str(ROOT / PPO_AGENT), help="a PPO run folder (default: the ppo agent)")
     parser.add_argument("--out-dir", type=Path, default=ROOT / "docs" / "img")
     parser.add_argument("--cycle", action="append")
     args = parser.parse_args(argv)
