@@ -356,7 +356,7 @@ def test_a_row_over_training_seeds_reports_mean_std_worst_and_each_seed(
     for run in (smoke_run, second_run):
         (sweep / run.name).symlink_to(run)
     assert _agent(f"tiny={sweep}", whole_row=True).source == (str(sweep / "ppo"), str(sweep / "ppo4"))
-    assert _agent("ppo").source == "agents/pretrained/ppo_hmvariator_seed1"  # evaluate: the committed agent
+    assert _agent("ppo").source == "agents/pretrained/ppo_hmvariator_seed2"  # evaluate: the committed agent
 
 
 def _sweep_module():
