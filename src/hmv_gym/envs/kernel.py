@@ -184,7 +184,7 @@ def trace_range(
     elif t0 > table[off + n - 1, 0]:
         j = n
     else:
-        j = trace_seek(table, off, n, t0, k0) + 1  # the first point at or after t0
+        j = k0 + 1  # the first point at or after t0: trace_near's interval of t0 ends there
     while j < n and table[off + j, 0] <= t1:
         lo = min(lo, table[off + j, 1])
         hi = max(hi, table[off + j, 1])
