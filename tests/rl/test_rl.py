@@ -240,10 +240,28 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
     assert v_lug[1] == v_free[1] < v_pass[1]  # above: the agent shuts it
     (_, v_open) = lug.combine(lugged, np.array([[0.0, 1.0]] * 2))
     assert v_open[0] > v_pass[0]  # opening further is allowed
+    # the held-carrier lug guard reads K w8 (output_speed), not the engine: a fast engine over slow wheels
+    creep = lugged.copy()
+    creep[:, spec.Obs.engine_speed] = 1970.0 * np.pi / 30.0 / w_max  # valve 17 slipping, the engine fast
+    creep[:, spec.Obs.output_speed] = np.array([300.0, 1500.0]) * np.pi / 30.0 / w_max  # env 0: wheels nearly still
+    held_lug = Residual(0.3, 0.5, lug_guard_rpm=1000.0, lug_guard_held_rpm=1000.0).bind(DriveBatch(2))
+    held_lug.reset()
+    free2.reset()
+    (_, v_pass) = free2.combine(creep, np.zeros((2, 2)))
+    (_, v_held), (_, v_free), (_, v_eng) = (
+        held_lug.combine(creep, np.array([[0.0, -1.0]] * 2)),
+        free2.combine(creep, np.array([[0.0, -1.0]] * 2)),
+        lug.combine(creep, np.array([[0.0, -1.0]] * 2)),
+    )
+    assert v_eng[0] == v_free[0] < v_pass[0]  # the engine-speed guard does not see it
+    assert v_held[0] == v_pass[0]  # the held-carrier guard keeps the passive opening
+    assert v_held[1] == v_free[1] < v_pass[1]  # wheels fast enough: the agent shuts it
     with pytest.raises(ValueError, match=r"residual.stall_guard_rpm = 5000.0: expected null or a number"):
         Residual(0.3, 0.5, stall_guard_rpm=5000.0)
     with pytest.raises(ValueError, match=r"residual.lug_guard_rpm = 50.0: expected null or a number in \[100, 3000\]"):
         Residual(0.3, 0.5, lug_guard_rpm=50.0)
+    with pytest.raises(ValueError, match=r"residual.lug_guard_held_rpm = 'x': expected null or a number"):
+        Residual(0.3, 0.5, lug_guard_held_rpm="x")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="residual has unknown key"):
         ppo_config({"residual": {"throttle_scale": 0.3, "guard": 1}})
 

@@ -18,6 +18,11 @@ a mistake would end or spoil the episode, from the observation alone:
   opens it: the agent may open it further, never shut it further, so that it cannot lug the engine
   in a launch faster than the stall guard can act (a wide-throttle agent shut the valve at 840 rpm
   and the engine fell to 341 rpm in one 0.1 s step; experiments/wide_throttle.yaml);
+* ``lug_guard_held_rpm``: the same, below this *held-carrier* engine speed, ``K w8`` (the
+  ``output_speed`` observation: the speed the engine turns at once valve 17 is shut). The engine's
+  own speed does not show the danger while the valve slips: a wide-throttle agent shut valve 17
+  at 1970 rpm with the car creeping at 0.22 m/s against its brakes and stalled, the engine locked to
+  the nearly standing wheels (experiments/wide_lug.yaml, US06's last stop);
 * ``catch_up_kmh``: this far behind the trace's speed now, the throttle goes to its stop, the
   one case the regulations (and the leaderboard's gate) do not count as outside the band;
 * ``hold_at_rest``: while the car and the trace stand still, the passive driver's controls pass
@@ -61,13 +66,13 @@ REST_M_S = 0.1
 @jit
 def _combine(
     passive: np.ndarray, agent: np.ndarray, obs: np.ndarray, throttle_scale: float, valve_scale: float,
-    w_max: float, guard_rpm: float, lug_rpm: float, catch_up_m_s: float, hold_at_rest: bool,
+    w_max: float, guard_rpm: float, lug_rpm: float, lug_held_rpm: float, catch_up_m_s: float, hold_at_rest: bool,
     throttle: np.ndarray, valve: np.ndarray, departure: np.ndarray,
 ) -> None:  # fmt: skip
     """:meth:`Residual.combine` for a batch, in one compiled call: writes ``throttle``, ``valve`` and ``departure``.
 
     ``passive``: the passive driver's actions (n, 2); ``agent``: the agent's, clipped to the box;
-    ``guard_rpm`` = ``lug_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the guards off.
+    ``guard_rpm`` = ``lug_rpm`` = ``lug_held_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the guards off.
     """
     for i in range(passive.shape[0]):
         u = action_to_control(passive[i, 0])[0]
@@ -80,7 +85,8 @@ def _combine(
             valve[i] = v
         departure[i] = abs(throttle[i] - u) / throttle_scale + abs(valve[i] - v) / valve_scale
         rpm = obs[i, Obs.engine_speed] * w_max * RAD_S_TO_RPM
-        if rpm < lug_rpm:
+        held_rpm = obs[i, Obs.output_speed] * w_max * RAD_S_TO_RPM  # K w8: the engine with valve 17 shut
+        if rpm < lug_rpm or held_rpm < lug_held_rpm:
             valve[i] = max(valve[i], v)
         if rpm < guard_rpm:
             valve[i] = 1.0
@@ -96,6 +102,7 @@ class Residual:
     valve_scale: float = 1.0
     stall_guard_rpm: float | None = None
     lug_guard_rpm: float | None = None
+    lug_guard_held_rpm: float | None = None
     catch_up_kmh: float | None = None
     departure_cost_g_per_s: float = 0.0
     hold_at_rest: bool = False
@@ -107,7 +114,7 @@ class Residual:
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 < value <= 1.0:
                 raise ValueError(f"residual.{name} = {value!r}: expected a number in (0, 1]")
         for name, lo, hi in (("stall_guard_rpm", 100.0, 2000.0), ("lug_guard_rpm", 100.0, 3000.0),
-                             ("catch_up_kmh", 0.5, 20.0)):  # fmt: skip
+                             ("lug_guard_held_rpm", 100.0, 3000.0), ("catch_up_kmh", 0.5, 20.0)):  # fmt: skip
             value = getattr(self, name)
             if value is not None and (
                 isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi
@@ -147,7 +154,8 @@ class Residual:
         self.departure = np.empty(passive.shape[0])
         guard = -math.inf if self.stall_guard_rpm is None else float(self.stall_guard_rpm)
         lug = -math.inf if self.lug_guard_rpm is None else float(self.lug_guard_rpm)
+        lug_held = -math.inf if self.lug_guard_held_rpm is None else float(self.lug_guard_held_rpm)
         catch_up = math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S
         _combine(passive, a, o, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard, lug,
-                 catch_up, self.hold_at_rest, throttle, valve, self.departure)  # fmt: skip
+                 lug_held, catch_up, self.hold_at_rest, throttle, valve, self.departure)  # fmt: skip
         return throttle, valve
