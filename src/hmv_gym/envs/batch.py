@@ -208,6 +208,15 @@ class DriveBatch:
         self.controls[:, 1] = valve
         self._kernel(active, *self._step_args)
 
+    def step_controls(self, active: np.ndarray) -> None:
+        """One control step of the ``active`` envs with the controls already written into ``self.controls``."""
+        self._kernel(active, *self._step_args)
+
+    @property
+    def episode_kernel_records(self) -> np.ndarray:
+        """The episode kernels' parameter records, one per design (``r_over_i``, the band, the weights)."""
+        return self._k_ep
+
     def step_all(self) -> None:
         """One control step of every env with the controls already written into ``self.controls``.
 

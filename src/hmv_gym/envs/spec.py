@@ -99,7 +99,8 @@ def action_to_control(a: float) -> tuple[float, int]:
 
 
 @jit
-def _map_actions(actions: np.ndarray, throttle: np.ndarray, valve: np.ndarray, clipped: np.ndarray) -> None:
+def map_actions(actions: np.ndarray, throttle: np.ndarray, valve: np.ndarray, clipped: np.ndarray) -> None:
+    """:func:`actions_to_controls` into given arrays (which may be strided views, e.g. columns of one array)."""
     for i in range(actions.shape[0]):
         throttle[i], c0 = action_to_control(actions[i, 0])
         valve[i], c1 = action_to_control(actions[i, 1])
@@ -115,7 +116,7 @@ def actions_to_controls(actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np
     arr = np.ascontiguousarray(actions, dtype=np.float64)
     n = arr.shape[0]
     throttle, valve, clipped = np.empty(n), np.empty(n), np.empty(n, dtype=np.int64)
-    _map_actions(arr, throttle, valve, clipped)
+    map_actions(arr, throttle, valve, clipped)
     return throttle, valve, clipped
 
 

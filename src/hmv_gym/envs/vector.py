@@ -13,6 +13,23 @@ from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
 from hmv_gym.envs.hmvariator import ENV_ID, HMVariatorEnv
 from hmv_gym.envs.spec import EpisodeParams
+from hmv_gym.physics.numerics import jit
+
+
+@jit
+def _outputs(
+    active: np.ndarray, rows: np.ndarray, episodes: np.ndarray, k_rec: np.ndarray, rewards: np.ndarray,
+    terminated: np.ndarray, fuel_g: np.ndarray, speed: np.ndarray, residual: np.ndarray,
+) -> None:  # fmt: skip
+    """A vector step's per-env outputs in one compiled pass: zero reward, fuel and residual for resetting envs."""
+    for i in range(rows.shape[0]):
+        r = rows[i]
+        on = active[i]
+        rewards[i] = episodes[i].reward if on else 0.0
+        terminated[i] = episodes[i].terminated and on
+        fuel_g[i] = r.book.fuel_kg * 1.0e3 if on else 0.0
+        residual[i] = r.book.residual_j if on else 0.0
+        speed[i] = r.state.w8 * k_rec[r.design].r_over_i
 
 
 class HMVariatorVectorEnv(VectorEnv):
@@ -56,6 +73,7 @@ class HMVariatorVectorEnv(VectorEnv):
         self.spec = None
         self._autoreset = np.zeros(self.num_envs, dtype=np.bool_)
         self._clipped = np.zeros(self.num_envs, dtype=np.int64)
+        self._clipped_now = np.zeros(self.num_envs, dtype=np.int64)  # this step's clipped entries per env
         self._started = False
 
     def reset(self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None):
@@ -81,32 +99,31 @@ class HMVariatorVectorEnv(VectorEnv):
         self._started = True
         return self.batch.obs.copy(), {}
 
-    def _actions(self, actions: Any) -> tuple[np.ndarray, np.ndarray]:
-        arr = spec.check_actions(f"{ENV_ID} vector env", actions, self.num_envs)
-        throttle, valve, clipped = spec.actions_to_controls(arr)
-        self._clipped += clipped
-        return throttle, valve
-
     def step(self, actions: Any):
         """Step every env; envs whose episode ended last step are reset instead."""
         if not self._started:
             raise RuntimeError(f"{ENV_ID} vector env: step() called before reset()")
-        throttle, valve = self._actions(actions)
+        arr = spec.check_actions(f"{ENV_ID} vector env", actions, self.num_envs)
         b = self.batch
-        resetting = self._autoreset.copy()
+        controls = b.controls
+        spec.map_actions(arr, controls[:, 0], controls[:, 1], self._clipped_now)
+        self._clipped += self._clipped_now
+        resetting = self._autoreset
         if resetting.any():
             b.reset(resetting)
             self._clipped[resetting] = 0
         active = ~resetting
-        b.step(throttle, valve, active)
-        rewards = np.where(active, b.reward, 0.0)
-        terminated = b.terminated & active
-        truncated = np.zeros(self.num_envs, dtype=np.bool_)
+        b.step_controls(active)
+        n = self.num_envs
+        rewards, terminated = np.empty(n), np.empty(n, dtype=np.bool_)
+        fuel_g, speed, residual = np.empty(n), np.empty(n), np.empty(n)
+        _outputs(active, b.pt.rows, b.episodes, b.episode_kernel_records, rewards, terminated, fuel_g, speed, residual)
+        truncated = np.zeros(n, dtype=np.bool_)
         infos: dict[str, Any] = {
-            "fuel_g": np.where(active, b.pt.book["fuel_kg"] * 1.0e3, 0.0),
-            "speed_mps": b.pt.speed_m_s.copy(),
-            "ref_speed_mps": np.array([b.ref_speed(i) for i in range(self.num_envs)]) if self.num_envs <= 64 else None,
-            "residual_j": np.where(active, b.pt.book["residual_j"], 0.0),
+            "fuel_g": fuel_g,
+            "speed_mps": speed,
+            "ref_speed_mps": np.array([b.ref_speed(i) for i in range(n)]) if n <= 64 else None,
+            "residual_j": residual,
             "clipped_actions": self._clipped.copy(),
         }
         if terminated.any():
