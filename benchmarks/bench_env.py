@@ -240,11 +240,11 @@ def physics_us(n_envs: int, calls: int) -> float:
     return (time.perf_counter() - start) / calls * 1.0e6
 
 
-def profile(cart_rate_1024: float) -> list[str]:
+def profile(ours_rate_1024: float, cart_rate_1024: float) -> list[str]:
     """Where one step of the single env goes, and the compiled step's cost per env-substep.
 
-    ``cart_rate_1024``: CartPole-v1's vector env rate at N = 1024 (env-steps/s), for the budget the
-    vector target leaves.
+    ``ours_rate_1024``, ``cart_rate_1024``: the vector envs' rates at N = 1024 (env-steps/s) in the
+    table above, for where a vector step's time goes and the budget the vector target leaves.
 
     Each piece is timed alone with one fixed action (throttle 0.6, valve 17 open: the engine revs in
     neutral and nothing ends the episode before the cycle does); the pieces take turns, five rounds,
@@ -292,12 +292,17 @@ def profile(cart_rate_1024: float) -> list[str]:
             f"| N = {n} | {us:,.1f} | {us * 1e3 / n:,.0f} | {us * 1e3 / n / b.n_sub:,.0f} | {phys * 1e3 / n:,.0f} |"
         )
     budget = 1.0e9 / (0.3 * cart_rate_1024)
+    whole = 1.0e9 / ours_rate_1024
+    kernel, physics = us * 1e3 / n, phys * 1e3 / n
+    verdict = "within it" if whole <= budget else f"{whole / budget:.2f} times it"
     lines += [
         "",
-        f"At N = 1 both columns are mostly the call's own overhead. At N = 1024 the physics alone takes "
-        f"{phys * 1e3 / n:,.0f} ns per env-step, while 0.3x CartPole-v1's vector env leaves {budget:,.0f} ns per "
-        "env-step for everything (physics, episode and the Python around them): the vector target needs a "
-        "cheaper substep or fewer of them, a physics change (docs/physics.md §6).",
+        f"At N = 1 both columns are mostly the call's own overhead. At N = 1024 (ns per env-step, the two cores "
+        f"sharing the envs): the vector env's step takes {whole:,.0f} in the table above, of which the physics "
+        f"({b.n_sub} substeps) takes {physics:,.0f}, the episode's pieces (brake, band, reward, J2951 metrics, "
+        f"observation) {kernel - physics:,.0f} and the Python around the compiled call {whole - kernel:,.0f}. "
+        f"0.3x CartPole-v1's vector env leaves {budget:,.0f}: the step is {verdict}. Each piece is timed in its "
+        "own run, so the three shares add up only roughly.",
     ]
     return lines
 
@@ -401,7 +406,7 @@ def main(argv: list[str] | None = None) -> int:
         f"| env share of PPO training wall time ({ppo_steps:,} steps of `configs/ppo/hmvariator.yaml`, "
         f"{ppo_wall:.1f} s wall, after a warm-up run) | {100 * share:.1f} % | <= 10 % |",
         "",
-        *profile(next(t for label, _, t in rows if "N = 1024" in label and t)),
+        *profile(*next((o, t) for label, o, t in rows if "N = 1024" in label and t)),
         "",
     ]
     text = "\n".join(lines)

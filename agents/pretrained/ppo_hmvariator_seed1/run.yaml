@@ -1,11 +1,11 @@
 env_id: HMVariator-v0
-package_version: 0.2.0
-results_hash: 706bc50e03f5104f
+package_version: 0.3.0
+results_hash: 2942f7ee8957ade0
 algorithm: PPO (stable-baselines3)
 seed: 1
-command: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml
-  --run /work/runs/mid_lug_seed1 --seed 1
-commit: 16d1991ea34bb8f91affe8cc0a581c45f47d0915
+command: python agents/train_ppo.py --config configs/ppo/experiments/wide_held.yaml
+  --run /work/runs/v3_wide_seed1 --seed 1
+commit: 07bd0fcbb432d79087eb2d1299de24c211e1298c
 status: complete
 timesteps_done: 20004864
 config:
@@ -49,9 +49,10 @@ config:
   eval_freq: 1000000
   checkpoint_freq: 1000000
   residual:
-    throttle_scale: 0.5
+    throttle_scale: 0.7
     valve_scale: 0.5
     lug_guard_rpm: 1000
+    lug_guard_held_rpm: 1000
     stall_guard_rpm: 700
     catch_up_kmh: 2.0
     departure_cost_g_per_s: 0.05
@@ -67,7 +68,7 @@ config:
   torch_threads: 1
 environment:
   dt: 0.1
-  substeps: 4
+  substeps: 2
   cycles:
   - wltc_3b#0
   - wltc_3b#1
@@ -285,8 +286,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -516,8 +518,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -731,8 +734,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -946,8 +950,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1161,8 +1166,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1376,8 +1382,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1591,8 +1598,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1806,8 +1814,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2021,8 +2030,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2236,8 +2246,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2451,8 +2462,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2597,9 +2609,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 2490.57452750206
-env_time_s: 237.47902665357105
-env_share_of_wall_time: 0.09535110233852444
+wall_time_s: 3325.831607580185
+env_time_s: 278.6939628883338
+env_share_of_wall_time: 0.08379677499400112
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2613,492 +2625,492 @@ selection:
   - markov_506/2
   from_step: 10000000
   passive_l_per_100km:
-    markov_500: 12.080081095635187
-    markov_501: 11.457242604820498
-    markov_502: 11.329669468091968
-    markov_503: 11.111010415740152
-    markov_504: 10.68621575874767
-    markov_505/2: 16.822959975021053
-    markov_506/2: 19.001335631588358
-  chosen: 10000000
+    markov_500: 12.0655769301936
+    markov_501: 11.44666265157539
+    markov_502: 11.323553538858006
+    markov_503: 11.10591150614626
+    markov_504: 10.679954749492195
+    markov_505/2: 16.825019117930324
+    markov_506/2: 18.969974772061345
+  chosen: 15000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: -0.008584727490293154
-    mean_change: -0.09446263705138565
+    worst_change: -0.010802404715079206
+    mean_change: -0.05285502400869024
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.164293711534592
+        fuel_l_per_100km: 11.819685820912452
         valid: true
         reason: ''
-        change: -0.07580970498877615
+        change: -0.020379556709453017
       markov_501:
-        fuel_l_per_100km: 10.789401615328424
+        fuel_l_per_100km: 11.201026050650638
         valid: true
         reason: ''
-        change: -0.05828985319828073
+        change: -0.02145923300106567
       markov_502:
-        fuel_l_per_100km: 10.703556093786219
+        fuel_l_per_100km: 11.201231930718395
         valid: true
         reason: ''
-        change: -0.055263163331382925
+        change: -0.010802404715079206
       markov_503:
-        fuel_l_per_100km: 10.808862309685793
+        fuel_l_per_100km: 10.858820144366826
         valid: true
         reason: ''
-        change: -0.02719357598894223
+        change: -0.022248634129912515
       markov_504:
-        fuel_l_per_100km: 10.594477508556345
+        fuel_l_per_100km: 10.46992112105829
         valid: true
         reason: ''
-        change: -0.008584727490293154
+        change: -0.01966615340237199
       markov_505/2:
-        fuel_l_per_100km: 14.132609332847407
+        fuel_l_per_100km: 15.354947505496161
         valid: true
         reason: ''
-        change: -0.1599213602224765
+        change: -0.08737414217066275
       markov_506/2:
-        fuel_l_per_100km: 13.75362135344838
+        fuel_l_per_100km: 15.40257533290698
         valid: true
         reason: ''
-        change: -0.2761760741395478
+        change: -0.18805504393228656
   - step: 11000000
     valid: true
-    worst_change: -0.00450663940405982
-    mean_change: -0.09136904595979209
+    worst_change: -0.011543268416496888
+    mean_change: -0.053927976800298295
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.208092275270518
+        fuel_l_per_100km: 11.816033227495
         valid: true
         reason: ''
-        change: -0.07218402041023864
+        change: -0.02068228516069781
       markov_501:
-        fuel_l_per_100km: 10.80382738112452
+        fuel_l_per_100km: 11.195945678955665
         valid: true
         reason: ''
-        change: -0.05703075741985786
+        change: -0.021903062949550578
       markov_502:
-        fuel_l_per_100km: 10.726001452367292
+        fuel_l_per_100km: 11.192842720930395
         valid: true
         reason: ''
-        change: -0.053282050056694175
+        change: -0.011543268416496888
       markov_503:
-        fuel_l_per_100km: 10.85377344982825
+        fuel_l_per_100km: 10.871377814141457
         valid: true
         reason: ''
-        change: -0.023151536744803525
+        change: -0.021117914713709607
       markov_504:
-        fuel_l_per_100km: 10.638056837729012
+        fuel_l_per_100km: 10.467806959505877
         valid: true
         reason: ''
-        change: -0.00450663940405982
+        change: -0.0198641094426365
       markov_505/2:
-        fuel_l_per_100km: 14.222353076345069
+        fuel_l_per_100km: 15.329894447755187
         valid: true
         reason: ''
-        change: -0.1545867613391103
+        change: -0.0888631780858895
       markov_506/2:
-        fuel_l_per_100km: 13.778978973992086
+        fuel_l_per_100km: 15.298866956958921
         valid: true
         reason: ''
-        change: -0.27484155634378027
+        change: -0.19352201883310716
   - step: 12000000
-    valid: true
-    worst_change: -0.004885162141990418
-    mean_change: -0.09235596776285297
+    valid: false
+    worst_change: -0.011849374944752245
+    mean_change: -0.031109296130696715
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.177721788725515
+        fuel_l_per_100km: 11.803186607769275
         valid: true
         reason: ''
-        change: -0.07469811665715675
+        change: -0.021747018310223076
       markov_501:
-        fuel_l_per_100km: 10.796492934556774
+        fuel_l_per_100km: 11.196697599593474
         valid: true
         reason: ''
-        change: -0.05767091551205539
+        change: -0.02183737387836049
       markov_502:
-        fuel_l_per_100km: 10.72451673247421
+        fuel_l_per_100km: 11.1893765072691
         valid: true
         reason: ''
-        change: -0.053413097118328534
+        change: -0.011849374944752245
       markov_503:
-        fuel_l_per_100km: 10.844059772792026
+        fuel_l_per_100km: 10.8718838019883
         valid: true
         reason: ''
-        change: -0.024025775600926225
+        change: -0.021072354486927347
       markov_504:
-        fuel_l_per_100km: 10.634011862081895
+        fuel_l_per_100km: 10.468959919622534
         valid: true
         reason: ''
-        change: -0.004885162141990418
+        change: -0.01975615391813268
       markov_505/2:
-        fuel_l_per_100km: 14.195003957299718
+        fuel_l_per_100km: 15.384589283291678
         valid: true
         reason: ''
-        change: -0.15621246330154492
+        change: -0.0856123743184094
       markov_506/2:
-        fuel_l_per_100km: 13.76482891374414
-        valid: true
-        reason: ''
-        change: -0.2755862440079686
+        fuel_l_per_100km: 18.289134352091114
+        valid: false
+        reason: oil over its limit
+        change: -0.035890423058071774
   - step: 13000000
-    valid: true
-    worst_change: 4.9117151399435954e-05
-    mean_change: -0.09055779971222877
+    valid: false
+    worst_change: -0.013191749143810827
+    mean_change: -0.031168929899799486
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.159396226625397
+        fuel_l_per_100km: 11.807912542315488
         valid: true
         reason: ''
-        change: -0.07621512320330814
+        change: -0.02135533090285291
       markov_501:
-        fuel_l_per_100km: 10.78458275401263
+        fuel_l_per_100km: 11.193937060991187
         valid: true
         reason: ''
-        change: -0.058710448404475146
+        change: -0.022078539245622086
       markov_502:
-        fuel_l_per_100km: 10.744629595760037
+        fuel_l_per_100km: 11.17417606115688
         valid: true
         reason: ''
-        change: -0.05163785880776073
+        change: -0.013191749143810827
       markov_503:
-        fuel_l_per_100km: 10.87723952383958
+        fuel_l_per_100km: 10.877813318091986
         valid: true
         reason: ''
-        change: -0.021039570943917618
+        change: -0.02053844818842998
       markov_504:
-        fuel_l_per_100km: 10.686740635224979
+        fuel_l_per_100km: 10.472058365462287
         valid: true
         reason: ''
-        change: 4.9117151399435954e-05
+        change: -0.019466036037258827
       markov_505/2:
-        fuel_l_per_100km: 14.295551637098013
+        fuel_l_per_100km: 15.398582987298054
         valid: true
         reason: ''
-        change: -0.1502356506628898
+        change: -0.08478065437156768
       markov_506/2:
-        fuel_l_per_100km: 13.754780644409701
-        valid: true
-        reason: ''
-        change: -0.2761150631146494
+        fuel_l_per_100km: 18.27241557550708
+        valid: false
+        reason: oil over its limit
+        change: -0.03677175140905409
   - step: 14000000
     valid: true
-    worst_change: 0.007482593891847467
-    mean_change: -0.08531327592901523
+    worst_change: -0.01311015786471259
+    mean_change: -0.053444199633336034
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.131859411899846
+        fuel_l_per_100km: 11.809874229972701
         valid: true
         reason: ''
-        change: -0.0784946455432286
+        change: -0.021192745419492898
       markov_501:
-        fuel_l_per_100km: 10.774522161082404
+        fuel_l_per_100km: 11.188922184728307
         valid: true
         reason: ''
-        change: -0.05958854737446584
+        change: -0.022516647401294
       markov_502:
-        fuel_l_per_100km: 10.796494944629215
+        fuel_l_per_100km: 11.175099964374052
         valid: true
         reason: ''
-        change: -0.047060024563324254
+        change: -0.01311015786471259
       markov_503:
-        fuel_l_per_100km: 10.916383894162916
+        fuel_l_per_100km: 10.880864334911648
         valid: true
         reason: ''
-        change: -0.017516545687107143
+        change: -0.020263728115433532
       markov_504:
-        fuel_l_per_100km: 10.766176371511039
+        fuel_l_per_100km: 10.471688986388951
         valid: true
         reason: ''
-        change: 0.007482593891847467
+        change: -0.019500622239354115
       markov_505/2:
-        fuel_l_per_100km: 14.587032087311693
+        fuel_l_per_100km: 15.354372778620988
         valid: true
         reason: ''
-        change: -0.1329093031802545
+        change: -0.08740830123289889
       markov_506/2:
-        fuel_l_per_100km: 13.887953482616123
+        fuel_l_per_100km: 15.363456376137929
         valid: true
         reason: ''
-        change: -0.2691064590465737
+        change: -0.19011719516016623
   - step: 15000000
     valid: true
-    worst_change: 0.00593908869109816
-    mean_change: -0.08784377939064061
+    worst_change: -0.014015590379787723
+    mean_change: -0.0524921173847313
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.138311512322135
+        fuel_l_per_100km: 11.823750697520763
         valid: true
         reason: ''
-        change: -0.07796053485546017
+        change: -0.020042658057044638
       markov_501:
-        fuel_l_per_100km: 10.755395782850966
+        fuel_l_per_100km: 11.189271369828571
         valid: true
         reason: ''
-        change: -0.06125791747433529
+        change: -0.022486141994531028
       markov_502:
-        fuel_l_per_100km: 10.740046882106153
+        fuel_l_per_100km: 11.164847250813777
         valid: true
         reason: ''
-        change: -0.05204234665860141
+        change: -0.014015590379787723
       markov_503:
-        fuel_l_per_100km: 10.90233315696381
+        fuel_l_per_100km: 10.893864463327628
         valid: true
         reason: ''
-        change: -0.018781123495368535
+        change: -0.019093168777842395
       markov_504:
-        fuel_l_per_100km: 10.749682141911082
+        fuel_l_per_100km: 10.484792760601525
         valid: true
         reason: ''
-        change: 0.00593908869109816
+        change: -0.018273671889850407
       markov_505/2:
-        fuel_l_per_100km: 14.512951443077657
+        fuel_l_per_100km: 15.413387331032318
         valid: true
         reason: ''
-        change: -0.13731284716680814
+        change: -0.08390075381213913
       markov_506/2:
-        fuel_l_per_100km: 13.804645627945273
+        fuel_l_per_100km: 15.372644642353825
         valid: true
         reason: ''
-        change: -0.27349077477500894
+        change: -0.18963283678192377
   - step: 16000000
-    valid: true
-    worst_change: 0.011644288309469175
-    mean_change: -0.08489594652704402
+    valid: false
+    worst_change: -0.01155015134219295
+    mean_change: -0.025730415787303205
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.135412698321568
+        fuel_l_per_100km: 11.825466239300097
         valid: true
         reason: ''
-        change: -0.07820050129091838
+        change: -0.01990047324572075
       markov_501:
-        fuel_l_per_100km: 10.767831053349566
+        fuel_l_per_100km: 11.213167489358213
         valid: true
         reason: ''
-        change: -0.06017255418689227
+        change: -0.02039853617814469
       markov_502:
-        fuel_l_per_100km: 10.738104057360912
+        fuel_l_per_100km: 11.192764781752771
         valid: true
         reason: ''
-        change: -0.05221382780822481
+        change: -0.01155015134219295
       markov_503:
-        fuel_l_per_100km: 10.916852792643546
+        fuel_l_per_100km: 10.885562165763169
         valid: true
         reason: ''
-        change: -0.01747434444139817
+        change: -0.01984072538855952
       markov_504:
-        fuel_l_per_100km: 10.810649135979721
+        fuel_l_per_100km: 10.488257221966888
         valid: true
         reason: ''
-        change: 0.011644288309469175
+        change: -0.017949282747141027
       markov_505/2:
-        fuel_l_per_100km: 14.700413562634633
+        fuel_l_per_100km: 15.675390088495329
         valid: true
         reason: ''
-        change: -0.12616961673439187
+        change: -0.06832854223683127
       markov_506/2:
-        fuel_l_per_100km: 13.838956439225315
-        valid: true
-        reason: ''
-        change: -0.2716850695369518
+        fuel_l_per_100km: 18.54988089864214
+        valid: false
+        reason: oil over its limit
+        change: -0.02214519937253223
   - step: 17000000
-    valid: true
-    worst_change: 0.015282491212933236
-    mean_change: -0.07871559547040052
+    valid: false
+    worst_change: -0.010297520571711627
+    mean_change: -0.02509019962391425
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.140694231352459
+        fuel_l_per_100km: 11.8429224526317
         valid: true
         reason: ''
-        change: -0.07776329122675762
+        change: -0.01845369507401806
       markov_501:
-        fuel_l_per_100km: 10.792989402790361
+        fuel_l_per_100km: 11.230826971999242
         valid: true
         reason: ''
-        change: -0.05797670739298655
+        change: -0.01885577361244617
       markov_502:
-        fuel_l_per_100km: 10.757476804061413
+        fuel_l_per_100km: 11.206949013346737
         valid: true
         reason: ''
-        change: -0.050503915020825185
+        change: -0.010297520571711627
       markov_503:
-        fuel_l_per_100km: 10.951270044191817
+        fuel_l_per_100km: 10.908486798051099
         valid: true
         reason: ''
-        change: -0.01437676372997021
+        change: -0.017776542518450844
       markov_504:
-        fuel_l_per_100km: 10.84952775718024
+        fuel_l_per_100km: 10.504417981430787
         valid: true
         reason: ''
-        change: 0.015282491212933236
+        change: -0.016436096610779494
       markov_505/2:
-        fuel_l_per_100km: 15.053719725926976
+        fuel_l_per_100km: 15.628925684612753
         valid: true
         reason: ''
-        change: -0.10516818988579102
+        change: -0.07109016785858513
       markov_506/2:
-        fuel_l_per_100km: 14.051434643091454
-        valid: true
-        reason: ''
-        change: -0.2605027922494063
+        fuel_l_per_100km: 18.538946572007386
+        valid: false
+        reason: oil over its limit
+        change: -0.02272160112140842
   - step: 18000000
-    valid: true
-    worst_change: 0.014119121425155035
-    mean_change: -0.0791038200457477
+    valid: false
+    worst_change: -0.01147857170722455
+    mean_change: -0.02539442324735511
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.152657951783846
+        fuel_l_per_100km: 11.83937576127123
         valid: true
         reason: ''
-        change: -0.07677292366741151
+        change: -0.018747646319034472
       markov_501:
-        fuel_l_per_100km: 10.814031219416412
+        fuel_l_per_100km: 11.223411685735549
         valid: true
         reason: ''
-        change: -0.05614015584635201
+        change: -0.019503585685659797
       markov_502:
-        fuel_l_per_100km: 10.744157431293324
+        fuel_l_per_100km: 11.193575317581628
         valid: true
         reason: ''
-        change: -0.05167953385115387
+        change: -0.01147857170722455
       markov_503:
-        fuel_l_per_100km: 10.944216048178552
+        fuel_l_per_100km: 10.901564936894973
         valid: true
         reason: ''
-        change: -0.015011629124684678
+        change: -0.0183998016856336
       markov_504:
-        fuel_l_per_100km: 10.837095736620833
+        fuel_l_per_100km: 10.504328919545223
         valid: true
         reason: ''
-        change: 0.014119121425155035
+        change: -0.01644443577397392
       markov_505/2:
-        fuel_l_per_100km: 15.08321357130751
+        fuel_l_per_100km: 15.625052169301238
         valid: true
         reason: ''
-        change: -0.10341499987497682
+        change: -0.07132039138964708
       markov_506/2:
-        fuel_l_per_100km: 13.969276152554682
-        valid: true
-        reason: ''
-        change: -0.2648266193808101
+        fuel_l_per_100km: 18.555167246378
+        valid: false
+        reason: oil over its limit
+        change: -0.02186653017031237
   - step: 19000000
-    valid: true
-    worst_change: 0.01216313279539083
-    mean_change: -0.07918037183759895
+    valid: false
+    worst_change: -0.009864938769305387
+    mean_change: -0.02481425719911731
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.139900477687906
+        fuel_l_per_100km: 11.852977407022932
         valid: true
         reason: ''
-        change: -0.07782899887046202
+        change: -0.017620336300591455
       markov_501:
-        fuel_l_per_100km: 10.805659890445867
+        fuel_l_per_100km: 11.246740967700337
         valid: true
         reason: ''
-        change: -0.05687081410849115
+        change: -0.017465499767090553
       markov_502:
-        fuel_l_per_100km: 10.721880034137884
+        fuel_l_per_100km: 11.21184737654622
         valid: true
         reason: ''
-        change: -0.05364582220741887
+        change: -0.009864938769305387
       markov_503:
-        fuel_l_per_100km: 10.9506498236376
+        fuel_l_per_100km: 10.91177334619357
         valid: true
         reason: ''
-        change: -0.014432584085726452
+        change: -0.017480614701931407
       markov_504:
-        fuel_l_per_100km: 10.816193620101517
+        fuel_l_per_100km: 10.501917498672931
         valid: true
         reason: ''
-        change: 0.01216313279539083
+        change: -0.016670225201818267
       markov_505/2:
-        fuel_l_per_100km: 15.073043912571608
+        fuel_l_per_100km: 15.619071626336478
         valid: true
         reason: ''
-        change: -0.10401951054081704
+        change: -0.07167584673402694
       markov_506/2:
-        fuel_l_per_100km: 14.068056753154838
-        valid: true
-        reason: ''
-        change: -0.2596280058456679
+        fuel_l_per_100km: 18.53513858105019
+        valid: false
+        reason: oil over its limit
+        change: -0.02292233891905715
   - step: 20000000
-    valid: true
-    worst_change: 0.00845530631027902
-    mean_change: -0.08375706339020458
+    valid: false
+    worst_change: -0.01082753441024209
+    mean_change: -0.024848516253818058
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.164445784042497
+        fuel_l_per_100km: 11.844990119557059
         valid: true
         reason: ''
-        change: -0.0757971162895198
+        change: -0.01828232598513646
       markov_501:
-        fuel_l_per_100km: 10.805102708438683
+        fuel_l_per_100km: 11.23461211012083
         valid: true
         reason: ''
-        change: -0.056919445531111945
+        change: -0.018525097481175146
       markov_502:
-        fuel_l_per_100km: 10.734388085126623
+        fuel_l_per_100km: 11.200947373269802
         valid: true
         reason: ''
-        change: -0.052541813743273824
+        change: -0.01082753441024209
       markov_503:
-        fuel_l_per_100km: 10.907923664574177
+        fuel_l_per_100km: 10.90630039013211
         valid: true
         reason: ''
-        change: -0.018277973250594437
+        change: -0.017973411358777835
       markov_504:
-        fuel_l_per_100km: 10.776570986285613
+        fuel_l_per_100km: 10.501929113159662
         valid: true
         reason: ''
-        change: 0.00845530631027902
+        change: -0.016669137698453018
       markov_505/2:
-        fuel_l_per_100km: 14.773285695408202
+        fuel_l_per_100km: 15.65478645425256
         valid: true
         reason: ''
-        change: -0.12183790977665254
+        change: -0.06955312534715952
       markov_506/2:
-        fuel_l_per_100km: 13.882746500934077
-        valid: true
-        reason: ''
-        change: -0.26938049145055853
+        fuel_l_per_100km: 18.550567950850382
+        valid: false
+        reason: oil over its limit
+        change: -0.02210898149578233
   - step: final
-    valid: true
-    worst_change: 0.008373914518557068
-    mean_change: -0.08369760382866243
+    valid: false
+    worst_change: -0.011052570415075014
+    mean_change: -0.024864112488537055
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.164391785214168
+        fuel_l_per_100km: 11.844877891644595
         valid: true
         reason: ''
-        change: -0.07580158636119416
+        change: -0.018291627480880424
       markov_501:
-        fuel_l_per_100km: 10.804800240877647
+        fuel_l_per_100km: 11.235346825902887
         valid: true
         reason: ''
-        change: -0.056945845213083324
+        change: -0.018460911455569162
       markov_502:
-        fuel_l_per_100km: 10.739760732455935
+        fuel_l_per_100km: 11.198399166020906
         valid: true
         reason: ''
-        change: -0.05206760332218063
+        change: -0.011052570415075014
       markov_503:
-        fuel_l_per_100km: 10.907901310473381
+        fuel_l_per_100km: 10.906420637844388
         valid: true
         reason: ''
-        change: -0.01827998513789897
+        change: -0.017962583997852777
       markov_504:
-        fuel_l_per_100km: 10.77570121603828
+        fuel_l_per_100km: 10.503309923455964
         valid: true
         reason: ''
-        change: 0.008373914518557068
+        change: -0.016539847797073293
       markov_505/2:
-        fuel_l_per_100km: 14.774036956298696
+        fuel_l_per_100km: 15.6549322436879
         valid: true
         reason: ''
-        change: -0.12179325289750587
+        change: -0.06954446030884265
       markov_506/2:
-        fuel_l_per_100km: 13.88296735465953
-        valid: true
-        reason: ''
-        change: -0.2693688683873311
+        fuel_l_per_100km: 18.54890230229458
+        valid: false
+        reason: oil over its limit
+        change: -0.02219678596446606

@@ -1,11 +1,11 @@
 env_id: HMVariator-v0
-package_version: 0.2.0
-results_hash: 706bc50e03f5104f
+package_version: 0.3.0
+results_hash: 2942f7ee8957ade0
 algorithm: PPO (stable-baselines3)
 seed: 2
-command: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml
-  --run /work/runs/mid_lug_seed2 --seed 2
-commit: 16d1991ea34bb8f91affe8cc0a581c45f47d0915
+command: python agents/train_ppo.py --config configs/ppo/experiments/wide_held.yaml
+  --run /work/runs/v3_wide_seed2 --seed 2
+commit: 07bd0fcbb432d79087eb2d1299de24c211e1298c
 status: complete
 timesteps_done: 20004864
 config:
@@ -49,9 +49,10 @@ config:
   eval_freq: 1000000
   checkpoint_freq: 1000000
   residual:
-    throttle_scale: 0.5
+    throttle_scale: 0.7
     valve_scale: 0.5
     lug_guard_rpm: 1000
+    lug_guard_held_rpm: 1000
     stall_guard_rpm: 700
     catch_up_kmh: 2.0
     departure_cost_g_per_s: 0.05
@@ -67,7 +68,7 @@ config:
   torch_threads: 1
 environment:
   dt: 0.1
-  substeps: 4
+  substeps: 2
   cycles:
   - wltc_3b#0
   - wltc_3b#1
@@ -285,8 +286,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -516,8 +518,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -731,8 +734,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -946,8 +950,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1161,8 +1166,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1376,8 +1382,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1591,8 +1598,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1806,8 +1814,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2021,8 +2030,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2236,8 +2246,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2451,8 +2462,9 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: 0.025
+      substep_s: null
       max_active_set_passes: 6
+      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2597,9 +2609,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 2386.8192603588104
-env_time_s: 237.6795877002951
-env_share_of_wall_time: 0.09958005268675632
+wall_time_s: 3628.014147758484
+env_time_s: 278.57897452791076
+env_share_of_wall_time: 0.0767855259605387
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2613,492 +2625,492 @@ selection:
   - markov_506/2
   from_step: 10000000
   passive_l_per_100km:
-    markov_500: 12.080081095635187
-    markov_501: 11.457242604820498
-    markov_502: 11.329669468091968
-    markov_503: 11.111010415740152
-    markov_504: 10.68621575874767
-    markov_505/2: 16.822959975021053
-    markov_506/2: 19.001335631588358
-  chosen: 10000000
+    markov_500: 12.0655769301936
+    markov_501: 11.44666265157539
+    markov_502: 11.323553538858006
+    markov_503: 11.10591150614626
+    markov_504: 10.679954749492195
+    markov_505/2: 16.825019117930324
+    markov_506/2: 18.969974772061345
+  chosen: 15000000
   candidates:
   - step: 10000000
-    valid: true
-    worst_change: -0.027259691190638313
-    mean_change: -0.10470891602214942
+    valid: false
+    worst_change: -0.01126762212771859
+    mean_change: -0.02104816410359202
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.901295366436868
+        fuel_l_per_100km: 11.92962656859126
         valid: true
         reason: ''
-        change: -0.09758094501735104
+        change: -0.01126762212771859
       markov_501:
-        fuel_l_per_100km: 10.649005946968758
+        fuel_l_per_100km: 11.244780658851187
         valid: true
         reason: ''
-        change: -0.07054373253052038
+        change: -0.017636755696335493
       markov_502:
-        fuel_l_per_100km: 10.45966334555011
+        fuel_l_per_100km: 11.093468976004724
         valid: true
         reason: ''
-        change: -0.07679007097180357
+        change: -0.020319112906007963
       markov_503:
-        fuel_l_per_100km: 10.80812770299111
+        fuel_l_per_100km: 10.873640346797046
         valid: true
         reason: ''
-        change: -0.027259691190638313
+        change: -0.020914191439457275
       markov_504:
-        fuel_l_per_100km: 10.375103474048627
+        fuel_l_per_100km: 10.519176412664802
         valid: true
         reason: ''
-        change: -0.029113419728996948
+        change: -0.01505421517212302
       markov_505/2:
-        fuel_l_per_100km: 14.226119820367467
+        fuel_l_per_100km: 16.03418786720658
         valid: true
         reason: ''
-        change: -0.15436285638849567
+        change: -0.047003289873291165
       markov_506/2:
-        fuel_l_per_100km: 13.73204301510936
-        valid: true
-        reason: ''
-        change: -0.27731169632724006
+        fuel_l_per_100km: 18.682732144213126
+        valid: false
+        reason: oil over its limit
+        change: -0.015141961510210633
   - step: 11000000
-    valid: true
-    worst_change: -0.02696837959699383
-    mean_change: -0.10526721543026575
+    valid: false
+    worst_change: -0.010138398698525175
+    mean_change: -0.022115249235033514
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.886708742773818
+        fuel_l_per_100km: 11.943251300747571
         valid: true
         reason: ''
-        change: -0.09878843887004718
+        change: -0.010138398698525175
       markov_501:
-        fuel_l_per_100km: 10.629869981721482
+        fuel_l_per_100km: 11.2741898627303
         valid: true
         reason: ''
-        change: -0.07221393939506082
+        change: -0.015067517414899423
       markov_502:
-        fuel_l_per_100km: 10.435621222130084
+        fuel_l_per_100km: 11.086803179537492
         valid: true
         reason: ''
-        change: -0.07891212082398469
+        change: -0.02090777939169708
       markov_503:
-        fuel_l_per_100km: 10.811364469142319
+        fuel_l_per_100km: 10.861502768940131
         valid: true
         reason: ''
-        change: -0.02696837959699383
+        change: -0.022007084881854877
       markov_504:
-        fuel_l_per_100km: 10.372335519177849
+        fuel_l_per_100km: 10.510991341272936
         valid: true
         reason: ''
-        change: -0.02937244078315382
+        change: -0.01582061087171671
       markov_505/2:
-        fuel_l_per_100km: 14.217346159620325
+        fuel_l_per_100km: 15.840571412686456
         valid: true
         reason: ''
-        change: -0.15488438534417115
+        change: -0.058510941256212146
       markov_506/2:
-        fuel_l_per_100km: 13.762082096047196
-        valid: true
-        reason: ''
-        change: -0.2757308031984488
+        fuel_l_per_100km: 18.735611885625353
+        valid: false
+        reason: oil over its limit
+        change: -0.012354412130329173
   - step: 12000000
-    valid: true
-    worst_change: -0.02702994969889283
-    mean_change: -0.10470436829003386
+    valid: false
+    worst_change: -0.007287602473399213
+    mean_change: -0.02016671296250026
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.900924380939665
+        fuel_l_per_100km: 11.90919454409431
         valid: true
         reason: ''
-        change: -0.09761165553115181
+        change: -0.012961036758047606
       markov_501:
-        fuel_l_per_100km: 10.629392982297302
+        fuel_l_per_100km: 11.272950187405959
         valid: true
         reason: ''
-        change: -0.07225557239879765
+        change: -0.015175817568583994
       markov_502:
-        fuel_l_per_100km: 10.438527489916098
+        fuel_l_per_100km: 11.06868472945793
         valid: true
         reason: ''
-        change: -0.07865560250328707
+        change: -0.02250784689854346
       markov_503:
-        fuel_l_per_100km: 10.810680363098822
+        fuel_l_per_100km: 10.937695191942884
         valid: true
         reason: ''
-        change: -0.02702994969889283
+        change: -0.015146556328157423
       markov_504:
-        fuel_l_per_100km: 10.376031581016083
+        fuel_l_per_100km: 10.602123484844004
         valid: true
         reason: ''
-        change: -0.02902656887473687
+        change: -0.007287602473399213
       markov_505/2:
-        fuel_l_per_100km: 14.23373819154426
+        fuel_l_per_100km: 15.864842471737806
         valid: true
         reason: ''
-        change: -0.15391000081562956
+        change: -0.05706838366497091
       markov_506/2:
-        fuel_l_per_100km: 13.78658574326773
-        valid: true
-        reason: ''
-        change: -0.2744412282077413
+        fuel_l_per_100km: 18.760930448608036
+        valid: false
+        reason: oil over its limit
+        change: -0.011019747045799222
   - step: 13000000
-    valid: true
-    worst_change: -0.02724497256770253
-    mean_change: -0.10484355925780307
+    valid: false
+    worst_change: -0.014738934987360675
+    mean_change: -0.03129470050881503
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.897222419352035
+        fuel_l_per_100km: 11.887743176234478
         valid: true
         reason: ''
-        change: -0.09791810724768613
+        change: -0.014738934987360675
       markov_501:
-        fuel_l_per_100km: 10.621144612232358
+        fuel_l_per_100km: 11.192368640508379
         valid: true
         reason: ''
-        change: -0.07297549868031616
+        change: -0.02221555913784301
       markov_502:
-        fuel_l_per_100km: 10.438272385364447
+        fuel_l_per_100km: 11.025021179279893
         valid: true
         reason: ''
-        change: -0.07867811900761834
+        change: -0.026363840516465675
       markov_503:
-        fuel_l_per_100km: 10.808291241763854
+        fuel_l_per_100km: 10.74946643004952
         valid: true
         reason: ''
-        change: -0.02724497256770253
+        change: -0.03209507620328833
       markov_504:
-        fuel_l_per_100km: 10.367575574408075
+        fuel_l_per_100km: 10.388408300101142
         valid: true
         reason: ''
-        change: -0.029817869256360208
+        change: -0.027298472346515834
       markov_505/2:
-        fuel_l_per_100km: 14.247045641659462
+        fuel_l_per_100km: 15.558535990134283
         valid: true
         reason: ''
-        change: -0.15311897176158906
+        change: -0.0752738002209078
       markov_506/2:
-        fuel_l_per_100km: 13.79209331696657
-        valid: true
-        reason: ''
-        change: -0.27415137628334907
+        fuel_l_per_100km: 18.570140437563488
+        valid: false
+        reason: oil over its limit
+        change: -0.021077220149323894
   - step: 14000000
     valid: false
-    worst_change: -0.02825321609731135
-    mean_change: -0.10591911684307674
+    worst_change: -0.01587658185739249
+    mean_change: -0.032346621047061666
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.906692060268698
+        fuel_l_per_100km: 11.874016810404715
         valid: true
         reason: ''
-        change: -0.09713420183830235
+        change: -0.01587658185739249
       markov_501:
-        fuel_l_per_100km: 10.540626179876135
-        valid: false
-        reason: engine stalled
-        change: -0.08000323084358085
+        fuel_l_per_100km: 11.16273340048437
+        valid: true
+        reason: ''
+        change: -0.024804544322964195
       markov_502:
-        fuel_l_per_100km: 10.440375285098659
+        fuel_l_per_100km: 11.021132893238015
         valid: true
         reason: ''
-        change: -0.07849250902666227
+        change: -0.026707220889820582
       markov_503:
-        fuel_l_per_100km: 10.797088637404768
+        fuel_l_per_100km: 10.743210571835833
         valid: true
         reason: ''
-        change: -0.02825321609731135
+        change: -0.03265836704260605
       markov_504:
-        fuel_l_per_100km: 10.363825096731176
+        fuel_l_per_100km: 10.392901995082733
         valid: true
         reason: ''
-        change: -0.030168833317125054
+        change: -0.026877712606704685
       markov_505/2:
-        fuel_l_per_100km: 14.246646928989298
+        fuel_l_per_100km: 15.607672363838246
         valid: true
         reason: ''
-        change: -0.15314267226796574
+        change: -0.07235336528056358
       markov_506/2:
-        fuel_l_per_100km: 13.790425413409627
-        valid: true
-        reason: ''
-        change: -0.27423915451058956
+        fuel_l_per_100km: 18.454967362365092
+        valid: false
+        reason: oil over its limit
+        change: -0.027148555329380097
   - step: 15000000
     valid: true
-    worst_change: -0.02619255791453856
-    mean_change: -0.10257001637063289
+    worst_change: -0.01807290106776649
+    mean_change: -0.05845170624496321
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.923244697889354
+        fuel_l_per_100km: 11.847516952008686
         valid: true
         reason: ''
-        change: -0.09576395957836947
+        change: -0.01807290106776649
       markov_501:
-        fuel_l_per_100km: 10.67938924164565
+        fuel_l_per_100km: 11.127181767153951
         valid: true
         reason: ''
-        change: -0.06789184710530405
+        change: -0.027910395732460014
       markov_502:
-        fuel_l_per_100km: 10.469957059229824
+        fuel_l_per_100km: 10.99621652081762
         valid: true
         reason: ''
-        change: -0.07588150839557795
+        change: -0.02890762311646189
       markov_503:
-        fuel_l_per_100km: 10.819984631936837
+        fuel_l_per_100km: 10.73978818164724
         valid: true
         reason: ''
-        change: -0.02619255791453856
+        change: -0.03296652636718733
       markov_504:
-        fuel_l_per_100km: 10.39327585914054
+        fuel_l_per_100km: 10.358963827441302
         valid: true
         reason: ''
-        change: -0.02741287526104197
+        change: -0.030055457123182583
       markov_505/2:
-        fuel_l_per_100km: 14.26011941572605
+        fuel_l_per_100km: 15.556911506065441
         valid: true
         reason: ''
-        change: -0.15234183301276005
+        change: -0.07537035191320929
       markov_506/2:
-        fuel_l_per_100km: 13.823366531380119
+        fuel_l_per_100km: 15.254160994833692
         valid: true
         reason: ''
-        change: -0.27250553332683813
+        change: -0.19587868839447486
   - step: 16000000
     valid: true
-    worst_change: -0.021854192405625583
-    mean_change: -0.10031422284620403
+    worst_change: -0.016394758586820046
+    mean_change: -0.05804770497432711
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.9782756570599
+        fuel_l_per_100km: 11.867764709212372
         valid: true
         reason: ''
-        change: -0.09120844718280863
+        change: -0.016394758586820046
       markov_501:
-        fuel_l_per_100km: 10.71609940377004
+        fuel_l_per_100km: 11.131742043226511
         valid: true
         reason: ''
-        change: -0.06468774613698347
+        change: -0.027512002225866028
       markov_502:
-        fuel_l_per_100km: 10.48509616614555
+        fuel_l_per_100km: 11.028316255941135
         valid: true
         reason: ''
-        change: -0.0745452728629914
+        change: -0.026072847353415307
       markov_503:
-        fuel_l_per_100km: 10.868188256293656
+        fuel_l_per_100km: 10.726156123049181
         valid: true
         reason: ''
-        change: -0.021854192405625583
+        change: -0.03419398604850343
       markov_504:
-        fuel_l_per_100km: 10.418702047657973
+        fuel_l_per_100km: 10.33065156041678
         valid: true
         reason: ''
-        change: -0.0250335307773204
+        change: -0.0327064296870756
       markov_505/2:
-        fuel_l_per_100km: 14.282284804576934
+        fuel_l_per_100km: 15.532802057610333
         valid: true
         reason: ''
-        change: -0.1510242653026903
+        change: -0.07680330413074443
       markov_506/2:
-        fuel_l_per_100km: 13.79789387423467
+        fuel_l_per_100km: 15.315397621473238
         valid: true
         reason: ''
-        change: -0.2738461052550084
+        change: -0.19265060678786494
   - step: 17000000
-    valid: true
-    worst_change: -0.006226115779191743
-    mean_change: -0.09479129726859477
+    valid: false
+    worst_change: -0.016659421370578964
+    mean_change: -0.031547659887958525
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.961515623516377
+        fuel_l_per_100km: 11.864571400034368
         valid: true
         reason: ''
-        change: -0.09259585786414748
+        change: -0.016659421370578964
       markov_501:
-        fuel_l_per_100km: 10.732267227885744
+        fuel_l_per_100km: 11.11746526816681
         valid: true
         reason: ''
-        change: -0.06327660170429916
+        change: -0.028759245679636836
       markov_502:
-        fuel_l_per_100km: 10.531732535508201
+        fuel_l_per_100km: 11.001571201199777
         valid: true
         reason: ''
-        change: -0.07042896836761359
+        change: -0.028434743259111328
       markov_503:
-        fuel_l_per_100km: 11.041831978467949
+        fuel_l_per_100km: 10.792559749322084
         valid: true
         reason: ''
-        change: -0.006226115779191743
+        change: -0.028214861666308044
       markov_504:
-        fuel_l_per_100km: 10.546236228855237
+        fuel_l_per_100km: 10.322451886967574
         valid: true
         reason: ''
-        change: -0.013099073895999735
+        change: -0.033474192626295474
       markov_505/2:
-        fuel_l_per_100km: 14.329230778193885
+        fuel_l_per_100km: 15.760423492479129
         valid: true
         reason: ''
-        change: -0.14823367591255576
+        change: -0.06327455665810577
       markov_506/2:
-        fuel_l_per_100km: 13.877078480310493
-        valid: true
-        reason: ''
-        change: -0.26967878735635586
+        fuel_l_per_100km: 18.552320464275606
+        valid: false
+        reason: oil over its limit
+        change: -0.022016597955673234
   - step: 18000000
-    valid: true
-    worst_change: -0.01200335411822373
-    mean_change: -0.0977990491842016
+    valid: false
+    worst_change: -0.018339067618794003
+    mean_change: -0.036040958501321975
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.967121046598379
+        fuel_l_per_100km: 11.84430549901102
         valid: true
         reason: ''
-        change: -0.0921318358896569
+        change: -0.018339067618794003
       markov_501:
-        fuel_l_per_100km: 10.740896562293454
+        fuel_l_per_100km: 11.106370238906951
         valid: true
         reason: ''
-        change: -0.06252342446040648
+        change: -0.029728526385951026
       markov_502:
-        fuel_l_per_100km: 10.499625925599185
+        fuel_l_per_100km: 10.992021855159345
         valid: true
         reason: ''
-        change: -0.07326282067014012
+        change: -0.029278060333355005
       markov_503:
-        fuel_l_per_100km: 10.97764102310875
+        fuel_l_per_100km: 10.701954813302615
         valid: true
         reason: ''
-        change: -0.01200335411822373
+        change: -0.03637312368463286
       markov_504:
-        fuel_l_per_100km: 10.484244709638373
+        fuel_l_per_100km: 10.277017335229104
         valid: true
         reason: ''
-        change: -0.018900147036986836
+        change: -0.03772838216212948
       markov_505/2:
-        fuel_l_per_100km: 14.269771580993092
+        fuel_l_per_100km: 15.662814044131006
         valid: true
         reason: ''
-        change: -0.15176808348940785
+        change: -0.0690760031625024
       markov_506/2:
-        fuel_l_per_100km: 13.794899769752664
-        valid: true
-        reason: ''
-        change: -0.2740036786245893
+        fuel_l_per_100km: 18.367421102699105
+        valid: false
+        reason: oil over its limit
+        change: -0.031763546161889034
   - step: 19000000
-    valid: true
-    worst_change: -0.008604350701976737
-    mean_change: -0.09663914660782158
+    valid: false
+    worst_change: -0.017928818550722925
+    mean_change: -0.03835421768044832
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.961660348691716
+        fuel_l_per_100km: 11.849255390702371
         valid: true
         reason: ''
-        change: -0.09258387738370255
+        change: -0.017928818550722925
       markov_501:
-        fuel_l_per_100km: 10.716861232011315
+        fuel_l_per_100km: 11.097522264219135
         valid: true
         reason: ''
-        change: -0.06462125297911359
+        change: -0.030501500566910145
       markov_502:
-        fuel_l_per_100km: 10.499764429189408
+        fuel_l_per_100km: 10.97952234211284
         valid: true
         reason: ''
-        change: -0.07325059581304127
+        change: -0.030381911081586277
       markov_503:
-        fuel_l_per_100km: 11.015407385469807
+        fuel_l_per_100km: 10.682927412290667
         valid: true
         reason: ''
-        change: -0.008604350701976737
+        change: -0.03808639152414495
       markov_504:
-        fuel_l_per_100km: 10.506822488797134
+        fuel_l_per_100km: 10.264404685952723
         valid: true
         reason: ''
-        change: -0.016787352417406143
+        change: -0.03890934683587777
       markov_505/2:
-        fuel_l_per_100km: 14.309354835281134
+        fuel_l_per_100km: 15.629862303256553
         valid: true
         reason: ''
-        change: -0.14941515306891018
+        change: -0.07103449965177744
       markov_506/2:
-        fuel_l_per_100km: 13.847955959095362
-        valid: true
-        reason: ''
-        change: -0.2712114438906006
+        fuel_l_per_100km: 18.180120878654737
+        valid: false
+        reason: oil over its limit
+        change: -0.04163705555211872
   - step: 20000000
-    valid: true
-    worst_change: -0.007972526074888187
-    mean_change: -0.09620295154438153
+    valid: false
+    worst_change: -0.01984821080273602
+    mean_change: -0.03497732504153025
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.95634565005239
+        fuel_l_per_100km: 11.826096815826489
         valid: true
         reason: ''
-        change: -0.09302383292681937
+        change: -0.01984821080273602
       markov_501:
-        fuel_l_per_100km: 10.742557544668019
+        fuel_l_per_100km: 11.10243079419382
         valid: true
         reason: ''
-        change: -0.06237845219859306
+        change: -0.030072683004613077
       markov_502:
-        fuel_l_per_100km: 10.511691122598487
+        fuel_l_per_100km: 10.984389479453267
         valid: true
         reason: ''
-        change: -0.07219790019445615
+        change: -0.02995208688163664
       markov_503:
-        fuel_l_per_100km: 11.02242759548231
+        fuel_l_per_100km: 10.718706581485257
         valid: true
         reason: ''
-        change: -0.007972526074888187
+        change: -0.03486475868700334
       markov_504:
-        fuel_l_per_100km: 10.51875290089905
+        fuel_l_per_100km: 10.276699007002179
         valid: true
         reason: ''
-        change: -0.015670922394724784
+        change: -0.03775818830217326
       markov_505/2:
-        fuel_l_per_100km: 14.28076189701429
+        fuel_l_per_100km: 15.67963318199677
         valid: true
         reason: ''
-        change: -0.15111479084426593
+        change: -0.06807635271646872
       markov_506/2:
-        fuel_l_per_100km: 13.850791104941766
-        valid: true
-        reason: ''
-        change: -0.27106223617692327
+        fuel_l_per_100km: 18.50959255113941
+        valid: false
+        reason: oil over its limit
+        change: -0.024268994896080698
   - step: final
-    valid: true
-    worst_change: -0.008017000300759691
-    mean_change: -0.09625759648293783
+    valid: false
+    worst_change: -0.019850947965271204
+    mean_change: -0.034997097527080294
     cycles:
       markov_500:
-        fuel_l_per_100km: 10.956558036082315
+        fuel_l_per_100km: 11.826063790381351
         valid: true
         reason: ''
-        change: -0.09300625141985397
+        change: -0.019850947965271204
       markov_501:
-        fuel_l_per_100km: 10.742606917813982
+        fuel_l_per_100km: 11.102400809294963
         valid: true
         reason: ''
-        change: -0.06237414285928122
+        change: -0.030075302536591075
       markov_502:
-        fuel_l_per_100km: 10.507770279118136
+        fuel_l_per_100km: 10.984361744940552
         valid: true
         reason: ''
-        change: -0.07254396884997993
+        change: -0.02995453615806032
       markov_503:
-        fuel_l_per_100km: 11.021933441895419
+        fuel_l_per_100km: 10.717876638251646
         valid: true
         reason: ''
-        change: -0.008017000300759691
+        change: -0.034939488548946795
       markov_504:
-        fuel_l_per_100km: 10.518553329192283
+        fuel_l_per_100km: 10.277148567621827
         valid: true
         reason: ''
-        change: -0.015689598014913653
+        change: -0.03771609443284585
       markov_505/2:
-        fuel_l_per_100km: 14.280846280091476
+        fuel_l_per_100km: 15.678590422937988
         valid: true
         reason: ''
-        change: -0.1511097748971727
+        change: -0.06813832941031217
       markov_506/2:
-        fuel_l_per_100km: 13.850787250298891
-        valid: true
-        reason: ''
-        change: -0.2710624390386036
+        fuel_l_per_100km: 18.50890984562195
+        valid: false
+        reason: oil over its limit
+        change: -0.02430498363753464
