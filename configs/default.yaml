@@ -81,9 +81,8 @@ vehicle:
   max_brake_force_n: 15000.0
   torque_smoothing_rad_s: 1.0
 solver:
-  substep_s: null  # null: each drivetrain's own, 0.05 s for the variator, 0.025 s for the reference drivetrains
+  substep_s: 0.025
   max_active_set_passes: 6
-  order: 2  # the variator's scheme: 2 BDF2, 1 backward Euler (the reference drivetrains: backward Euler)
 # The reference drivetrains (docs/drivetrains.md); sources in src/hmv_gym/physics/converter.py,
 # automatic.py and cvt.py.
 converter:

@@ -1,10 +1,9 @@
 """The substep convergence study of docs/physics.md §6: every cycle's fuel at h, h/2 and h/4, per drivetrain.
 
-Usage:  python scripts/convergence_study.py [--substep H] [--order 1|2]
+Usage:  python scripts/convergence_study.py [--substep 0.025]
 
-Prints a Markdown table: the passive drive's fuel at each drivetrain's default substep (or at ``--substep``)
-and its difference from the results at half and a quarter of it. The criterion: within 0.2 % of the
-quarter-substep result. ``--order`` picks the variator's scheme (default: the solver's, BDF2).
+Prints a Markdown table: the passive drive's fuel at the chosen substep and its difference from the
+results at half and a quarter of it. The criterion: within 0.2 % of the quarter-substep result.
 """
 
 from __future__ import annotations
@@ -22,26 +21,23 @@ CYCLES = ["wltc_3b", "udds", "ftp75", "hwfet", "us06", "nedc", "wltc_3a"]
 def main(argv: list[str] | None = None) -> int:
     """Run the study and print its table; exit 1 if a result misses the 0.2 % criterion."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--substep", type=float, default=None, help="seconds (default: each drivetrain's own)")
-    parser.add_argument("--order", type=int, choices=(1, 2), default=None, help="the variator's scheme")
+    parser.add_argument("--substep", type=float, default=0.025)
     args = parser.parse_args(argv)
-    print("| drivetrain | scheme | cycle | h (ms) | fuel at h (g) | vs h/2 | vs h/4 |")
-    print("|---|---|---|---:|---:|---:|---:|")
+    h = args.substep
+    print(f"| drivetrain | cycle | fuel at h = {1e3 * h:g} ms (g) | vs h/2 | vs h/4 |")
+    print("|---|---|---:|---:|---:|")
     worst = 0.0
     for name in DRIVETRAINS:
         base = with_drivetrain(None, name)
-        solver = base.solver if args.order is None else dataclasses.replace(base.solver, order=args.order)
-        h = solver.substep_for(name) if args.substep is None else args.substep
-        scheme = "BDF2" if name == "variator" and solver.order == 2 else "backward Euler"
         fuel = {}
         for k in (1, 2, 4):
-            p = dataclasses.replace(base, solver=dataclasses.replace(solver, substep_s=h / k))
+            p = dataclasses.replace(base, solver=dataclasses.replace(base.solver, substep_s=h / k))
             fuel[k] = [s["fuel_g"] for s in drive(p, CYCLES)]
         for i, c in enumerate(CYCLES):
             d2 = 100.0 * (fuel[1][i] / fuel[2][i] - 1.0)
             d4 = 100.0 * (fuel[1][i] / fuel[4][i] - 1.0)
             worst = max(worst, abs(d4))
-            print(f"| {name} | {scheme} | {c} | {1e3 * h:g} | {fuel[1][i]:.1f} | {d2:+.3f} % | {d4:+.3f} % |")
+            print(f"| {name} | {c} | {fuel[1][i]:.1f} | {d2:+.3f} % | {d4:+.3f} % |")
     print(f"\nlargest difference from the quarter-substep result: {worst:.3f} % (criterion 0.2 %)", file=sys.stderr)
     return 0 if worst < 0.2 else 1
 

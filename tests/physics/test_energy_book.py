@@ -27,20 +27,18 @@ def test_book_closes_over_whole_cycles_with_random_inputs(cycle_name: str) -> No
         np.testing.assert_allclose(residual(books[:, env]), books[:, env]["residual_j"], atol=1e-6)
         # The freewheel does no work, exactly: wc = 0 when it holds, tau = 0 when free.
         assert np.all(books[:, env]["freewheel_j"] == 0.0)
-        # BDF2's numerical damping; under these bang-bang inputs it is 0.23-0.32 % of the engine
-        # work at h = 50 ms (backward Euler's was 1.8 %; normal driving is checked in
-        # tests/test_convergence.py).
+        # Backward Euler's numerical damping is first order in h; under these bang-bang inputs
+        # it is about 0.9 % of the engine work at h = 25 ms (halving h halves it; normal driving
+        # is checked in tests/test_convergence.py).
         assert 0.0 < tot["numerical_j"] < 0.02 * engine_work
 
 
-@pytest.mark.parametrize("order", [1, 2])
-def test_every_loss_is_dissipative_and_the_book_closes_under_either_scheme(order: int) -> None:
-    pt = Powertrain({"solver": {"order": order}}, n_envs=4)
+def test_every_loss_is_dissipative() -> None:
+    pt = Powertrain(n_envs=4)
     dissipative = [t for t in SINK_TERMS if t not in ("grade_j", "kinetic_j", "hydraulic_j")]
     for _, book, _, _ in drive_random(pt, "us06", seed=3, hold_s=0.5):
         for term in dissipative:
             assert np.all(book[term] >= -1e-9), term
-        assert np.all(np.abs(book["residual_j"]) < 1.0e-6 * (1.0 + np.abs(book["engine_work_j"])))
 
 
 def test_series_valve_is_refused_with_the_reason() -> None:

@@ -1,11 +1,11 @@
 env_id: HMVariator-v0
-package_version: 0.3.0
-results_hash: 2942f7ee8957ade0
+package_version: 0.2.0
+results_hash: 706bc50e03f5104f
 algorithm: PPO (stable-baselines3)
 seed: 0
-command: python agents/train_ppo.py --config configs/ppo/experiments/wide_held.yaml
-  --run /work/runs/v3_wide_seed0 --seed 0
-commit: 07bd0fcbb432d79087eb2d1299de24c211e1298c
+command: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml
+  --run /work/runs/mid_lug_seed0 --seed 0
+commit: 16d1991ea34bb8f91affe8cc0a581c45f47d0915
 status: complete
 timesteps_done: 20004864
 config:
@@ -49,10 +49,9 @@ config:
   eval_freq: 1000000
   checkpoint_freq: 1000000
   residual:
-    throttle_scale: 0.7
+    throttle_scale: 0.5
     valve_scale: 0.5
     lug_guard_rpm: 1000
-    lug_guard_held_rpm: 1000
     stall_guard_rpm: 700
     catch_up_kmh: 2.0
     departure_cost_g_per_s: 0.05
@@ -68,7 +67,7 @@ config:
   torch_threads: 1
 environment:
   dt: 0.1
-  substeps: 2
+  substeps: 4
   cycles:
   - wltc_3b#0
   - wltc_3b#1
@@ -286,9 +285,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -518,9 +516,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -734,9 +731,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -950,9 +946,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1166,9 +1161,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1382,9 +1376,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1598,9 +1591,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1814,9 +1806,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2030,9 +2021,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2246,9 +2236,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2462,9 +2451,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2609,9 +2597,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 3311.1929502487183
-env_time_s: 281.81374553596106
-env_share_of_wall_time: 0.08510943027792832
+wall_time_s: 2350.5119194984436
+env_time_s: 234.8246189804995
+env_share_of_wall_time: 0.09990360696856487
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2625,492 +2613,492 @@ selection:
   - markov_506/2
   from_step: 10000000
   passive_l_per_100km:
-    markov_500: 12.0655769301936
-    markov_501: 11.44666265157539
-    markov_502: 11.323553538858006
-    markov_503: 11.10591150614626
-    markov_504: 10.679954749492195
-    markov_505/2: 16.825019117930324
-    markov_506/2: 18.969974772061345
-  chosen: 17000000
+    markov_500: 12.080081095635187
+    markov_501: 11.457242604820498
+    markov_502: 11.329669468091968
+    markov_503: 11.111010415740152
+    markov_504: 10.68621575874767
+    markov_505/2: 16.822959975021053
+    markov_506/2: 19.001335631588358
+  chosen: 19000000
   candidates:
   - step: 10000000
-    valid: false
-    worst_change: -0.010926004372628806
-    mean_change: -0.026556617464081857
+    valid: true
+    worst_change: -0.006769946148052153
+    mean_change: -0.09366527754491412
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.826758587844358
+        fuel_l_per_100km: 11.127577371732547
         valid: true
         reason: ''
-        change: -0.019793362864531594
+        change: -0.07884911668737071
       markov_501:
-        fuel_l_per_100km: 11.240653350624907
+        fuel_l_per_100km: 10.839008230948597
         valid: true
         reason: ''
-        change: -0.01799732439237489
+        change: -0.05396013641290853
       markov_502:
-        fuel_l_per_100km: 11.199832343378747
+        fuel_l_per_100km: 10.605022258886168
         valid: true
         reason: ''
-        change: -0.010926004372628806
+        change: -0.06396013681128498
       markov_503:
-        fuel_l_per_100km: 10.877531776292045
+        fuel_l_per_100km: 11.035789473575145
         valid: true
         reason: ''
-        change: -0.02056379881361603
+        change: -0.006769946148052153
       markov_504:
-        fuel_l_per_100km: 10.501929945448728
+        fuel_l_per_100km: 10.596934066412148
         valid: true
         reason: ''
-        change: -0.016669059768435024
+        change: -0.008354846500496338
       markov_505/2:
-        fuel_l_per_100km: 15.51362065510923
+        fuel_l_per_100km: 14.148840694592675
         valid: true
         reason: ''
-        change: -0.07794335647580597
+        change: -0.15895652634250723
       markov_506/2:
-        fuel_l_per_100km: 18.552570533966566
-        valid: false
-        reason: oil over its limit
-        change: -0.022003415561180684
+        fuel_l_per_100km: 13.589636791061986
+        valid: true
+        reason: ''
+        change: -0.28480623391177884
   - step: 11000000
-    valid: false
-    worst_change: -0.010252737519804156
-    mean_change: -0.02704634070456099
+    valid: true
+    worst_change: -0.011984127609678041
+    mean_change: -0.09591479990055873
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.820558557642551
+        fuel_l_per_100km: 11.121967059546277
         valid: true
         reason: ''
-        change: -0.020307223928753948
+        change: -0.07931354338631869
       markov_501:
-        fuel_l_per_100km: 11.23451628488435
+        fuel_l_per_100km: 10.848390203798408
         valid: true
         reason: ''
-        change: -0.018533468937502406
+        change: -0.053141268106335016
       markov_502:
-        fuel_l_per_100km: 11.207456116632645
+        fuel_l_per_100km: 10.594579240152008
         valid: true
         reason: ''
-        change: -0.010252737519804156
+        change: -0.0648818776231922
       markov_503:
-        fuel_l_per_100km: 10.874708550278203
+        fuel_l_per_100km: 10.97785464904546
         valid: true
         reason: ''
-        change: -0.020818008115777165
+        change: -0.011984127609678041
       markov_504:
-        fuel_l_per_100km: 10.492792881208143
+        fuel_l_per_100km: 10.549448931366117
         valid: true
         reason: ''
-        change: -0.01752459375288562
+        change: -0.012798434026525918
       markov_505/2:
-        fuel_l_per_100km: 15.500425430193165
+        fuel_l_per_100km: 14.096422696518273
         valid: true
         reason: ''
-        change: -0.07872761858116095
+        change: -0.16207238693732717
       markov_506/2:
-        fuel_l_per_100km: 18.530616230556994
-        valid: false
-        reason: oil over its limit
-        change: -0.02316073409604269
+        fuel_l_per_100km: 13.543924751543724
+        valid: true
+        reason: ''
+        change: -0.2872119616145341
   - step: 12000000
-    valid: false
-    worst_change: -0.011882455905345646
-    mean_change: -0.02790023028478585
+    valid: true
+    worst_change: -0.01470439294421344
+    mean_change: -0.10007484455248827
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.810326455287958
+        fuel_l_per_100km: 11.02838481524414
         valid: true
         reason: ''
-        change: -0.021155264798560003
+        change: -0.08706036590855748
       markov_501:
-        fuel_l_per_100km: 11.217263351605247
+        fuel_l_per_100km: 10.74438096807292
         valid: true
         reason: ''
-        change: -0.020040714656561653
+        change: -0.062219301915423464
       markov_502:
-        fuel_l_per_100km: 11.189001913240705
+        fuel_l_per_100km: 10.53114858136517
         valid: true
         reason: ''
-        change: -0.011882455905345646
+        change: -0.07048051039579684
       markov_503:
-        fuel_l_per_100km: 10.868490603073322
+        fuel_l_per_100km: 10.94762975257986
         valid: true
         reason: ''
-        change: -0.02137788536686458
+        change: -0.01470439294421344
       markov_504:
-        fuel_l_per_100km: 10.496724763639477
+        fuel_l_per_100km: 10.486443278431238
         valid: true
         reason: ''
-        change: -0.01715643840732839
+        change: -0.01869440827571711
       markov_505/2:
-        fuel_l_per_100km: 15.568976545124134
+        fuel_l_per_100km: 14.081245785908168
         valid: true
         reason: ''
-        change: -0.07465326273939465
+        change: -0.16297454153037383
       markov_506/2:
-        fuel_l_per_100km: 18.41917036000354
-        valid: false
-        reason: oil over its limit
-        change: -0.02903559011944601
+        fuel_l_per_100km: 13.59753836374947
+        valid: true
+        reason: ''
+        change: -0.28439039089733575
   - step: 13000000
-    valid: false
-    worst_change: -0.011813032602249973
-    mean_change: -0.02692644406072009
+    valid: true
+    worst_change: -0.01776525112150884
+    mean_change: -0.09973332472032648
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.814166212322453
+        fuel_l_per_100km: 11.05913960685589
         valid: true
         reason: ''
-        change: -0.020837024149421568
+        change: -0.08451445654186762
       markov_501:
-        fuel_l_per_100km: 11.228880688496188
+        fuel_l_per_100km: 10.771142395312726
         valid: true
         reason: ''
-        change: -0.0190258042635012
+        change: -0.05988353683102632
       markov_502:
-        fuel_l_per_100km: 11.189788031730153
+        fuel_l_per_100km: 10.556170173965105
         valid: true
         reason: ''
-        change: -0.011813032602249973
+        change: -0.0682720088441493
       markov_503:
-        fuel_l_per_100km: 10.865192957932214
+        fuel_l_per_100km: 10.913620525490828
         valid: true
         reason: ''
-        change: -0.021674812380850228
+        change: -0.01776525112150884
       markov_504:
-        fuel_l_per_100km: 10.498837411946567
+        fuel_l_per_100km: 10.467323216866077
         valid: true
         reason: ''
-        change: -0.016958624057301308
+        change: -0.02048363488285443
       markov_505/2:
-        fuel_l_per_100km: 15.62825906165551
+        fuel_l_per_100km: 14.079942784054372
         valid: true
         reason: ''
-        change: -0.07112978879170684
+        change: -0.16305199531114312
       markov_506/2:
-        fuel_l_per_100km: 18.456912413621954
-        valid: false
-        reason: oil over its limit
-        change: -0.02704602218000951
+        fuel_l_per_100km: 13.601870694639727
+        valid: true
+        reason: ''
+        change: -0.2841623895097357
   - step: 14000000
-    valid: false
-    worst_change: -0.011954865101696743
-    mean_change: -0.026331150338683145
+    valid: true
+    worst_change: -0.019895066043078002
+    mean_change: -0.10210591631440302
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.812209721833693
+        fuel_l_per_100km: 10.995915245529714
         valid: true
         reason: ''
-        change: -0.020999178889313352
+        change: -0.08974822615199218
       markov_501:
-        fuel_l_per_100km: 11.24436242920146
+        fuel_l_per_100km: 10.737009325920168
         valid: true
         reason: ''
-        change: -0.01767329295286668
+        change: -0.06286270647680103
       markov_502:
-        fuel_l_per_100km: 11.188181983829118
+        fuel_l_per_100km: 10.494278108703275
         valid: true
         reason: ''
-        change: -0.011954865101696743
+        change: -0.07373483946212434
       markov_503:
-        fuel_l_per_100km: 10.866276334574232
+        fuel_l_per_100km: 10.889956129713674
         valid: true
         reason: ''
-        change: -0.021577262833348487
+        change: -0.019895066043078002
       markov_504:
-        fuel_l_per_100km: 10.51129128288476
+        fuel_l_per_100km: 10.452053993599112
         valid: true
         reason: ''
-        change: -0.015792526332141565
+        change: -0.02191250583321558
       markov_505/2:
-        fuel_l_per_100km: 15.649423652323184
+        fuel_l_per_100km: 14.07418602027102
         valid: true
         reason: ''
-        change: -0.06987186506993714
+        change: -0.16339419215354778
       markov_506/2:
-        fuel_l_per_100km: 18.4682367485143
-        valid: false
-        reason: oil over its limit
-        change: -0.02644906119147805
+        fuel_l_per_100km: 13.620273705377983
+        valid: true
+        reason: ''
+        change: -0.28319387808006224
   - step: 15000000
-    valid: false
-    worst_change: -0.012685594541915535
-    mean_change: -0.026441558339631625
+    valid: true
+    worst_change: -0.019775897709651935
+    mean_change: -0.10168368236678714
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.808243553998961
+        fuel_l_per_100km: 11.031022831953399
         valid: true
         reason: ''
-        change: -0.021327896517792988
+        change: -0.08684198850791136
       markov_501:
-        fuel_l_per_100km: 11.22069046533642
+        fuel_l_per_100km: 10.736909480952622
         valid: true
         reason: ''
-        change: -0.01974131614753849
+        change: -0.06287142104897081
       markov_502:
-        fuel_l_per_100km: 11.17990752989038
+        fuel_l_per_100km: 10.511329377925033
         valid: true
         reason: ''
-        change: -0.012685594541915535
+        change: -0.0722298291641823
       markov_503:
-        fuel_l_per_100km: 10.86333912619833
+        fuel_l_per_100km: 10.891280210307597
         valid: true
         reason: ''
-        change: -0.02184173535091516
+        change: -0.019775897709651935
       markov_504:
-        fuel_l_per_100km: 10.5029952784915
+        fuel_l_per_100km: 10.429104252318659
         valid: true
         reason: ''
-        change: -0.0165693090608936
+        change: -0.02406010810876069
       markov_505/2:
-        fuel_l_per_100km: 15.740755542414302
+        fuel_l_per_100km: 14.09952660904924
         valid: true
         reason: ''
-        change: -0.06444352710188184
+        change: -0.16188788239498886
       markov_506/2:
-        fuel_l_per_100km: 18.42968087300813
-        valid: false
-        reason: oil over its limit
-        change: -0.02848152965648376
+        fuel_l_per_100km: 13.60270181071723
+        valid: true
+        reason: ''
+        change: -0.284118649633044
   - step: 16000000
-    valid: false
-    worst_change: -0.013575716003855764
-    mean_change: -0.027687110825544186
+    valid: true
+    worst_change: -0.023459993302414217
+    mean_change: -0.10381798198897298
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.793794491613534
+        fuel_l_per_100km: 11.011849046710141
         valid: true
         reason: ''
-        change: -0.02252544077688834
+        change: -0.08842921173029394
       markov_501:
-        fuel_l_per_100km: 11.197768940018175
+        fuel_l_per_100km: 10.710644301668884
         valid: true
         reason: ''
-        change: -0.02174377974902242
+        change: -0.06516387309783356
       markov_502:
-        fuel_l_per_100km: 11.169828191860013
+        fuel_l_per_100km: 10.492533452537874
         valid: true
         reason: ''
-        change: -0.013575716003855764
+        change: -0.07388882949425324
       markov_503:
-        fuel_l_per_100km: 10.86466597586192
+        fuel_l_per_100km: 10.850346185803833
         valid: true
         reason: ''
-        change: -0.02172226297236657
+        change: -0.023459993302414217
       markov_504:
-        fuel_l_per_100km: 10.491833018353393
+        fuel_l_per_100km: 10.3755304437756
         valid: true
         reason: ''
-        change: -0.017614468932815153
+        change: -0.029073464544054684
       markov_505/2:
-        fuel_l_per_100km: 15.629672601862401
+        fuel_l_per_100km: 14.088119932465421
         valid: true
         reason: ''
-        change: -0.07104577461038664
+        change: -0.16256592458261554
       markov_506/2:
-        fuel_l_per_100km: 18.484678565496857
-        valid: false
-        reason: oil over its limit
-        change: -0.025582332733474433
+        fuel_l_per_100km: 13.60220915285986
+        valid: true
+        reason: ''
+        change: -0.28414457717134567
   - step: 17000000
-    valid: false
-    worst_change: -0.013737763781055179
-    mean_change: -0.0278078996518194
+    valid: true
+    worst_change: -0.023185108656611275
+    mean_change: -0.10290134620756826
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.802076221916876
+        fuel_l_per_100km: 11.029676901153465
         valid: true
         reason: ''
-        change: -0.02183904754834598
+        change: -0.08695340587251998
       markov_501:
-        fuel_l_per_100km: 11.189966410513723
+        fuel_l_per_100km: 10.727284827371381
         valid: true
         reason: ''
-        change: -0.02242542205315534
+        change: -0.06371147078111061
       markov_502:
-        fuel_l_per_100km: 11.167993235179043
+        fuel_l_per_100km: 10.498295783702385
         valid: true
         reason: ''
-        change: -0.013737763781055179
+        change: -0.07338022408606015
       markov_503:
-        fuel_l_per_100km: 10.871800076044321
+        fuel_l_per_100km: 10.853400431966477
         valid: true
         reason: ''
-        change: -0.021079893349805312
+        change: -0.023185108656611275
       markov_504:
-        fuel_l_per_100km: 10.498092063552972
+        fuel_l_per_100km: 10.385338935523501
         valid: true
         reason: ''
-        change: -0.017028413528425212
+        change: -0.02815560063700495
       markov_505/2:
-        fuel_l_per_100km: 15.574032011215548
+        fuel_l_per_100km: 14.091596596962583
         valid: true
         reason: ''
-        change: -0.0743527896132734
+        change: -0.16235926270490053
       markov_506/2:
-        fuel_l_per_100km: 18.51105375532065
-        valid: false
-        reason: oil over its limit
-        change: -0.024191967688675375
+        fuel_l_per_100km: 13.632235566135165
+        valid: true
+        reason: ''
+        change: -0.28256435071477026
   - step: 18000000
-    valid: false
-    worst_change: -0.013147957877454708
-    mean_change: -0.02913643513576523
+    valid: true
+    worst_change: -0.02422915651799462
+    mean_change: -0.10375275303984124
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.80874742148719
+        fuel_l_per_100km: 11.03000728409441
         valid: true
         reason: ''
-        change: -0.02128613577223193
+        change: -0.08692605647491825
       markov_501:
-        fuel_l_per_100km: 11.220020228273508
+        fuel_l_per_100km: 10.706112672215866
         valid: true
         reason: ''
-        change: -0.019799869202111076
+        change: -0.06555939840957925
       markov_502:
-        fuel_l_per_100km: 11.174671933905998
+        fuel_l_per_100km: 10.496940404664974
         valid: true
         reason: ''
-        change: -0.013147957877454708
+        change: -0.07349985502862455
       markov_503:
-        fuel_l_per_100km: 10.870908464918262
+        fuel_l_per_100km: 10.841800005304115
         valid: true
         reason: ''
-        change: -0.021160175920539426
+        change: -0.02422915651799462
       markov_504:
-        fuel_l_per_100km: 10.515963702980967
+        fuel_l_per_100km: 10.370879720381808
         valid: true
         reason: ''
-        change: -0.015355031960133103
+        change: -0.029508672245151857
       markov_505/2:
-        fuel_l_per_100km: 15.593256400552884
+        fuel_l_per_100km: 14.071081799389534
         valid: true
         reason: ''
-        change: -0.07321018233285448
+        change: -0.16357871502503385
       markov_506/2:
-        fuel_l_per_100km: 18.211257487041177
-        valid: false
-        reason: oil over its limit
-        change: -0.03999569288503191
+        fuel_l_per_100km: 13.624576757392823
+        valid: true
+        reason: ''
+        change: -0.28296741757758637
   - step: 19000000
-    valid: false
-    worst_change: -0.012356834316782583
-    mean_change: -0.026145616390230213
+    valid: true
+    worst_change: -0.024514820423517825
+    mean_change: -0.1039356566095712
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.810819089106621
+        fuel_l_per_100km: 10.992100570156577
         valid: true
         reason: ''
-        change: -0.02111443510417299
+        change: -0.09006400841727147
       markov_501:
-        fuel_l_per_100km: 11.225661593776115
+        fuel_l_per_100km: 10.710380953708663
         valid: true
         reason: ''
-        change: -0.019307029876420745
+        change: -0.0651868583805324
       markov_502:
-        fuel_l_per_100km: 11.18363026390112
+        fuel_l_per_100km: 10.481327836885045
         valid: true
         reason: ''
-        change: -0.012356834316782583
+        change: -0.07487788002960971
       markov_503:
-        fuel_l_per_100km: 10.876518538308359
+        fuel_l_per_100km: 10.838625990674446
         valid: true
         reason: ''
-        change: -0.020655032926468975
+        change: -0.024514820423517825
       markov_504:
-        fuel_l_per_100km: 10.517830962566444
+        fuel_l_per_100km: 10.38743621675408
         valid: true
         reason: ''
-        change: -0.015180194179517437
+        change: -0.027959340213490447
       markov_505/2:
-        fuel_l_per_100km: 15.628357801709791
+        fuel_l_per_100km: 14.076072777832888
         valid: true
         reason: ''
-        change: -0.07112392014730362
+        change: -0.16328203843240308
       markov_506/2:
-        fuel_l_per_100km: 18.528318320022358
-        valid: false
-        reason: oil over its limit
-        change: -0.02328186818094513
+        fuel_l_per_100km: 13.649331074350703
+        valid: true
+        reason: ''
+        change: -0.2816646503701735
   - step: 20000000
-    valid: false
-    worst_change: -0.011599775866861672
-    mean_change: -0.026111716388207973
+    valid: true
+    worst_change: -0.023420064529565576
+    mean_change: -0.10282972480976983
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.80704193017666
+        fuel_l_per_100km: 11.012550538311249
         valid: true
         reason: ''
-        change: -0.021427487596549888
+        change: -0.08837114162335058
       markov_501:
-        fuel_l_per_100km: 11.22819570848501
+        fuel_l_per_100km: 10.736274141878585
         valid: true
         reason: ''
-        change: -0.019085645287215014
+        change: -0.06292687410132825
       markov_502:
-        fuel_l_per_100km: 11.192202855790844
+        fuel_l_per_100km: 10.498231549789574
         valid: true
         reason: ''
-        change: -0.011599775866861672
+        change: -0.07338589361710801
       markov_503:
-        fuel_l_per_100km: 10.876658673326746
+        fuel_l_per_100km: 10.850789834814842
         valid: true
         reason: ''
-        change: -0.020642414870012282
+        change: -0.023420064529565576
       markov_504:
-        fuel_l_per_100km: 10.519138928696114
+        fuel_l_per_100km: 10.400687507970616
         valid: true
         reason: ''
-        change: -0.015057724921889504
+        change: -0.02671930430969649
       markov_505/2:
-        fuel_l_per_100km: 15.626463269213613
+        fuel_l_per_100km: 14.073905240110523
         valid: true
         reason: ''
-        change: -0.07123652224795496
+        change: -0.1634108824482946
       markov_506/2:
-        fuel_l_per_100km: 18.519770909487317
-        valid: false
-        reason: oil over its limit
-        change: -0.02373244392697249
+        fuel_l_per_100km: 13.651055204833785
+        valid: true
+        reason: ''
+        change: -0.28157391303904533
   - step: final
-    valid: false
-    worst_change: -0.011608956463788789
-    mean_change: -0.026139013490176017
+    valid: true
+    worst_change: -0.023419637036833474
+    mean_change: -0.10283002856789422
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.80715318947483
+        fuel_l_per_100km: 11.012949387587632
         valid: true
         reason: ''
-        change: -0.021418266379958695
+        change: -0.08833812452079759
       markov_501:
-        fuel_l_per_100km: 11.22887041452371
+        fuel_l_per_100km: 10.736358279691137
         valid: true
         reason: ''
-        change: -0.019026701815284652
+        change: -0.06291953046591314
       markov_502:
-        fuel_l_per_100km: 11.192098898810022
+        fuel_l_per_100km: 10.498337866424077
         valid: true
         reason: ''
-        change: -0.011608956463788789
+        change: -0.07337650970394072
       markov_503:
-        fuel_l_per_100km: 10.876657606229998
+        fuel_l_per_100km: 10.850794584691041
         valid: true
         reason: ''
-        change: -0.020642510953683413
+        change: -0.023419637036833474
       markov_504:
-        fuel_l_per_100km: 10.519517144482753
+        fuel_l_per_100km: 10.400693322912572
         valid: true
         reason: ''
-        change: -0.015022311308675707
+        change: -0.02671876015617325
       markov_505/2:
-        fuel_l_per_100km: 15.62208538932814
+        fuel_l_per_100km: 14.073075101343107
         valid: true
         reason: ''
-        change: -0.07149672283701747
+        change: -0.16346022803127458
       markov_506/2:
-        fuel_l_per_100km: 18.519293231373783
-        valid: false
-        reason: oil over its limit
-        change: -0.023757624672823385
+        fuel_l_per_100km: 13.650988756758705
+        valid: true
+        reason: ''
+        change: -0.28157741006032677

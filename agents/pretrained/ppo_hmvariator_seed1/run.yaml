@@ -1,11 +1,11 @@
 env_id: HMVariator-v0
-package_version: 0.3.0
-results_hash: 2942f7ee8957ade0
+package_version: 0.2.0
+results_hash: 706bc50e03f5104f
 algorithm: PPO (stable-baselines3)
 seed: 1
-command: python agents/train_ppo.py --config configs/ppo/experiments/wide_held.yaml
-  --run /work/runs/v3_wide_seed1 --seed 1
-commit: 07bd0fcbb432d79087eb2d1299de24c211e1298c
+command: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml
+  --run /work/runs/mid_lug_seed1 --seed 1
+commit: 16d1991ea34bb8f91affe8cc0a581c45f47d0915
 status: complete
 timesteps_done: 20004864
 config:
@@ -49,10 +49,9 @@ config:
   eval_freq: 1000000
   checkpoint_freq: 1000000
   residual:
-    throttle_scale: 0.7
+    throttle_scale: 0.5
     valve_scale: 0.5
     lug_guard_rpm: 1000
-    lug_guard_held_rpm: 1000
     stall_guard_rpm: 700
     catch_up_kmh: 2.0
     departure_cost_g_per_s: 0.05
@@ -68,7 +67,7 @@ config:
   torch_threads: 1
 environment:
   dt: 0.1
-  substeps: 2
+  substeps: 4
   cycles:
   - wltc_3b#0
   - wltc_3b#1
@@ -286,9 +285,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -518,9 +516,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -734,9 +731,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -950,9 +946,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1166,9 +1161,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1382,9 +1376,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1598,9 +1591,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1814,9 +1806,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2030,9 +2021,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2246,9 +2236,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2462,9 +2451,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2609,9 +2597,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 3325.831607580185
-env_time_s: 278.6939628883338
-env_share_of_wall_time: 0.08379677499400112
+wall_time_s: 2490.57452750206
+env_time_s: 237.47902665357105
+env_share_of_wall_time: 0.09535110233852444
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2625,492 +2613,492 @@ selection:
   - markov_506/2
   from_step: 10000000
   passive_l_per_100km:
-    markov_500: 12.0655769301936
-    markov_501: 11.44666265157539
-    markov_502: 11.323553538858006
-    markov_503: 11.10591150614626
-    markov_504: 10.679954749492195
-    markov_505/2: 16.825019117930324
-    markov_506/2: 18.969974772061345
-  chosen: 15000000
+    markov_500: 12.080081095635187
+    markov_501: 11.457242604820498
+    markov_502: 11.329669468091968
+    markov_503: 11.111010415740152
+    markov_504: 10.68621575874767
+    markov_505/2: 16.822959975021053
+    markov_506/2: 19.001335631588358
+  chosen: 10000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: -0.010802404715079206
-    mean_change: -0.05285502400869024
+    worst_change: -0.008584727490293154
+    mean_change: -0.09446263705138565
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.819685820912452
+        fuel_l_per_100km: 11.164293711534592
         valid: true
         reason: ''
-        change: -0.020379556709453017
+        change: -0.07580970498877615
       markov_501:
-        fuel_l_per_100km: 11.201026050650638
+        fuel_l_per_100km: 10.789401615328424
         valid: true
         reason: ''
-        change: -0.02145923300106567
+        change: -0.05828985319828073
       markov_502:
-        fuel_l_per_100km: 11.201231930718395
+        fuel_l_per_100km: 10.703556093786219
         valid: true
         reason: ''
-        change: -0.010802404715079206
+        change: -0.055263163331382925
       markov_503:
-        fuel_l_per_100km: 10.858820144366826
+        fuel_l_per_100km: 10.808862309685793
         valid: true
         reason: ''
-        change: -0.022248634129912515
+        change: -0.02719357598894223
       markov_504:
-        fuel_l_per_100km: 10.46992112105829
+        fuel_l_per_100km: 10.594477508556345
         valid: true
         reason: ''
-        change: -0.01966615340237199
+        change: -0.008584727490293154
       markov_505/2:
-        fuel_l_per_100km: 15.354947505496161
+        fuel_l_per_100km: 14.132609332847407
         valid: true
         reason: ''
-        change: -0.08737414217066275
+        change: -0.1599213602224765
       markov_506/2:
-        fuel_l_per_100km: 15.40257533290698
+        fuel_l_per_100km: 13.75362135344838
         valid: true
         reason: ''
-        change: -0.18805504393228656
+        change: -0.2761760741395478
   - step: 11000000
     valid: true
-    worst_change: -0.011543268416496888
-    mean_change: -0.053927976800298295
+    worst_change: -0.00450663940405982
+    mean_change: -0.09136904595979209
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.816033227495
+        fuel_l_per_100km: 11.208092275270518
         valid: true
         reason: ''
-        change: -0.02068228516069781
+        change: -0.07218402041023864
       markov_501:
-        fuel_l_per_100km: 11.195945678955665
+        fuel_l_per_100km: 10.80382738112452
         valid: true
         reason: ''
-        change: -0.021903062949550578
+        change: -0.05703075741985786
       markov_502:
-        fuel_l_per_100km: 11.192842720930395
+        fuel_l_per_100km: 10.726001452367292
         valid: true
         reason: ''
-        change: -0.011543268416496888
+        change: -0.053282050056694175
       markov_503:
-        fuel_l_per_100km: 10.871377814141457
+        fuel_l_per_100km: 10.85377344982825
         valid: true
         reason: ''
-        change: -0.021117914713709607
+        change: -0.023151536744803525
       markov_504:
-        fuel_l_per_100km: 10.467806959505877
+        fuel_l_per_100km: 10.638056837729012
         valid: true
         reason: ''
-        change: -0.0198641094426365
+        change: -0.00450663940405982
       markov_505/2:
-        fuel_l_per_100km: 15.329894447755187
+        fuel_l_per_100km: 14.222353076345069
         valid: true
         reason: ''
-        change: -0.0888631780858895
+        change: -0.1545867613391103
       markov_506/2:
-        fuel_l_per_100km: 15.298866956958921
+        fuel_l_per_100km: 13.778978973992086
         valid: true
         reason: ''
-        change: -0.19352201883310716
+        change: -0.27484155634378027
   - step: 12000000
-    valid: false
-    worst_change: -0.011849374944752245
-    mean_change: -0.031109296130696715
+    valid: true
+    worst_change: -0.004885162141990418
+    mean_change: -0.09235596776285297
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.803186607769275
+        fuel_l_per_100km: 11.177721788725515
         valid: true
         reason: ''
-        change: -0.021747018310223076
+        change: -0.07469811665715675
       markov_501:
-        fuel_l_per_100km: 11.196697599593474
+        fuel_l_per_100km: 10.796492934556774
         valid: true
         reason: ''
-        change: -0.02183737387836049
+        change: -0.05767091551205539
       markov_502:
-        fuel_l_per_100km: 11.1893765072691
+        fuel_l_per_100km: 10.72451673247421
         valid: true
         reason: ''
-        change: -0.011849374944752245
+        change: -0.053413097118328534
       markov_503:
-        fuel_l_per_100km: 10.8718838019883
+        fuel_l_per_100km: 10.844059772792026
         valid: true
         reason: ''
-        change: -0.021072354486927347
+        change: -0.024025775600926225
       markov_504:
-        fuel_l_per_100km: 10.468959919622534
+        fuel_l_per_100km: 10.634011862081895
         valid: true
         reason: ''
-        change: -0.01975615391813268
+        change: -0.004885162141990418
       markov_505/2:
-        fuel_l_per_100km: 15.384589283291678
+        fuel_l_per_100km: 14.195003957299718
         valid: true
         reason: ''
-        change: -0.0856123743184094
+        change: -0.15621246330154492
       markov_506/2:
-        fuel_l_per_100km: 18.289134352091114
-        valid: false
-        reason: oil over its limit
-        change: -0.035890423058071774
+        fuel_l_per_100km: 13.76482891374414
+        valid: true
+        reason: ''
+        change: -0.2755862440079686
   - step: 13000000
-    valid: false
-    worst_change: -0.013191749143810827
-    mean_change: -0.031168929899799486
+    valid: true
+    worst_change: 4.9117151399435954e-05
+    mean_change: -0.09055779971222877
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.807912542315488
+        fuel_l_per_100km: 11.159396226625397
         valid: true
         reason: ''
-        change: -0.02135533090285291
+        change: -0.07621512320330814
       markov_501:
-        fuel_l_per_100km: 11.193937060991187
+        fuel_l_per_100km: 10.78458275401263
         valid: true
         reason: ''
-        change: -0.022078539245622086
+        change: -0.058710448404475146
       markov_502:
-        fuel_l_per_100km: 11.17417606115688
+        fuel_l_per_100km: 10.744629595760037
         valid: true
         reason: ''
-        change: -0.013191749143810827
+        change: -0.05163785880776073
       markov_503:
-        fuel_l_per_100km: 10.877813318091986
+        fuel_l_per_100km: 10.87723952383958
         valid: true
         reason: ''
-        change: -0.02053844818842998
+        change: -0.021039570943917618
       markov_504:
-        fuel_l_per_100km: 10.472058365462287
+        fuel_l_per_100km: 10.686740635224979
         valid: true
         reason: ''
-        change: -0.019466036037258827
+        change: 4.9117151399435954e-05
       markov_505/2:
-        fuel_l_per_100km: 15.398582987298054
+        fuel_l_per_100km: 14.295551637098013
         valid: true
         reason: ''
-        change: -0.08478065437156768
+        change: -0.1502356506628898
       markov_506/2:
-        fuel_l_per_100km: 18.27241557550708
-        valid: false
-        reason: oil over its limit
-        change: -0.03677175140905409
+        fuel_l_per_100km: 13.754780644409701
+        valid: true
+        reason: ''
+        change: -0.2761150631146494
   - step: 14000000
     valid: true
-    worst_change: -0.01311015786471259
-    mean_change: -0.053444199633336034
+    worst_change: 0.007482593891847467
+    mean_change: -0.08531327592901523
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.809874229972701
+        fuel_l_per_100km: 11.131859411899846
         valid: true
         reason: ''
-        change: -0.021192745419492898
+        change: -0.0784946455432286
       markov_501:
-        fuel_l_per_100km: 11.188922184728307
+        fuel_l_per_100km: 10.774522161082404
         valid: true
         reason: ''
-        change: -0.022516647401294
+        change: -0.05958854737446584
       markov_502:
-        fuel_l_per_100km: 11.175099964374052
+        fuel_l_per_100km: 10.796494944629215
         valid: true
         reason: ''
-        change: -0.01311015786471259
+        change: -0.047060024563324254
       markov_503:
-        fuel_l_per_100km: 10.880864334911648
+        fuel_l_per_100km: 10.916383894162916
         valid: true
         reason: ''
-        change: -0.020263728115433532
+        change: -0.017516545687107143
       markov_504:
-        fuel_l_per_100km: 10.471688986388951
+        fuel_l_per_100km: 10.766176371511039
         valid: true
         reason: ''
-        change: -0.019500622239354115
+        change: 0.007482593891847467
       markov_505/2:
-        fuel_l_per_100km: 15.354372778620988
+        fuel_l_per_100km: 14.587032087311693
         valid: true
         reason: ''
-        change: -0.08740830123289889
+        change: -0.1329093031802545
       markov_506/2:
-        fuel_l_per_100km: 15.363456376137929
+        fuel_l_per_100km: 13.887953482616123
         valid: true
         reason: ''
-        change: -0.19011719516016623
+        change: -0.2691064590465737
   - step: 15000000
     valid: true
-    worst_change: -0.014015590379787723
-    mean_change: -0.0524921173847313
+    worst_change: 0.00593908869109816
+    mean_change: -0.08784377939064061
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.823750697520763
+        fuel_l_per_100km: 11.138311512322135
         valid: true
         reason: ''
-        change: -0.020042658057044638
+        change: -0.07796053485546017
       markov_501:
-        fuel_l_per_100km: 11.189271369828571
+        fuel_l_per_100km: 10.755395782850966
         valid: true
         reason: ''
-        change: -0.022486141994531028
+        change: -0.06125791747433529
       markov_502:
-        fuel_l_per_100km: 11.164847250813777
+        fuel_l_per_100km: 10.740046882106153
         valid: true
         reason: ''
-        change: -0.014015590379787723
+        change: -0.05204234665860141
       markov_503:
-        fuel_l_per_100km: 10.893864463327628
+        fuel_l_per_100km: 10.90233315696381
         valid: true
         reason: ''
-        change: -0.019093168777842395
+        change: -0.018781123495368535
       markov_504:
-        fuel_l_per_100km: 10.484792760601525
+        fuel_l_per_100km: 10.749682141911082
         valid: true
         reason: ''
-        change: -0.018273671889850407
+        change: 0.00593908869109816
       markov_505/2:
-        fuel_l_per_100km: 15.413387331032318
+        fuel_l_per_100km: 14.512951443077657
         valid: true
         reason: ''
-        change: -0.08390075381213913
+        change: -0.13731284716680814
       markov_506/2:
-        fuel_l_per_100km: 15.372644642353825
+        fuel_l_per_100km: 13.804645627945273
         valid: true
         reason: ''
-        change: -0.18963283678192377
+        change: -0.27349077477500894
   - step: 16000000
-    valid: false
-    worst_change: -0.01155015134219295
-    mean_change: -0.025730415787303205
+    valid: true
+    worst_change: 0.011644288309469175
+    mean_change: -0.08489594652704402
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.825466239300097
+        fuel_l_per_100km: 11.135412698321568
         valid: true
         reason: ''
-        change: -0.01990047324572075
+        change: -0.07820050129091838
       markov_501:
-        fuel_l_per_100km: 11.213167489358213
+        fuel_l_per_100km: 10.767831053349566
         valid: true
         reason: ''
-        change: -0.02039853617814469
+        change: -0.06017255418689227
       markov_502:
-        fuel_l_per_100km: 11.192764781752771
+        fuel_l_per_100km: 10.738104057360912
         valid: true
         reason: ''
-        change: -0.01155015134219295
+        change: -0.05221382780822481
       markov_503:
-        fuel_l_per_100km: 10.885562165763169
+        fuel_l_per_100km: 10.916852792643546
         valid: true
         reason: ''
-        change: -0.01984072538855952
+        change: -0.01747434444139817
       markov_504:
-        fuel_l_per_100km: 10.488257221966888
+        fuel_l_per_100km: 10.810649135979721
         valid: true
         reason: ''
-        change: -0.017949282747141027
+        change: 0.011644288309469175
       markov_505/2:
-        fuel_l_per_100km: 15.675390088495329
+        fuel_l_per_100km: 14.700413562634633
         valid: true
         reason: ''
-        change: -0.06832854223683127
+        change: -0.12616961673439187
       markov_506/2:
-        fuel_l_per_100km: 18.54988089864214
-        valid: false
-        reason: oil over its limit
-        change: -0.02214519937253223
+        fuel_l_per_100km: 13.838956439225315
+        valid: true
+        reason: ''
+        change: -0.2716850695369518
   - step: 17000000
-    valid: false
-    worst_change: -0.010297520571711627
-    mean_change: -0.02509019962391425
+    valid: true
+    worst_change: 0.015282491212933236
+    mean_change: -0.07871559547040052
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.8429224526317
+        fuel_l_per_100km: 11.140694231352459
         valid: true
         reason: ''
-        change: -0.01845369507401806
+        change: -0.07776329122675762
       markov_501:
-        fuel_l_per_100km: 11.230826971999242
+        fuel_l_per_100km: 10.792989402790361
         valid: true
         reason: ''
-        change: -0.01885577361244617
+        change: -0.05797670739298655
       markov_502:
-        fuel_l_per_100km: 11.206949013346737
+        fuel_l_per_100km: 10.757476804061413
         valid: true
         reason: ''
-        change: -0.010297520571711627
+        change: -0.050503915020825185
       markov_503:
-        fuel_l_per_100km: 10.908486798051099
+        fuel_l_per_100km: 10.951270044191817
         valid: true
         reason: ''
-        change: -0.017776542518450844
+        change: -0.01437676372997021
       markov_504:
-        fuel_l_per_100km: 10.504417981430787
+        fuel_l_per_100km: 10.84952775718024
         valid: true
         reason: ''
-        change: -0.016436096610779494
+        change: 0.015282491212933236
       markov_505/2:
-        fuel_l_per_100km: 15.628925684612753
+        fuel_l_per_100km: 15.053719725926976
         valid: true
         reason: ''
-        change: -0.07109016785858513
+        change: -0.10516818988579102
       markov_506/2:
-        fuel_l_per_100km: 18.538946572007386
-        valid: false
-        reason: oil over its limit
-        change: -0.02272160112140842
+        fuel_l_per_100km: 14.051434643091454
+        valid: true
+        reason: ''
+        change: -0.2605027922494063
   - step: 18000000
-    valid: false
-    worst_change: -0.01147857170722455
-    mean_change: -0.02539442324735511
+    valid: true
+    worst_change: 0.014119121425155035
+    mean_change: -0.0791038200457477
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.83937576127123
+        fuel_l_per_100km: 11.152657951783846
         valid: true
         reason: ''
-        change: -0.018747646319034472
+        change: -0.07677292366741151
       markov_501:
-        fuel_l_per_100km: 11.223411685735549
+        fuel_l_per_100km: 10.814031219416412
         valid: true
         reason: ''
-        change: -0.019503585685659797
+        change: -0.05614015584635201
       markov_502:
-        fuel_l_per_100km: 11.193575317581628
+        fuel_l_per_100km: 10.744157431293324
         valid: true
         reason: ''
-        change: -0.01147857170722455
+        change: -0.05167953385115387
       markov_503:
-        fuel_l_per_100km: 10.901564936894973
+        fuel_l_per_100km: 10.944216048178552
         valid: true
         reason: ''
-        change: -0.0183998016856336
+        change: -0.015011629124684678
       markov_504:
-        fuel_l_per_100km: 10.504328919545223
+        fuel_l_per_100km: 10.837095736620833
         valid: true
         reason: ''
-        change: -0.01644443577397392
+        change: 0.014119121425155035
       markov_505/2:
-        fuel_l_per_100km: 15.625052169301238
+        fuel_l_per_100km: 15.08321357130751
         valid: true
         reason: ''
-        change: -0.07132039138964708
+        change: -0.10341499987497682
       markov_506/2:
-        fuel_l_per_100km: 18.555167246378
-        valid: false
-        reason: oil over its limit
-        change: -0.02186653017031237
+        fuel_l_per_100km: 13.969276152554682
+        valid: true
+        reason: ''
+        change: -0.2648266193808101
   - step: 19000000
-    valid: false
-    worst_change: -0.009864938769305387
-    mean_change: -0.02481425719911731
+    valid: true
+    worst_change: 0.01216313279539083
+    mean_change: -0.07918037183759895
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.852977407022932
+        fuel_l_per_100km: 11.139900477687906
         valid: true
         reason: ''
-        change: -0.017620336300591455
+        change: -0.07782899887046202
       markov_501:
-        fuel_l_per_100km: 11.246740967700337
+        fuel_l_per_100km: 10.805659890445867
         valid: true
         reason: ''
-        change: -0.017465499767090553
+        change: -0.05687081410849115
       markov_502:
-        fuel_l_per_100km: 11.21184737654622
+        fuel_l_per_100km: 10.721880034137884
         valid: true
         reason: ''
-        change: -0.009864938769305387
+        change: -0.05364582220741887
       markov_503:
-        fuel_l_per_100km: 10.91177334619357
+        fuel_l_per_100km: 10.9506498236376
         valid: true
         reason: ''
-        change: -0.017480614701931407
+        change: -0.014432584085726452
       markov_504:
-        fuel_l_per_100km: 10.501917498672931
+        fuel_l_per_100km: 10.816193620101517
         valid: true
         reason: ''
-        change: -0.016670225201818267
+        change: 0.01216313279539083
       markov_505/2:
-        fuel_l_per_100km: 15.619071626336478
+        fuel_l_per_100km: 15.073043912571608
         valid: true
         reason: ''
-        change: -0.07167584673402694
+        change: -0.10401951054081704
       markov_506/2:
-        fuel_l_per_100km: 18.53513858105019
-        valid: false
-        reason: oil over its limit
-        change: -0.02292233891905715
+        fuel_l_per_100km: 14.068056753154838
+        valid: true
+        reason: ''
+        change: -0.2596280058456679
   - step: 20000000
-    valid: false
-    worst_change: -0.01082753441024209
-    mean_change: -0.024848516253818058
+    valid: true
+    worst_change: 0.00845530631027902
+    mean_change: -0.08375706339020458
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.844990119557059
+        fuel_l_per_100km: 11.164445784042497
         valid: true
         reason: ''
-        change: -0.01828232598513646
+        change: -0.0757971162895198
       markov_501:
-        fuel_l_per_100km: 11.23461211012083
+        fuel_l_per_100km: 10.805102708438683
         valid: true
         reason: ''
-        change: -0.018525097481175146
+        change: -0.056919445531111945
       markov_502:
-        fuel_l_per_100km: 11.200947373269802
+        fuel_l_per_100km: 10.734388085126623
         valid: true
         reason: ''
-        change: -0.01082753441024209
+        change: -0.052541813743273824
       markov_503:
-        fuel_l_per_100km: 10.90630039013211
+        fuel_l_per_100km: 10.907923664574177
         valid: true
         reason: ''
-        change: -0.017973411358777835
+        change: -0.018277973250594437
       markov_504:
-        fuel_l_per_100km: 10.501929113159662
+        fuel_l_per_100km: 10.776570986285613
         valid: true
         reason: ''
-        change: -0.016669137698453018
+        change: 0.00845530631027902
       markov_505/2:
-        fuel_l_per_100km: 15.65478645425256
+        fuel_l_per_100km: 14.773285695408202
         valid: true
         reason: ''
-        change: -0.06955312534715952
+        change: -0.12183790977665254
       markov_506/2:
-        fuel_l_per_100km: 18.550567950850382
-        valid: false
-        reason: oil over its limit
-        change: -0.02210898149578233
+        fuel_l_per_100km: 13.882746500934077
+        valid: true
+        reason: ''
+        change: -0.26938049145055853
   - step: final
-    valid: false
-    worst_change: -0.011052570415075014
-    mean_change: -0.024864112488537055
+    valid: true
+    worst_change: 0.008373914518557068
+    mean_change: -0.08369760382866243
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.844877891644595
+        fuel_l_per_100km: 11.164391785214168
         valid: true
         reason: ''
-        change: -0.018291627480880424
+        change: -0.07580158636119416
       markov_501:
-        fuel_l_per_100km: 11.235346825902887
+        fuel_l_per_100km: 10.804800240877647
         valid: true
         reason: ''
-        change: -0.018460911455569162
+        change: -0.056945845213083324
       markov_502:
-        fuel_l_per_100km: 11.198399166020906
+        fuel_l_per_100km: 10.739760732455935
         valid: true
         reason: ''
-        change: -0.011052570415075014
+        change: -0.05206760332218063
       markov_503:
-        fuel_l_per_100km: 10.906420637844388
+        fuel_l_per_100km: 10.907901310473381
         valid: true
         reason: ''
-        change: -0.017962583997852777
+        change: -0.01827998513789897
       markov_504:
-        fuel_l_per_100km: 10.503309923455964
+        fuel_l_per_100km: 10.77570121603828
         valid: true
         reason: ''
-        change: -0.016539847797073293
+        change: 0.008373914518557068
       markov_505/2:
-        fuel_l_per_100km: 15.6549322436879
+        fuel_l_per_100km: 14.774036956298696
         valid: true
         reason: ''
-        change: -0.06954446030884265
+        change: -0.12179325289750587
       markov_506/2:
-        fuel_l_per_100km: 18.54890230229458
-        valid: false
-        reason: oil over its limit
-        change: -0.02219678596446606
+        fuel_l_per_100km: 13.88296735465953
+        valid: true
+        reason: ''
+        change: -0.2693688683873311

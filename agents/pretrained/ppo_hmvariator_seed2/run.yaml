@@ -1,11 +1,11 @@
 env_id: HMVariator-v0
-package_version: 0.3.0
-results_hash: 2942f7ee8957ade0
+package_version: 0.2.0
+results_hash: 706bc50e03f5104f
 algorithm: PPO (stable-baselines3)
 seed: 2
-command: python agents/train_ppo.py --config configs/ppo/experiments/wide_held.yaml
-  --run /work/runs/v3_wide_seed2 --seed 2
-commit: 07bd0fcbb432d79087eb2d1299de24c211e1298c
+command: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml
+  --run /work/runs/mid_lug_seed2 --seed 2
+commit: 16d1991ea34bb8f91affe8cc0a581c45f47d0915
 status: complete
 timesteps_done: 20004864
 config:
@@ -49,10 +49,9 @@ config:
   eval_freq: 1000000
   checkpoint_freq: 1000000
   residual:
-    throttle_scale: 0.7
+    throttle_scale: 0.5
     valve_scale: 0.5
     lug_guard_rpm: 1000
-    lug_guard_held_rpm: 1000
     stall_guard_rpm: 700
     catch_up_kmh: 2.0
     departure_cost_g_per_s: 0.05
@@ -68,7 +67,7 @@ config:
   torch_threads: 1
 environment:
   dt: 0.1
-  substeps: 2
+  substeps: 4
   cycles:
   - wltc_3b#0
   - wltc_3b#1
@@ -286,9 +285,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -518,9 +516,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -734,9 +731,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -950,9 +946,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1166,9 +1161,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1382,9 +1376,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1598,9 +1591,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -1814,9 +1806,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2030,9 +2021,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2246,9 +2236,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2462,9 +2451,8 @@ environment:
       max_brake_force_n: 15000.0
       torque_smoothing_rad_s: 1.0
     solver:
-      substep_s: null
+      substep_s: 0.025
       max_active_set_passes: 6
-      order: 2
     converter:
       speed_ratio:
       - 0.0
@@ -2609,9 +2597,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 3628.014147758484
-env_time_s: 278.57897452791076
-env_share_of_wall_time: 0.0767855259605387
+wall_time_s: 2386.8192603588104
+env_time_s: 237.6795877002951
+env_share_of_wall_time: 0.09958005268675632
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2625,492 +2613,492 @@ selection:
   - markov_506/2
   from_step: 10000000
   passive_l_per_100km:
-    markov_500: 12.0655769301936
-    markov_501: 11.44666265157539
-    markov_502: 11.323553538858006
-    markov_503: 11.10591150614626
-    markov_504: 10.679954749492195
-    markov_505/2: 16.825019117930324
-    markov_506/2: 18.969974772061345
-  chosen: 15000000
+    markov_500: 12.080081095635187
+    markov_501: 11.457242604820498
+    markov_502: 11.329669468091968
+    markov_503: 11.111010415740152
+    markov_504: 10.68621575874767
+    markov_505/2: 16.822959975021053
+    markov_506/2: 19.001335631588358
+  chosen: 10000000
   candidates:
   - step: 10000000
-    valid: false
-    worst_change: -0.01126762212771859
-    mean_change: -0.02104816410359202
+    valid: true
+    worst_change: -0.027259691190638313
+    mean_change: -0.10470891602214942
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.92962656859126
+        fuel_l_per_100km: 10.901295366436868
         valid: true
         reason: ''
-        change: -0.01126762212771859
+        change: -0.09758094501735104
       markov_501:
-        fuel_l_per_100km: 11.244780658851187
+        fuel_l_per_100km: 10.649005946968758
         valid: true
         reason: ''
-        change: -0.017636755696335493
+        change: -0.07054373253052038
       markov_502:
-        fuel_l_per_100km: 11.093468976004724
+        fuel_l_per_100km: 10.45966334555011
         valid: true
         reason: ''
-        change: -0.020319112906007963
+        change: -0.07679007097180357
       markov_503:
-        fuel_l_per_100km: 10.873640346797046
+        fuel_l_per_100km: 10.80812770299111
         valid: true
         reason: ''
-        change: -0.020914191439457275
+        change: -0.027259691190638313
       markov_504:
-        fuel_l_per_100km: 10.519176412664802
+        fuel_l_per_100km: 10.375103474048627
         valid: true
         reason: ''
-        change: -0.01505421517212302
+        change: -0.029113419728996948
       markov_505/2:
-        fuel_l_per_100km: 16.03418786720658
+        fuel_l_per_100km: 14.226119820367467
         valid: true
         reason: ''
-        change: -0.047003289873291165
+        change: -0.15436285638849567
       markov_506/2:
-        fuel_l_per_100km: 18.682732144213126
-        valid: false
-        reason: oil over its limit
-        change: -0.015141961510210633
+        fuel_l_per_100km: 13.73204301510936
+        valid: true
+        reason: ''
+        change: -0.27731169632724006
   - step: 11000000
-    valid: false
-    worst_change: -0.010138398698525175
-    mean_change: -0.022115249235033514
+    valid: true
+    worst_change: -0.02696837959699383
+    mean_change: -0.10526721543026575
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.943251300747571
+        fuel_l_per_100km: 10.886708742773818
         valid: true
         reason: ''
-        change: -0.010138398698525175
+        change: -0.09878843887004718
       markov_501:
-        fuel_l_per_100km: 11.2741898627303
+        fuel_l_per_100km: 10.629869981721482
         valid: true
         reason: ''
-        change: -0.015067517414899423
+        change: -0.07221393939506082
       markov_502:
-        fuel_l_per_100km: 11.086803179537492
+        fuel_l_per_100km: 10.435621222130084
         valid: true
         reason: ''
-        change: -0.02090777939169708
+        change: -0.07891212082398469
       markov_503:
-        fuel_l_per_100km: 10.861502768940131
+        fuel_l_per_100km: 10.811364469142319
         valid: true
         reason: ''
-        change: -0.022007084881854877
+        change: -0.02696837959699383
       markov_504:
-        fuel_l_per_100km: 10.510991341272936
+        fuel_l_per_100km: 10.372335519177849
         valid: true
         reason: ''
-        change: -0.01582061087171671
+        change: -0.02937244078315382
       markov_505/2:
-        fuel_l_per_100km: 15.840571412686456
+        fuel_l_per_100km: 14.217346159620325
         valid: true
         reason: ''
-        change: -0.058510941256212146
+        change: -0.15488438534417115
       markov_506/2:
-        fuel_l_per_100km: 18.735611885625353
-        valid: false
-        reason: oil over its limit
-        change: -0.012354412130329173
+        fuel_l_per_100km: 13.762082096047196
+        valid: true
+        reason: ''
+        change: -0.2757308031984488
   - step: 12000000
-    valid: false
-    worst_change: -0.007287602473399213
-    mean_change: -0.02016671296250026
+    valid: true
+    worst_change: -0.02702994969889283
+    mean_change: -0.10470436829003386
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.90919454409431
+        fuel_l_per_100km: 10.900924380939665
         valid: true
         reason: ''
-        change: -0.012961036758047606
+        change: -0.09761165553115181
       markov_501:
-        fuel_l_per_100km: 11.272950187405959
+        fuel_l_per_100km: 10.629392982297302
         valid: true
         reason: ''
-        change: -0.015175817568583994
+        change: -0.07225557239879765
       markov_502:
-        fuel_l_per_100km: 11.06868472945793
+        fuel_l_per_100km: 10.438527489916098
         valid: true
         reason: ''
-        change: -0.02250784689854346
+        change: -0.07865560250328707
       markov_503:
-        fuel_l_per_100km: 10.937695191942884
+        fuel_l_per_100km: 10.810680363098822
         valid: true
         reason: ''
-        change: -0.015146556328157423
+        change: -0.02702994969889283
       markov_504:
-        fuel_l_per_100km: 10.602123484844004
+        fuel_l_per_100km: 10.376031581016083
         valid: true
         reason: ''
-        change: -0.007287602473399213
+        change: -0.02902656887473687
       markov_505/2:
-        fuel_l_per_100km: 15.864842471737806
+        fuel_l_per_100km: 14.23373819154426
         valid: true
         reason: ''
-        change: -0.05706838366497091
+        change: -0.15391000081562956
       markov_506/2:
-        fuel_l_per_100km: 18.760930448608036
-        valid: false
-        reason: oil over its limit
-        change: -0.011019747045799222
+        fuel_l_per_100km: 13.78658574326773
+        valid: true
+        reason: ''
+        change: -0.2744412282077413
   - step: 13000000
-    valid: false
-    worst_change: -0.014738934987360675
-    mean_change: -0.03129470050881503
+    valid: true
+    worst_change: -0.02724497256770253
+    mean_change: -0.10484355925780307
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.887743176234478
+        fuel_l_per_100km: 10.897222419352035
         valid: true
         reason: ''
-        change: -0.014738934987360675
+        change: -0.09791810724768613
       markov_501:
-        fuel_l_per_100km: 11.192368640508379
+        fuel_l_per_100km: 10.621144612232358
         valid: true
         reason: ''
-        change: -0.02221555913784301
+        change: -0.07297549868031616
       markov_502:
-        fuel_l_per_100km: 11.025021179279893
+        fuel_l_per_100km: 10.438272385364447
         valid: true
         reason: ''
-        change: -0.026363840516465675
+        change: -0.07867811900761834
       markov_503:
-        fuel_l_per_100km: 10.74946643004952
+        fuel_l_per_100km: 10.808291241763854
         valid: true
         reason: ''
-        change: -0.03209507620328833
+        change: -0.02724497256770253
       markov_504:
-        fuel_l_per_100km: 10.388408300101142
+        fuel_l_per_100km: 10.367575574408075
         valid: true
         reason: ''
-        change: -0.027298472346515834
+        change: -0.029817869256360208
       markov_505/2:
-        fuel_l_per_100km: 15.558535990134283
+        fuel_l_per_100km: 14.247045641659462
         valid: true
         reason: ''
-        change: -0.0752738002209078
+        change: -0.15311897176158906
       markov_506/2:
-        fuel_l_per_100km: 18.570140437563488
-        valid: false
-        reason: oil over its limit
-        change: -0.021077220149323894
+        fuel_l_per_100km: 13.79209331696657
+        valid: true
+        reason: ''
+        change: -0.27415137628334907
   - step: 14000000
     valid: false
-    worst_change: -0.01587658185739249
-    mean_change: -0.032346621047061666
+    worst_change: -0.02825321609731135
+    mean_change: -0.10591911684307674
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.874016810404715
+        fuel_l_per_100km: 10.906692060268698
         valid: true
         reason: ''
-        change: -0.01587658185739249
+        change: -0.09713420183830235
       markov_501:
-        fuel_l_per_100km: 11.16273340048437
-        valid: true
-        reason: ''
-        change: -0.024804544322964195
-      markov_502:
-        fuel_l_per_100km: 11.021132893238015
-        valid: true
-        reason: ''
-        change: -0.026707220889820582
-      markov_503:
-        fuel_l_per_100km: 10.743210571835833
-        valid: true
-        reason: ''
-        change: -0.03265836704260605
-      markov_504:
-        fuel_l_per_100km: 10.392901995082733
-        valid: true
-        reason: ''
-        change: -0.026877712606704685
-      markov_505/2:
-        fuel_l_per_100km: 15.607672363838246
-        valid: true
-        reason: ''
-        change: -0.07235336528056358
-      markov_506/2:
-        fuel_l_per_100km: 18.454967362365092
+        fuel_l_per_100km: 10.540626179876135
         valid: false
-        reason: oil over its limit
-        change: -0.027148555329380097
+        reason: engine stalled
+        change: -0.08000323084358085
+      markov_502:
+        fuel_l_per_100km: 10.440375285098659
+        valid: true
+        reason: ''
+        change: -0.07849250902666227
+      markov_503:
+        fuel_l_per_100km: 10.797088637404768
+        valid: true
+        reason: ''
+        change: -0.02825321609731135
+      markov_504:
+        fuel_l_per_100km: 10.363825096731176
+        valid: true
+        reason: ''
+        change: -0.030168833317125054
+      markov_505/2:
+        fuel_l_per_100km: 14.246646928989298
+        valid: true
+        reason: ''
+        change: -0.15314267226796574
+      markov_506/2:
+        fuel_l_per_100km: 13.790425413409627
+        valid: true
+        reason: ''
+        change: -0.27423915451058956
   - step: 15000000
     valid: true
-    worst_change: -0.01807290106776649
-    mean_change: -0.05845170624496321
+    worst_change: -0.02619255791453856
+    mean_change: -0.10257001637063289
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.847516952008686
+        fuel_l_per_100km: 10.923244697889354
         valid: true
         reason: ''
-        change: -0.01807290106776649
+        change: -0.09576395957836947
       markov_501:
-        fuel_l_per_100km: 11.127181767153951
+        fuel_l_per_100km: 10.67938924164565
         valid: true
         reason: ''
-        change: -0.027910395732460014
+        change: -0.06789184710530405
       markov_502:
-        fuel_l_per_100km: 10.99621652081762
+        fuel_l_per_100km: 10.469957059229824
         valid: true
         reason: ''
-        change: -0.02890762311646189
+        change: -0.07588150839557795
       markov_503:
-        fuel_l_per_100km: 10.73978818164724
+        fuel_l_per_100km: 10.819984631936837
         valid: true
         reason: ''
-        change: -0.03296652636718733
+        change: -0.02619255791453856
       markov_504:
-        fuel_l_per_100km: 10.358963827441302
+        fuel_l_per_100km: 10.39327585914054
         valid: true
         reason: ''
-        change: -0.030055457123182583
+        change: -0.02741287526104197
       markov_505/2:
-        fuel_l_per_100km: 15.556911506065441
+        fuel_l_per_100km: 14.26011941572605
         valid: true
         reason: ''
-        change: -0.07537035191320929
+        change: -0.15234183301276005
       markov_506/2:
-        fuel_l_per_100km: 15.254160994833692
+        fuel_l_per_100km: 13.823366531380119
         valid: true
         reason: ''
-        change: -0.19587868839447486
+        change: -0.27250553332683813
   - step: 16000000
     valid: true
-    worst_change: -0.016394758586820046
-    mean_change: -0.05804770497432711
+    worst_change: -0.021854192405625583
+    mean_change: -0.10031422284620403
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.867764709212372
+        fuel_l_per_100km: 10.9782756570599
         valid: true
         reason: ''
-        change: -0.016394758586820046
+        change: -0.09120844718280863
       markov_501:
-        fuel_l_per_100km: 11.131742043226511
+        fuel_l_per_100km: 10.71609940377004
         valid: true
         reason: ''
-        change: -0.027512002225866028
+        change: -0.06468774613698347
       markov_502:
-        fuel_l_per_100km: 11.028316255941135
+        fuel_l_per_100km: 10.48509616614555
         valid: true
         reason: ''
-        change: -0.026072847353415307
+        change: -0.0745452728629914
       markov_503:
-        fuel_l_per_100km: 10.726156123049181
+        fuel_l_per_100km: 10.868188256293656
         valid: true
         reason: ''
-        change: -0.03419398604850343
+        change: -0.021854192405625583
       markov_504:
-        fuel_l_per_100km: 10.33065156041678
+        fuel_l_per_100km: 10.418702047657973
         valid: true
         reason: ''
-        change: -0.0327064296870756
+        change: -0.0250335307773204
       markov_505/2:
-        fuel_l_per_100km: 15.532802057610333
+        fuel_l_per_100km: 14.282284804576934
         valid: true
         reason: ''
-        change: -0.07680330413074443
+        change: -0.1510242653026903
       markov_506/2:
-        fuel_l_per_100km: 15.315397621473238
+        fuel_l_per_100km: 13.79789387423467
         valid: true
         reason: ''
-        change: -0.19265060678786494
+        change: -0.2738461052550084
   - step: 17000000
-    valid: false
-    worst_change: -0.016659421370578964
-    mean_change: -0.031547659887958525
+    valid: true
+    worst_change: -0.006226115779191743
+    mean_change: -0.09479129726859477
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.864571400034368
+        fuel_l_per_100km: 10.961515623516377
         valid: true
         reason: ''
-        change: -0.016659421370578964
+        change: -0.09259585786414748
       markov_501:
-        fuel_l_per_100km: 11.11746526816681
+        fuel_l_per_100km: 10.732267227885744
         valid: true
         reason: ''
-        change: -0.028759245679636836
+        change: -0.06327660170429916
       markov_502:
-        fuel_l_per_100km: 11.001571201199777
+        fuel_l_per_100km: 10.531732535508201
         valid: true
         reason: ''
-        change: -0.028434743259111328
+        change: -0.07042896836761359
       markov_503:
-        fuel_l_per_100km: 10.792559749322084
+        fuel_l_per_100km: 11.041831978467949
         valid: true
         reason: ''
-        change: -0.028214861666308044
+        change: -0.006226115779191743
       markov_504:
-        fuel_l_per_100km: 10.322451886967574
+        fuel_l_per_100km: 10.546236228855237
         valid: true
         reason: ''
-        change: -0.033474192626295474
+        change: -0.013099073895999735
       markov_505/2:
-        fuel_l_per_100km: 15.760423492479129
+        fuel_l_per_100km: 14.329230778193885
         valid: true
         reason: ''
-        change: -0.06327455665810577
+        change: -0.14823367591255576
       markov_506/2:
-        fuel_l_per_100km: 18.552320464275606
-        valid: false
-        reason: oil over its limit
-        change: -0.022016597955673234
+        fuel_l_per_100km: 13.877078480310493
+        valid: true
+        reason: ''
+        change: -0.26967878735635586
   - step: 18000000
-    valid: false
-    worst_change: -0.018339067618794003
-    mean_change: -0.036040958501321975
+    valid: true
+    worst_change: -0.01200335411822373
+    mean_change: -0.0977990491842016
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.84430549901102
+        fuel_l_per_100km: 10.967121046598379
         valid: true
         reason: ''
-        change: -0.018339067618794003
+        change: -0.0921318358896569
       markov_501:
-        fuel_l_per_100km: 11.106370238906951
+        fuel_l_per_100km: 10.740896562293454
         valid: true
         reason: ''
-        change: -0.029728526385951026
+        change: -0.06252342446040648
       markov_502:
-        fuel_l_per_100km: 10.992021855159345
+        fuel_l_per_100km: 10.499625925599185
         valid: true
         reason: ''
-        change: -0.029278060333355005
+        change: -0.07326282067014012
       markov_503:
-        fuel_l_per_100km: 10.701954813302615
+        fuel_l_per_100km: 10.97764102310875
         valid: true
         reason: ''
-        change: -0.03637312368463286
+        change: -0.01200335411822373
       markov_504:
-        fuel_l_per_100km: 10.277017335229104
+        fuel_l_per_100km: 10.484244709638373
         valid: true
         reason: ''
-        change: -0.03772838216212948
+        change: -0.018900147036986836
       markov_505/2:
-        fuel_l_per_100km: 15.662814044131006
+        fuel_l_per_100km: 14.269771580993092
         valid: true
         reason: ''
-        change: -0.0690760031625024
+        change: -0.15176808348940785
       markov_506/2:
-        fuel_l_per_100km: 18.367421102699105
-        valid: false
-        reason: oil over its limit
-        change: -0.031763546161889034
+        fuel_l_per_100km: 13.794899769752664
+        valid: true
+        reason: ''
+        change: -0.2740036786245893
   - step: 19000000
-    valid: false
-    worst_change: -0.017928818550722925
-    mean_change: -0.03835421768044832
+    valid: true
+    worst_change: -0.008604350701976737
+    mean_change: -0.09663914660782158
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.849255390702371
+        fuel_l_per_100km: 10.961660348691716
         valid: true
         reason: ''
-        change: -0.017928818550722925
+        change: -0.09258387738370255
       markov_501:
-        fuel_l_per_100km: 11.097522264219135
+        fuel_l_per_100km: 10.716861232011315
         valid: true
         reason: ''
-        change: -0.030501500566910145
+        change: -0.06462125297911359
       markov_502:
-        fuel_l_per_100km: 10.97952234211284
+        fuel_l_per_100km: 10.499764429189408
         valid: true
         reason: ''
-        change: -0.030381911081586277
+        change: -0.07325059581304127
       markov_503:
-        fuel_l_per_100km: 10.682927412290667
+        fuel_l_per_100km: 11.015407385469807
         valid: true
         reason: ''
-        change: -0.03808639152414495
+        change: -0.008604350701976737
       markov_504:
-        fuel_l_per_100km: 10.264404685952723
+        fuel_l_per_100km: 10.506822488797134
         valid: true
         reason: ''
-        change: -0.03890934683587777
+        change: -0.016787352417406143
       markov_505/2:
-        fuel_l_per_100km: 15.629862303256553
+        fuel_l_per_100km: 14.309354835281134
         valid: true
         reason: ''
-        change: -0.07103449965177744
+        change: -0.14941515306891018
       markov_506/2:
-        fuel_l_per_100km: 18.180120878654737
-        valid: false
-        reason: oil over its limit
-        change: -0.04163705555211872
+        fuel_l_per_100km: 13.847955959095362
+        valid: true
+        reason: ''
+        change: -0.2712114438906006
   - step: 20000000
-    valid: false
-    worst_change: -0.01984821080273602
-    mean_change: -0.03497732504153025
+    valid: true
+    worst_change: -0.007972526074888187
+    mean_change: -0.09620295154438153
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.826096815826489
+        fuel_l_per_100km: 10.95634565005239
         valid: true
         reason: ''
-        change: -0.01984821080273602
+        change: -0.09302383292681937
       markov_501:
-        fuel_l_per_100km: 11.10243079419382
+        fuel_l_per_100km: 10.742557544668019
         valid: true
         reason: ''
-        change: -0.030072683004613077
+        change: -0.06237845219859306
       markov_502:
-        fuel_l_per_100km: 10.984389479453267
+        fuel_l_per_100km: 10.511691122598487
         valid: true
         reason: ''
-        change: -0.02995208688163664
+        change: -0.07219790019445615
       markov_503:
-        fuel_l_per_100km: 10.718706581485257
+        fuel_l_per_100km: 11.02242759548231
         valid: true
         reason: ''
-        change: -0.03486475868700334
+        change: -0.007972526074888187
       markov_504:
-        fuel_l_per_100km: 10.276699007002179
+        fuel_l_per_100km: 10.51875290089905
         valid: true
         reason: ''
-        change: -0.03775818830217326
+        change: -0.015670922394724784
       markov_505/2:
-        fuel_l_per_100km: 15.67963318199677
+        fuel_l_per_100km: 14.28076189701429
         valid: true
         reason: ''
-        change: -0.06807635271646872
+        change: -0.15111479084426593
       markov_506/2:
-        fuel_l_per_100km: 18.50959255113941
-        valid: false
-        reason: oil over its limit
-        change: -0.024268994896080698
+        fuel_l_per_100km: 13.850791104941766
+        valid: true
+        reason: ''
+        change: -0.27106223617692327
   - step: final
-    valid: false
-    worst_change: -0.019850947965271204
-    mean_change: -0.034997097527080294
+    valid: true
+    worst_change: -0.008017000300759691
+    mean_change: -0.09625759648293783
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.826063790381351
+        fuel_l_per_100km: 10.956558036082315
         valid: true
         reason: ''
-        change: -0.019850947965271204
+        change: -0.09300625141985397
       markov_501:
-        fuel_l_per_100km: 11.102400809294963
+        fuel_l_per_100km: 10.742606917813982
         valid: true
         reason: ''
-        change: -0.030075302536591075
+        change: -0.06237414285928122
       markov_502:
-        fuel_l_per_100km: 10.984361744940552
+        fuel_l_per_100km: 10.507770279118136
         valid: true
         reason: ''
-        change: -0.02995453615806032
+        change: -0.07254396884997993
       markov_503:
-        fuel_l_per_100km: 10.717876638251646
+        fuel_l_per_100km: 11.021933441895419
         valid: true
         reason: ''
-        change: -0.034939488548946795
+        change: -0.008017000300759691
       markov_504:
-        fuel_l_per_100km: 10.277148567621827
+        fuel_l_per_100km: 10.518553329192283
         valid: true
         reason: ''
-        change: -0.03771609443284585
+        change: -0.015689598014913653
       markov_505/2:
-        fuel_l_per_100km: 15.678590422937988
+        fuel_l_per_100km: 14.280846280091476
         valid: true
         reason: ''
-        change: -0.06813832941031217
+        change: -0.1511097748971727
       markov_506/2:
-        fuel_l_per_100km: 18.50890984562195
-        valid: false
-        reason: oil over its limit
-        change: -0.02430498363753464
+        fuel_l_per_100km: 13.850787250298891
+        valid: true
+        reason: ''
+        change: -0.2710624390386036

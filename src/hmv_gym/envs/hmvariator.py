@@ -152,11 +152,6 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
       3 %), oil cooler 23 is sized for it (105 W/K, was 60). Fuel, rewards and
       the results hash all change (passive WLTC 3b 9.66 -> 10.59 L/100 km);
       results under 0.1.0 are not comparable.
-    * v0 (0.3.0), numerics: the variator's substep is BDF2 at 50 ms (two per
-      control step) with its lagged coefficients taken at the extrapolated
-      state, instead of backward Euler at 25 ms (docs/physics.md §6); closer to
-      the converged result (passive WLTC 3b 1834.6 -> 1833.4 g), the numerical
-      damping nearly gone. The results hash changes; agents were retrained.
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 10}

@@ -96,7 +96,7 @@ def load_sweep(
     pt = Powertrain(bench, n_envs=load_nm.size)
     w8 = engine_speed_rad_s / params.variator.k
     pt.reset(speed_m_s=w8 * bench.vehicle.speed_per_output_rad_s)
-    pt.state["w1"][:] = pt.state["w1_prev"][:] = engine_speed_rad_s
+    pt.state["w1"][:] = engine_speed_rad_s
     force = load_nm / bench.vehicle.speed_per_output_rad_s
     grade = np.tan(np.arcsin(force / (LOAD_MASS_KG * GRAVITY_M_S2)))
     _settle(pt, grade, settle_s, dt)
@@ -119,7 +119,7 @@ def speed_sweep(
     bench = _bench_params(params, DYNO_INERTIA_KG_M2)
     pt = Powertrain(bench, n_envs=w8.size)
     pt.reset(speed_m_s=w8 * bench.vehicle.speed_per_output_rad_s)
-    pt.state["w1"][:] = pt.state["w1_prev"][:] = engine_speed_rad_s
+    pt.state["w1"][:] = engine_speed_rad_s
     _settle(pt, np.zeros(w8.size), settle_s, dt)
     out = _result(pt)
     with np.errstate(divide="ignore"):

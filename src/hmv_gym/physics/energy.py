@@ -7,10 +7,9 @@ freewheel and make-up valves are complementary)::
     engine work + freewheel work = kinetic change + hydraulic storage change
                                    + numerical damping + sum of losses + road work
 
-The implicit scheme dissipates a little per inertia and compliance each substep
-(BDF2: ``J (x - 2 x_n + x_{n-1})**2 / 4``; backward Euler: ``J dx**2 / 2``); that is
-booked as ``numerical_j``, and the stored energies are the scheme's (docs/physics.md
-§7). With it booked the residual is round-off. Fuel energy is booked beside it (``fuel_j``) so that
+Backward Euler dissipates ``J dw**2 / 2`` per inertia and ``C dp**2 / 2`` per
+compliance each substep; that is booked as ``numerical_j``. With it booked the
+residual is round-off. Fuel energy is booked beside it (``fuel_j``) so that
 the engine's own loss, ``fuel_j - engine_work_j``, completes the picture.
 """
 
@@ -49,7 +48,7 @@ BOOK_FIELDS: tuple[tuple[str, str], ...] = (
     ("brake_j", "friction brake work"),
     ("kinetic_j", "change of kinetic energy of every inertia"),
     ("hydraulic_j", "change of energy stored in the node compliances"),
-    ("numerical_j", "the implicit scheme's numerical damping"),
+    ("numerical_j", "backward-Euler numerical damping"),
     ("freewheel_j", "work of freewheel 11 (zero by complementarity)"),
     ("residual_j", "engine work + freewheel work - everything else (round-off)"),
     ("heat_to_ambient_j", "heat from the oil to the air via exchanger 23 and the case"),

@@ -74,7 +74,6 @@ def kernel_params(
     rec["thermal"] = thermal_kernel(params.thermal)
     rec["vehicle"] = vehicle_kernel(params.vehicle)
     rec["solver"]["max_passes"] = params.solver.max_active_set_passes
-    rec["solver"]["order"] = params.solver.order
     rec["drivetrain"] = params.drivetrain_code
     rec["converter"] = converter_kernel(params.converter)
     rec["automatic"] = automatic_kernel(params.automatic)
@@ -146,11 +145,11 @@ class Powertrain:
         if not loaded:
             raise ValueError("Powertrain.set_designs: designs is empty, expected at least one parameter set")
         for j, d in enumerate(loaded):
-            h, h0 = d.solver.substep_for(d.drivetrain), self.params.solver.substep_for(self.params.drivetrain)
-            if d.drivetrain != self.params.drivetrain or h != h0:
+            if d.drivetrain != self.params.drivetrain or d.solver.substep_s != self.params.solver.substep_s:
                 raise ValueError(
                     f"Powertrain.set_designs: design {j} has drivetrain {d.drivetrain!r} and substep "
-                    f"{h!r} s, expected those of the batch ({self.params.drivetrain!r}, {h0!r} s)"
+                    f"{d.solver.substep_s!r} s, expected those of the batch ({self.params.drivetrain!r}, "
+                    f"{self.params.solver.substep_s!r} s)"
                 )
         a = check_assignment("Powertrain.set_designs", assignment, self.n_envs, len(loaded))
         maps: dict[tuple[Any, Any], EngineMap] = {}
@@ -239,7 +238,7 @@ class Powertrain:
 
     def substeps(self, dt: float) -> int:
         """Number of implicit substeps a control step ``dt`` is cut into."""
-        return max(1, int(round(dt / self.params.solver.substep_for(self.params.drivetrain))))
+        return max(1, int(round(dt / self.params.solver.substep_s)))
 
     @property
     def speed_m_s(self) -> np.ndarray:

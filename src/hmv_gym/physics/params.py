@@ -27,37 +27,23 @@ from hmv_gym.physics.variator import VariatorParams
 from hmv_gym.physics.vehicle import VehicleParams
 from hmv_gym.yamlio import load_yaml
 
-DEFAULT_SUBSTEP_S: dict[str, float] = {"variator": 0.05, "automatic": 0.025, "cvt": 0.025}
-"""Each drivetrain's substep when the solver gives none: the longest within the convergence criterion of
-docs/physics.md §6 (the variator's BDF2 at 50 ms; the reference drivetrains' backward Euler at 25 ms)."""
-
 
 @dataclass(frozen=True)
 class SolverParams:
     """Numerical settings of the implicit step."""
 
-    # target substep h; the control step is cut into round(dt / h) parts; None: DEFAULT_SUBSTEP_S
-    substep_s: float | None = None
+    substep_s: float = 0.025  # target substep h; the control step is cut into round(dt / h) parts
     max_active_set_passes: int = 6  # flips of the active set allowed in one substep
-    # the variator's scheme: 1 backward Euler, 2 BDF2 (backward Euler on a substep without history);
-    # the reference drivetrains always take backward Euler
-    order: int = 2
 
     def __post_init__(self) -> None:
         """Validate ranges."""
-        if self.substep_s is not None:
-            base.in_range(self, "substep_s", 1.0e-4, 0.1)
+        base.in_range(self, "substep_s", 1.0e-4, 0.1)
         base.require(
             self,
             isinstance(self.max_active_set_passes, int) and 1 <= self.max_active_set_passes <= 50,
             "max_active_set_passes",
             "an integer in [1, 50]",
         )
-        base.require(self, self.order in (1, 2), "order", "1 (backward Euler) or 2 (BDF2)")
-
-    def substep_for(self, drivetrain: str) -> float:
-        """The substep (s) the drivetrain ``drivetrain`` runs at: ``substep_s``, or its default."""
-        return DEFAULT_SUBSTEP_S[drivetrain] if self.substep_s is None else self.substep_s
 
 
 DRIVETRAINS: tuple[str, ...] = ("variator", "automatic", "cvt")

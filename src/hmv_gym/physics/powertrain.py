@@ -1,17 +1,15 @@
 """The coupled powertrain step: engine, variator, hydraulics, oil and vehicle (docs/physics.md §6).
 
-State per env: ``x = [w1, wc, w8, p1, p2]``, its value one substep earlier
-(BDF2's history) and the slow states (engine load, valve 17 position, oil
-temperature). One control step ``dt`` is cut into substeps ``h``; each substep
-is linearly implicit BDF2 (``solver.order = 2``; 1: backward Euler):
+State per env: ``x = [w1, wc, w8, p1, p2]`` and the slow states (engine load,
+valve 17 position, oil temperature). One control step ``dt`` is cut into
+substeps ``h``; each substep is linearly implicit backward Euler:
 
 * explicit (from the start of the substep): the engine's fired torque, the
   valve and load lags, the grade force, the oil temperature;
 * implicit and linear: inertias, compliances, every conductance and friction
-  coefficient, each lagged from the state extrapolated to the substep's end,
-  ``2 x_n - x_{n-1}`` (channel 22 from the flow, valve 17 from the pressure
-  drop, Coulomb laws as secants), so every loss is
-  ``coefficient * (new unknown)**2 >= 0``;
+  coefficient, each lagged from the start of the substep (channel 22 from the
+  last flow, valve 17 from the last pressure drop, Coulomb laws as secants),
+  so every loss is ``coefficient * (new unknown)**2 >= 0``;
 * complementarity, by an active set inside the substep: freewheel 11
   (``wc >= 0``, ``tau_fw >= 0``, ``wc tau_fw = 0``), relief valve 16
   (on above ``p_max``), make-up valves (``p >= p_min``, ``q >= 0``). A held
@@ -72,14 +70,6 @@ STATE_DTYPE = np.dtype(
         ("relief_on", np.bool_),  # active set: relief valve 16 open
         ("mu1_on", np.bool_),  # active set: make-up valve of node 1 open
         ("mu2_on", np.bool_),  # active set: make-up valve of node 2 open
-        # BDF2's history: x, the channel flow and the motor torque one substep before the last
-        ("w1_prev", np.float64),
-        ("wc_prev", np.float64),
-        ("w8_prev", np.float64),
-        ("p1_prev", np.float64),
-        ("p2_prev", np.float64),
-        ("q12_prev", np.float64),
-        ("t8_prev", np.float64),
         # the reference drivetrains (physics/geared.py); unused by the variator
         ("wt", np.float64),  # turbine speed, rad/s
         ("ratio", np.float64),  # turbine / output speed: the gear's ratio or the belt's
@@ -92,7 +82,7 @@ STATE_DTYPE = np.dtype(
     ]
 )
 
-SOLVER_DTYPE = np.dtype([("max_passes", np.int64), ("order", np.int64)])
+SOLVER_DTYPE = np.dtype([("max_passes", np.int64)])
 
 PARAMS_DTYPE = np.dtype(
     [
@@ -211,14 +201,6 @@ def solve_unit(
 
 
 @jit
-def _storage(x: float, xo: float, xp: float, bdf2: bool) -> tuple[float, float]:
-    """A storage's share of the book per unit of its inertia or compliance: (energy change, damping >= 0)."""
-    if bdf2:
-        return 0.25 * (x * x + (2.0 * x - xo) ** 2 - xo * xo - (2.0 * xo - xp) ** 2), 0.25 * (x - 2.0 * xo + xp) ** 2
-    return 0.5 * (x * x - xo * xo), 0.5 * (x - xo) ** 2
-
-
-@jit
 def _substep(
     r: Kernel, thr: float, vcmd: float, brake_n: float, t_grade: float, h: float,
     gains: tuple[float, float, float], p: Kernel,
@@ -234,39 +216,23 @@ def _substep(
     a = vk.a_m3_rad
     dm = vk.dm_m3_rad
     w1o, wco, w8o, p1o, p2o = s.w1, s.wc, s.w8, s.p1, s.p2
-    # The time derivative: backward Euler (x - xo) / h or BDF2 (1.5 x - 2 xo + 0.5 x_prev) / h, written as
-    # (f x - xh) / h: ``f`` scales the storages on the diagonal, ``xh`` is what the history puts on the right
-    # side. A reset puts x_prev = x, as if the state had been held before (its first step is backward Euler
-    # over 2h/3).
-    bdf2 = p.solver.order == 2
-    f = 1.5 if bdf2 else 1.0
-    if bdf2:
-        w1h, wch, w8h = 2.0 * w1o - 0.5 * s.w1_prev, 2.0 * wco - 0.5 * s.wc_prev, 2.0 * w8o - 0.5 * s.w8_prev
-        p1h, p2h = 2.0 * p1o - 0.5 * s.p1_prev, 2.0 * p2o - 0.5 * s.p2_prev
-        # the lagged coefficients taken at the state extrapolated to the substep's end
-        w1e, wce, w8e = 2.0 * w1o - s.w1_prev, 2.0 * wco - s.wc_prev, 2.0 * w8o - s.w8_prev
-        p1e, p2e = 2.0 * p1o - s.p1_prev, 2.0 * p2o - s.p2_prev
-        q12e, t8e = 2.0 * s.q12 - s.q12_prev, 2.0 * s.t8 - s.t8_prev
-    else:
-        w1h, wch, w8h, p1h, p2h = w1o, wco, w8o, p1o, p2o
-        w1e, wce, w8e, p1e, p2e, q12e, t8e = w1o, wco, w8o, p1o, p2o, s.q12, s.t8
 
     # --- explicit parts and lagged coefficients --------------------------------------
     load, t_drive, c_e, cut = engine.drive_torque(ek, p.engine_map, w1o, s.load, thr, s.stalled, gains[0])
     s.load = load
     s.valve += (vcmd - s.valve) * gains[1]
     visc = thermal.viscosity_factor(tk, s.oil_temp_k)
-    c_p = variator.pump_loss_coeff(vk, p1e, w1e - wce, visc)
-    c_m = variator.motor_loss_coeff(vk, p2e, w8e - wce, visc)
-    c_c = variator.carrier_drag_coeff(vk, wce, visc)
+    c_p = variator.pump_loss_coeff(vk, p1o, w1o - wco, visc)
+    c_m = variator.motor_loss_coeff(vk, p2o, w8o - wco, visc)
+    c_c = variator.carrier_drag_coeff(vk, wco, visc)
     c_acc = 0.0 if s.stalled else ek.accessory_power_w / max(w1o, ek.stall_speed_rad_s) ** 2
-    g12 = hydraulics.channel_conductance(hk, q12e, visc)
+    g12 = hydraulics.channel_conductance(hk, s.q12, visc)
     rigid = hk.rigid > 0.0
     g_ch = g12
-    g_by = hydraulics.valve17_conductance_dp(hk, s.valve, p1e)
+    g_by = hydraulics.valve17_conductance_dp(hk, s.valve, p1o)
     k_lp = hk.pump_leak_m3_s_pa / visc
     k_lm = hk.motor_leak_m3_s_pa / visc
-    f_roll, f_aero, f_brake, c_fd, c_o = vehicle.output_coeffs(wk, t8e, w8e, brake_n)
+    f_roll, f_aero, f_brake, c_fd, c_o = vehicle.output_coeffs(wk, s.t8, w8o, brake_n)
     j1 = ek.inertia_kg_m2
     jc = vk.carrier_inertia_kg_m2
     j8 = vk.output_inertia_kg_m2 + vehicle.reflected_inertia(wk)
@@ -279,14 +245,14 @@ def _substep(
     # --- active-set solve --------------------------------------------------------------
     # The mechanical block (rows w1, wc, w8) is symmetric tridiagonal; the pressures enter it
     # through the columns (a, -a, 0) and (0, Dm, -Dm), and the node rows through their negatives.
-    m00 = f * j1 / h + c_e + c_p + c_acc
-    m11 = f * jc / h + c_p + c_m + c_c
-    m22 = f * j8 / h + c_m + c_o
-    r0 = j1 * w1h / h + t_drive
-    r1 = jc * wch / h
-    r2 = j8 * w8h / h - t_grade
-    n2 = f * c2 / h + k_lm  # node 2 to the case
-    rh2 = c2 * p2h / h
+    m00 = j1 / h + c_e + c_p + c_acc
+    m11 = jc / h + c_p + c_m + c_c
+    m22 = j8 / h + c_m + c_o
+    r0 = j1 * w1o / h + t_drive
+    r1 = jc * wco / h
+    r2 = j8 * w8o / h - t_grade
+    n2 = c2 / h + k_lm  # node 2 to the case
+    rh2 = c2 * p2o / h
     fw, rl, m1, m2 = s.fw_locked, s.relief_on, s.mu1_on, s.mu2_on
     if rigid:
         m2 = False
@@ -294,8 +260,8 @@ def _substep(
     passes = 0
     for _ in range(max_passes):
         passes += 1
-        n1 = f * c1 / h + g_by + k_lp + (k16 if rl else 0.0)  # node 1 to the case, relief valve 16 as it stands
-        rh1 = c1 * p1h / h + (k16 * pmax if rl else 0.0)
+        n1 = c1 / h + g_by + k_lp + (k16 if rl else 0.0)  # node 1 to the case, relief valve 16 as it stands
+        rh1 = c1 * p1o / h + (k16 * pmax if rl else 0.0)
         w1, wc, w8, p1, p2 = solve_unit(
             fw, m1, m2, rigid, m00, -c_p, m11, -c_m, m22, r0, r1, r2, a, dm, n1, n2, g_ch, rh1, rh2, pmin
         )
@@ -341,30 +307,22 @@ def _substep(
     b.carrier_drag_j += carrier
     b.accessory_j += c_acc * w1 * w1 * h
     vehicle.book_road(b, wk, c_fd, f_roll, f_aero, f_brake, t_grade, w8, h)
-    # Each storage's row times its new unknown, x (f x - xh), splits into the change of a stored energy and
-    # a damping >= 0 (docs/physics.md §7): backward Euler 0.5 (x**2 - xo**2) and 0.5 (x - xo)**2; BDF2 the change
-    # of 0.25 (x**2 + (2 x - xo)**2), which is 0.5 x**2 for a held state, and 0.25 (x - 2 xo + x_prev)**2.
-    k1, n1_ = _storage(w1, w1o, s.w1_prev, bdf2)
-    kc, nc = _storage(wc, wco, s.wc_prev, bdf2)
-    k8, n8 = _storage(w8, w8o, s.w8_prev, bdf2)
-    h1, nh1 = _storage(p1, p1o, s.p1_prev, bdf2)
-    h2, nh2 = _storage(p2, p2o, s.p2_prev, bdf2)
-    b.kinetic_j += j1 * k1 + jc * kc + j8 * k8
-    b.hydraulic_j += c1 * h1 + c2 * h2
-    b.numerical_j += j1 * n1_ + jc * nc + j8 * n8 + c1 * nh1 + c2 * nh2
+    b.kinetic_j += 0.5 * (j1 * (w1 * w1 - w1o * w1o) + jc * (wc * wc - wco * wco) + j8 * (w8 * w8 - w8o * w8o))
+    b.hydraulic_j += 0.5 * (c1 * (p1 * p1 - p1o * p1o) + c2 * (p2 * p2 - p2o * p2o))
+    b.numerical_j += 0.5 * (
+        j1 * (w1 - w1o) ** 2 + jc * (wc - wco) ** 2 + j8 * (w8 - w8o) ** 2 + c1 * (p1 - p1o) ** 2 + c2 * (p2 - p2o) ** 2
+    )
     b.freewheel_j += tau * wc * h
 
     # --- whole-unit torque balance: the carrier equation, checked on the reported torques
     t1 = a * p1 + c_p * (w1 - wc)
     t8 = dm * p2 - c_m * (w8 - wc)
-    o.balance_max_nm = max(o.balance_max_nm, abs(jc * (f * wc - wch) / h - (t1 - t8 - c_c * wc + tau)))
+    o.balance_max_nm = max(o.balance_max_nm, abs(jc * (wc - wco) / h - (t1 - t8 - c_c * wc + tau)))
 
     # --- slow states ---------------------------------------------------------------------
     thermal.book_oil(r, tk, relief + v17 + ch + leak + makeup + machine + carrier, h)
     rate = engine.book_fuel_and_stall(r, ek, p.engine_map, w1, t_e, cut, h)
 
-    s.w1_prev, s.wc_prev, s.w8_prev, s.p1_prev, s.p2_prev = w1o, wco, w8o, p1o, p2o
-    s.q12_prev, s.t8_prev = s.q12, s.t8
     s.w1, s.wc, s.w8, s.p1, s.p2 = w1, wc, w8, p1, p2
     s.q12 = q12
     s.t8 = t8
@@ -470,9 +428,6 @@ def reset_kernel(rows: np.ndarray, mask: np.ndarray, speed_m_s: np.ndarray, para
         s.relief_on = False
         s.mu1_on = False
         s.mu2_on = False
-        s.w1_prev, s.wc_prev, s.w8_prev, s.p1_prev, s.p2_prev = w1, 0.0, w8, 0.0, 0.0
-        s.q12_prev = 0.0
-        s.t8_prev = 0.0
         for name in literal_unroll(OUT_NAMES):
             o[name] = 0
 
