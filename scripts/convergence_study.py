@@ -56,7 +56,7 @@ def replays(h: float) -> bool:
     from hmv_gym.leaderboard import feasible
 
     base = with_drivetrain(None, "variator")
-    print("\n| cycle | h: L/100 km, gate | h/2 | h/4 |")
+    print("\n| cycle | h: L/100 km, peak oil, gate | h/2 | h/4 |")
     print("|---|---|---|---|")
     agree = True
     for c in CYCLES:
@@ -67,7 +67,7 @@ def replays(h: float) -> bool:
             s = oracle.replay(plan, c, p)
             ok, why = feasible(s)
             gates.append(ok)
-            cells.append(f"{s['fuel_l_per_100km']:.2f}, {'valid' if ok else why}")
+            cells.append(f"{s['fuel_l_per_100km']:.2f}, {s['max_oil_temp_c']:.1f} C, {'valid' if ok else why}")
         agree = agree and gates[0] == gates[2]
         print(f"| {c} | " + " | ".join(cells) + " |")
     print(f"\nthe gate agrees at h and h/4 on every replay: {agree}", file=sys.stderr)

@@ -206,7 +206,7 @@ class DriveBatch:
         """One control step of the active envs; inputs are float64 arrays in [0, 1], shape (n_envs,)."""
         self.controls[:, 0] = throttle
         self.controls[:, 1] = valve
-        self._kernel(active, *self._step_args)
+        self.step_controls(active)
 
     def step_controls(self, active: np.ndarray) -> None:
         """One control step of the ``active`` envs with the controls already written into ``self.controls``."""
