@@ -2,10 +2,12 @@
 
 Usage:  python scripts/prelaunch_throttle.py [--agent ppo] [CYCLE ...]   (default: udds ftp75 nedc wltc_3a)
 
-While the trace still stands and the hold brake holds the car (below 0.05 m/s, the trace at 0), the
-passive driver's feedforward already aims at the trace one second ahead and presses the throttle;
-the brakes take what the engine gives. This prints, for passive and the agent, how long that is, the
-fuel burnt in it, its share of the drive's fuel and the mean throttle (docs/agents.md, item 17).
+While the trace still stands (the car below 0.05 m/s, the trace at 0), the passive driver's
+feedforward already aims at the trace one second ahead and presses the throttle. Under the rules
+before 0.3.0 (``episode_params: {hold_yields_to_throttle: false}`` in a run's env_kwargs) the hold
+brake held the car all that second and took what the engine gave; now it lets go, and the window is
+only the car's first creep. This prints, for passive and the agent, how long that is, the fuel burnt
+in it, its share of the drive's fuel and the mean throttle (docs/agents.md, item 17).
 """
 
 from __future__ import annotations

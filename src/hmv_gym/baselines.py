@@ -9,7 +9,9 @@
   throttle through the engine's full-load and motoring curves at the current
   engine speed; plus an integral term on the speed error (with anti-windup);
   released while the trace and the car stand still (the hold brake holds the
-  car, on a grade too);
+  car, on a grade too). In the second before a launch the feedforward already
+  presses it, and the hold brake lets go (``hold_yields_to_throttle``), so the
+  car starts a little ahead of the trace, as a driver who knows the cycle does;
 * **valve 17**, as the paper intends it (engine start, launch, disconnecting
   the engine in motion) and no more: fully open while the trace and the car
   stand still; otherwise a fixed ramp in road speed, from ``launch_opening``

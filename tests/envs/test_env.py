@@ -337,6 +337,24 @@ def test_excuse_full_throttle_waives_the_band_penalty_only_behind_at_full_thrott
     assert excused["episode_summary"]["time_outside_band_s"] == summary["time_outside_band_s"]
 
 
+@pytest.mark.parametrize("yields", [True, False])
+def test_the_hold_brake_holds_the_idle_car_and_yields_to_the_pressed_throttle(yields: bool) -> None:
+    """UDDS stands for 20 s: released, the brake holds; pressed, it lets go (unless told to hold)."""
+    env = gym.make("HMVariator-v0", cycle="udds", episode_params={"hold_yields_to_throttle": yields}).unwrapped
+    env.reset()
+    for _ in range(20):  # 2 s idling, valve 17 open
+        _, _, _, _, info = env.step(np.array([-1.0, 1.0], dtype=np.float32))
+        assert info["brake_n"] == 3000.0 and info["ref_speed_mps"] == 0.0
+    for _ in range(10):  # 1 s at half throttle with valve 17 at its launch opening; the trace still stands
+        _, _, _, _, info = env.step(np.array([0.0, -0.76], dtype=np.float32))
+        assert info["ref_speed_mps"] == 0.0
+        assert info["brake_n"] == (0.0 if yields else 3000.0)
+    if yields:
+        assert info["speed_mps"] > 0.25  # the car has started
+    else:
+        assert abs(info["speed_mps"]) < 0.025  # held (it creeps at 1.6 cm/s: the brake force is smoothed near rest)
+
+
 def test_info_keys_follow_the_layout() -> None:
     """``info`` is written out key by key for speed: its keys and values follow the info row's layout."""
     values = [float(k) for k in range(INFO_WIDTH)]

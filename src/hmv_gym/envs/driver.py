@@ -71,7 +71,10 @@ def passive_action(
     grade = float(obs[Obs.grade]) * GRADE_SCALE
     # Standing with the trace: the hold brake keeps the car where it is (on a grade too), so the
     # accelerator is released and valve 17 open (pressed, the open valve only lets the engine race:
-    # on a 2 % grade the feedforward's hold force took it to the rev limiter).
+    # on a 2 % grade the feedforward's hold force took it to the rev limiter). In the second before a
+    # launch it is pressed (the trace 1 s ahead moves), and the hold brake lets go of the car
+    # (EpisodeParams.hold_yields_to_throttle). Waiting instead for the trace itself to move was dearer
+    # (UDDS +0.3 %, NEDC +0.4 %): a launch from idle at full throttle, the engine racing to 3300 rpm.
     standing = ref_now <= 0.0 and target <= 0.0 and v < 0.3
 
     # Throttle: feedforward wheel force to reach the trace 1 s ahead, through the held ratio.

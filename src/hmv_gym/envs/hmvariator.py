@@ -119,7 +119,9 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
 
     Friction brakes: when the car is faster than the next trace point, the
     brake closes the gap in 0.5 s and adds the trace's deceleration beyond
-    coasting; while the trace stands still a 3000 N hold brake keeps the car.
+    coasting; while the trace stands still a 3000 N hold brake keeps the car,
+    and lets go while the throttle is pressed (`hold_yields_to_throttle`,
+    default true: the driver's one foot is on the accelerator, not the brake).
 
     ## Arguments
 
@@ -152,6 +154,13 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
       3 %), oil cooler 23 is sized for it (105 W/K, was 60). Fuel, rewards and
       the results hash all change (passive WLTC 3b 9.66 -> 10.59 L/100 km);
       results under 0.1.0 are not comparable.
+    * v0 (0.3.0), `hold_yields_to_throttle`: the hold brake lets go while the
+      throttle is pressed (default true; false is the rule before). Under the
+      old rule the passive driver, whose feedforward aims at the trace a second
+      ahead, pressed the throttle for the second before every launch against the
+      held car, and the brakes took the engine's work. Fuel, rewards and the
+      results hash change (passive UDDS 11.08 -> 10.98 L/100 km, FTP-75
+      11.00 -> 10.88); results under 0.2.0 are not comparable.
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 10}

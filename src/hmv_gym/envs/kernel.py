@@ -196,16 +196,18 @@ def trace_range(
 
 
 @jit
-def auto_brake(k: Kernel, v0: float, v_now: float, v_next: float) -> float:
+def auto_brake(k: Kernel, v0: float, v_now: float, v_next: float, throttle: float) -> float:
     """Friction brake force (N) of the automatic brake.
 
-    Holds the car while the trace stands still; when the car is faster than the next trace
-    point, closes the gap in ``brake_time_constant_s`` and follows the trace's deceleration
-    beyond what the road load gives.
+    Holds the car while the trace stands still, unless the throttle is pressed (with
+    ``hold_yields_to_throttle``: the driver's foot is on the accelerator, not on the brake);
+    when the car is faster than the next trace point, closes the gap in ``brake_time_constant_s``
+    and follows the trace's deceleration beyond what the road load gives.
     """
     brake = 0.0
     if v_next <= 0.0 and v0 < 0.5:
-        brake = k.hold_brake_n
+        if throttle <= 0.0 or not k.hold_yields_to_throttle:
+            brake = k.hold_brake_n
     elif v0 > v_next:
         road = k.coast_a + k.coast_b * v0 + k.coast_c * v0 * v0
         decel = k.mass_kg * (v_now - v_next) / k.dt - road
@@ -334,7 +336,7 @@ def episode_env_step(
     kt = ep.trace_k
     v0 = s.w8 * k.r_over_i
     ref, k1 = trace_near(table, index, c, 1, t1, kt)  # the trace at the step's end
-    brake = auto_brake(k, v0, ep.ref_mps, ref)
+    brake = auto_brake(k, v0, ep.ref_mps, ref, throttle)
     ep.brake_n = brake
     grade = trace_near(table, index, c, 2, t + 0.5 * dt, kt)[0]
     step_env(r, throttle, valve, brake, grade, dt, int(k.n_sub), p)

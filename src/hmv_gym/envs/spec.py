@@ -193,7 +193,8 @@ class EpisodeParams:
     full_throttle: float = 0.98  # throttle at or above which falling behind is not counted
     excuse_full_throttle: bool = True  # no band penalty while behind at full throttle (as counted)
     brake_time_constant_s: float = 0.5  # automatic brake: closes the overspeed in this time
-    hold_brake_n: float = 3000.0  # holds the car while the trace stands still
+    hold_brake_n: float = 3000.0  # holds the car while the trace stands still ...
+    hold_yields_to_throttle: bool = True  # ... and lets go while the throttle is pressed (one foot: brake or pedal)
     terminate_on_stall: bool = True
     terminate_on_overheat: bool = True
 
@@ -211,5 +212,5 @@ class EpisodeParams:
         )
         base.positive(self, "band_speed_kmh", "band_time_s", "brake_time_constant_s")
         base.in_range(self, "full_throttle", 0.5, 1.0)
-        for name in ("terminate_on_stall", "terminate_on_overheat", "excuse_full_throttle"):
+        for name in ("terminate_on_stall", "terminate_on_overheat", "excuse_full_throttle", "hold_yields_to_throttle"):
             base.require(self, isinstance(getattr(self, name), bool), name, "true or false")
