@@ -148,6 +148,18 @@ def test_speed_scaled_is_the_same_trip_in_slower_traffic() -> None:
     for bad in (0.0, 1.5, True, "0.5"):
         with pytest.raises(ValueError, match=r"speed_scaled: factor = .*, expected a number in \[0.1, 1\]"):
             cycles.speed_scaled(u, bad)  # type: ignore[arg-type]
+    by_name = cycles.load("udds*0.3")  # NAME*F: the same by name, for built-in and generated cycles
+    assert by_name.name == "udds*0.3"
+    np.testing.assert_array_equal(by_name.speed_mps, slow.speed_mps)
+    markov = cycles.load("markov_509")
+    np.testing.assert_allclose(cycles.load("markov_509*0.3").speed_mps, 0.3 * markov.speed_mps, rtol=1e-15)
+    for bad, factor in (("udds*2", "'2'"), ("udds*x", "'x'"), ("markov_7*0", "'0'")):
+        with pytest.raises(
+            ValueError, match=rf"cycle '{re.escape(bad)}': speed scale {factor}, expected a number in \[0.1, 1\]"
+        ):
+            cycles.load(bad)
+    with pytest.raises(ValueError, match=r"not a built-in cycle"):
+        cycles.load("nosuch*0.5")  # not a cycle's name: read as a file name, and there is none
 
 
 def test_time_scaled_multiplies_every_acceleration() -> None:

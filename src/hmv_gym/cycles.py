@@ -139,21 +139,26 @@ def load(cycle: str | os.PathLike[str] | Cycle) -> Cycle:
     """Load a cycle by built-in name, CSV path, or pass a :class:`Cycle` through.
 
     ``NAME/F`` (a built-in or generated cycle's name, a factor F in the time-scale range) is that
-    cycle driven F times faster, every acceleration times F (:func:`time_scaled`), e.g. ``markov_505/2``.
+    cycle driven F times faster, every acceleration times F (:func:`time_scaled`), e.g. ``markov_505/2``;
+    ``NAME*F`` (F in the speed-scale range) is that trip in slower traffic, every speed times F on the
+    same clock (:func:`speed_scaled`), e.g. ``markov_509*0.3``.
     """
     if isinstance(cycle, Cycle):
         return cycle
-    if isinstance(cycle, str) and cycle.count("/") == 1 and not Path(cycle).exists():
-        base, _, factor = cycle.partition("/")
-        if base in _FILES or base in _BUILT or markov_seed(base) is not None:
-            try:
-                f = float(factor)
-            except ValueError:
-                f = math.nan
-            if not is_time_scale(f):
-                lo, hi = TIME_SCALE_RANGE
-                raise ValueError(f"cycle {cycle!r}: time scale {factor!r}, expected a number in [{lo:g}, {hi:g}]")
-            return time_scaled(load(base), f)
+    for sep, scaled, fits, (lo, hi), what in (
+        ("/", time_scaled, is_time_scale, TIME_SCALE_RANGE, "time scale"),
+        ("*", speed_scaled, is_speed_scale, SPEED_SCALE_RANGE, "speed scale"),
+    ):
+        if isinstance(cycle, str) and cycle.count(sep) == 1 and not Path(cycle).exists():
+            base, _, factor = cycle.partition(sep)
+            if base in _FILES or base in _BUILT or markov_seed(base) is not None:
+                try:
+                    f = float(factor)
+                except ValueError:
+                    f = math.nan
+                if not fits(f):
+                    raise ValueError(f"cycle {cycle!r}: {what} {factor!r}, expected a number in [{lo:g}, {hi:g}]")
+                return scaled(load(base), f)
     if isinstance(cycle, str) and cycle in _FILES:
         return read_csv(data_dir() / _FILES[cycle], name=cycle, source=f"hmv_gym/data/cycles/{_FILES[cycle]}")
     if isinstance(cycle, str) and cycle == "ftp75":

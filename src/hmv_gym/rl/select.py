@@ -3,8 +3,8 @@
 A PPO run's last model is not always its best: the policy wanders between checkpoints, and
 the training seeds differ more than the cycles do (docs/agents.md). :func:`select_checkpoint`
 drives every checkpoint of a run (from ``from_step`` on, and the final model) over the
-validation cycles (:data:`VALIDATION_CYCLES`: ``markov_500`` to ``markov_504``, and ``markov_507`` and
-``markov_508`` twice as fast), which neither training nor the
+validation cycles (:data:`VALIDATION_CYCLES`: ``markov_500`` to ``markov_504``, ``markov_507`` and
+``markov_508`` twice as fast, and ``markov_509`` and ``markov_510`` in slow traffic), which neither training nor the
 leaderboard's protocol uses, and keeps the one whose worst change in fuel against the passive
 baseline is least, among those the leaderboard's gate passes on every validation cycle. A
 validation cycle must be one the passive baseline itself drives validly (the gate passes it):
@@ -32,10 +32,16 @@ from hmv_gym.fileio import write_atomic
 from hmv_gym.leaderboard import feasible
 from hmv_gym.rl.policy import PPOPolicy
 
-VALIDATION_CYCLES = (*(f"markov_{n}" for n in range(500, 505)), "markov_507/2", "markov_508/2")
-"""Generated cycles (the evaluation's chain, other seeds) that neither training nor the protocol uses; the
-last two driven twice as fast (every acceleration doubled, as training's ``time_scales``), so that a
-checkpoint that stalls or falls behind in hard launches, as US06 has them, is not chosen.
+VALIDATION_CYCLES = (
+    *(f"markov_{n}" for n in range(500, 505)), "markov_507/2", "markov_508/2", "markov_509*0.3", "markov_510*0.3",
+)  # fmt: skip
+"""Generated cycles (the evaluation's chain, other seeds) that neither training nor the protocol uses; two
+driven twice as fast (every acceleration doubled, as training's ``time_scales``), so that a checkpoint that
+stalls or falls behind in hard launches, as US06 has them, is not chosen; and, since 0.3.0, two in slow
+traffic (every speed times 0.3, up to 39 km/h, as training's ``speed_scales`` in items 15 and 16 of
+docs/agents.md), so that a checkpoint that is dearer than passive when crawling is not chosen either: no
+validation cycle crawled before, and the committed agents were dearer than passive in the crawling traffic
+jam of ``scripts/unseen_trips.py``.
 
 The doubled two are the first after ``markov_504`` on which the passive baseline is valid. The 0.2.0 agents
 were chosen on ``markov_505/2`` and ``markov_506/2``, where the passive car's oil passes its limit (120 C)
