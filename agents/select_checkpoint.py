@@ -3,7 +3,8 @@
 Usage:  python agents/select_checkpoint.py --run runs/ppo_seed0 [--from-step 10000000] [--cycle markov_500 ...]
 
 Drives every checkpoint from ``--from-step`` on, and the final model, over the validation cycles
-(markov_500 to markov_504, markov_507/2 and markov_508/2 by default; no protocol cycle), keeps the
+(markov_500 to markov_504, markov_507/2 and markov_508/2, markov_509*0.3 and markov_510*0.3 by default;
+no protocol cycle), keeps the
 one with the least worst-cycle fuel change against passive among those valid on all of them,
 copies it to the run's model.zip (the final model stays as final_model.zip) and records every
 candidate in run.yaml's ``selection``.

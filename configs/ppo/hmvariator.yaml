@@ -2,7 +2,7 @@
 # Train: python agents/train_ppo.py --config configs/ppo/hmvariator.yaml --run runs/ppo --seed 0
 # Numbers: 2e6, 2.0e6 and 2000000 all read as numbers. Unknown keys are an error.
 # The committed agents (agents/pretrained/ppo_hmvariator_seed0-2) were trained with this file when it was
-# configs/ppo/experiments/wide_catch.yaml (their run.yaml holds the command and the resolved config).
+# configs/ppo/experiments/crawl_third.yaml (their run.yaml holds the command and the resolved config).
 # Over the previous default (now experiments/guarded.yaml) it adds, each for a reason in docs/agents.md:
 # a training cost on departures from the passive driver (residual.departure_cost_g_per_s; the env's reward
 # and every evaluation unchanged); a payload of 0 to 300 kg drawn for every training episode (payload_kg),
@@ -13,7 +13,8 @@
 # and, over experiments/oil_cost.yaml, a throttle residual of +-0.5 (was +-0.3) with the lug guard at 1000 rpm
 # (experiments/mid_lug.yaml, the previous default); and, over that, a throttle residual of +-0.7, the lug guard
 # also on the held carrier's speed K w8 (experiments/wide_held.yaml) and the catch-up guard at 1.5 km/h behind
-# the trace, inside the 2 km/h band (experiments/wide_catch.yaml; docs/agents.md items 10 to 12).
+# the trace, inside the 2 km/h band (experiments/wide_catch.yaml; docs/agents.md items 10 to 12); and, under
+# 0.3.0's rules, a third of the training in slow traffic (speed_scales; experiments/crawl_third.yaml, item 20).
 HMVariator-v0:
   policy: MlpPolicy
   n_envs: 64
@@ -47,6 +48,9 @@ HMVariator-v0:
   train_cycles: [wltc_3b, udds]
   micro_trips: true
   time_scales: [1.0, 2.0]
+  # Every training cycle also in slow traffic, every speed times 0.3, for a third of the draws (item 20: the
+  # 0.3.0 default without it was dearer than passive on the slow validation cycles by up to 2.1 %, with it 1.8 %)
+  speed_scales: [1.0, 1.0, 0.3]
   synthetic:
     count: 100
     duration_s: 600
@@ -80,7 +84,7 @@ HMVariator-v0:
     hold_at_rest: true
     # fresh_integral_at_rest (the default, true): at rest the residual's passive driver forgets its integral term,
     # so what hold_at_rest passes is the passive driver's own (docs/agents.md item 17); the committed agents were
-    # trained before it existed, as with false, and are evaluated with it
+    # trained and are evaluated with it
   payload_kg: [0.0, 300.0]  # one to four people with luggage on top of the 1500 kg test mass (an assumption)
   selection:
     from_step: 1.0e7

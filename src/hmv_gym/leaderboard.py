@@ -61,13 +61,13 @@ PROTOCOL = {
 """The parts of the evaluation protocol that shape each episode's numbers (hashed into every row)."""
 ROOT = Path(__file__).resolve().parents[2]
 PPO_RUNS = tuple(f"agents/pretrained/ppo_hmvariator_seed{s}" for s in (0, 1, 2))
-"""configs/ppo/hmvariator.yaml trained with seeds 0, 1, 2: the leaderboard's ``ppo`` row."""
+"""configs/ppo/hmvariator.yaml trained with seeds 0, 1, 2 (as experiments/crawl_third.yaml): the ``ppo`` row."""
 PPO_AGENT = PPO_RUNS[2]
 """The committed ``ppo`` agent (``hmv-gym evaluate --agent ppo``): of the three seeds, the one with the least worst
 fuel change against passive on the validation cycles (``hmv_gym.rl.select.VALIDATION_CYCLES``, which neither
-training nor the protocol uses) among those valid on all of them: seed 2, -2.31 % (seed 0 -1.35 %, seed 1 -0.68 %)
-as trained, and still seed 2 with the residual's ``fresh_integral_at_rest`` (-3.1 %, against -2.2 and -1.7 %); no
-protocol cycle took part in the choice (docs/agents.md)."""
+training nor the protocol uses) among those valid on all of them: seed 2, +1.35 % (seed 0 +1.84 %, seed 1
++1.69 %; every seed's worst is a slow-traffic cycle, ``markov_509*0.3``); no protocol cycle took part in the
+choice (docs/agents.md, item 20)."""
 DEFAULT_AGENTS: dict[str, str | tuple[str, ...]] = {
     "passive": "passive",
     "random": "random",

@@ -1,11 +1,11 @@
 env_id: HMVariator-v0
-package_version: 0.2.0
-results_hash: 706bc50e03f5104f
+package_version: 0.3.0
+results_hash: 5469e4df663eebe8
 algorithm: PPO (stable-baselines3)
 seed: 0
-command: python agents/train_ppo.py --config configs/ppo/experiments/wide_catch.yaml
-  --run /work/runs/wide_catch_seed0 --seed 0
-commit: 1d1a977525002c4af4a1d2ccd422777cac30bf0b
+command: python agents/train_ppo.py --config configs/ppo/experiments/crawl_third.yaml
+  --run /work/runs/crawl_third_seed0 --seed 0
+commit: 6fddedaabd4231b1b58cf80bda8d3cb672867cf5
 status: complete
 timesteps_done: 20004864
 config:
@@ -41,6 +41,10 @@ config:
   time_scales:
   - 1.0
   - 2.0
+  speed_scales:
+  - 1.0
+  - 1.0
+  - 0.3
   synthetic:
     count: 100
     duration_s: 600
@@ -216,6 +220,298 @@ environment:
   - markov_train_1000097
   - markov_train_1000098
   - markov_train_1000099
+  - wltc_3b#0
+  - wltc_3b#1
+  - wltc_3b#2
+  - wltc_3b#3
+  - wltc_3b#4
+  - wltc_3b#5
+  - wltc_3b#6
+  - udds#0
+  - udds#1
+  - udds#2
+  - udds#3
+  - udds#4
+  - udds#5
+  - udds#6
+  - udds#7
+  - udds#8
+  - udds#9
+  - udds#10
+  - udds#11
+  - udds#12
+  - udds#13
+  - udds#14
+  - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
+  - markov_train_1000000
+  - markov_train_1000001
+  - markov_train_1000002
+  - markov_train_1000003
+  - markov_train_1000004
+  - markov_train_1000005
+  - markov_train_1000006
+  - markov_train_1000007
+  - markov_train_1000008
+  - markov_train_1000009
+  - markov_train_1000010
+  - markov_train_1000011
+  - markov_train_1000012
+  - markov_train_1000013
+  - markov_train_1000014
+  - markov_train_1000015
+  - markov_train_1000016
+  - markov_train_1000017
+  - markov_train_1000018
+  - markov_train_1000019
+  - markov_train_1000020
+  - markov_train_1000021
+  - markov_train_1000022
+  - markov_train_1000023
+  - markov_train_1000024
+  - markov_train_1000025
+  - markov_train_1000026
+  - markov_train_1000027
+  - markov_train_1000028
+  - markov_train_1000029
+  - markov_train_1000030
+  - markov_train_1000031
+  - markov_train_1000032
+  - markov_train_1000033
+  - markov_train_1000034
+  - markov_train_1000035
+  - markov_train_1000036
+  - markov_train_1000037
+  - markov_train_1000038
+  - markov_train_1000039
+  - markov_train_1000040
+  - markov_train_1000041
+  - markov_train_1000042
+  - markov_train_1000043
+  - markov_train_1000044
+  - markov_train_1000045
+  - markov_train_1000046
+  - markov_train_1000047
+  - markov_train_1000048
+  - markov_train_1000049
+  - markov_train_1000050
+  - markov_train_1000051
+  - markov_train_1000052
+  - markov_train_1000053
+  - markov_train_1000054
+  - markov_train_1000055
+  - markov_train_1000056
+  - markov_train_1000057
+  - markov_train_1000058
+  - markov_train_1000059
+  - markov_train_1000060
+  - markov_train_1000061
+  - markov_train_1000062
+  - markov_train_1000063
+  - markov_train_1000064
+  - markov_train_1000065
+  - markov_train_1000066
+  - markov_train_1000067
+  - markov_train_1000068
+  - markov_train_1000069
+  - markov_train_1000070
+  - markov_train_1000071
+  - markov_train_1000072
+  - markov_train_1000073
+  - markov_train_1000074
+  - markov_train_1000075
+  - markov_train_1000076
+  - markov_train_1000077
+  - markov_train_1000078
+  - markov_train_1000079
+  - markov_train_1000080
+  - markov_train_1000081
+  - markov_train_1000082
+  - markov_train_1000083
+  - markov_train_1000084
+  - markov_train_1000085
+  - markov_train_1000086
+  - markov_train_1000087
+  - markov_train_1000088
+  - markov_train_1000089
+  - markov_train_1000090
+  - markov_train_1000091
+  - markov_train_1000092
+  - markov_train_1000093
+  - markov_train_1000094
+  - markov_train_1000095
+  - markov_train_1000096
+  - markov_train_1000097
+  - markov_train_1000098
+  - markov_train_1000099
+  - wltc_3b#0*0.3
+  - wltc_3b#1*0.3
+  - wltc_3b#2*0.3
+  - wltc_3b#3*0.3
+  - wltc_3b#4*0.3
+  - wltc_3b#5*0.3
+  - wltc_3b#6*0.3
+  - udds#0*0.3
+  - udds#1*0.3
+  - udds#2*0.3
+  - udds#3*0.3
+  - udds#4*0.3
+  - udds#5*0.3
+  - udds#6*0.3
+  - udds#7*0.3
+  - udds#8*0.3
+  - udds#9*0.3
+  - udds#10*0.3
+  - udds#11*0.3
+  - udds#12*0.3
+  - udds#13*0.3
+  - udds#14*0.3
+  - udds#15*0.3
+  - wltc_3b#0/2*0.3
+  - wltc_3b#1/2*0.3
+  - wltc_3b#2/2*0.3
+  - wltc_3b#3/2*0.3
+  - wltc_3b#4/2*0.3
+  - wltc_3b#5/2*0.3
+  - wltc_3b#6/2*0.3
+  - udds#0/2*0.3
+  - udds#1/2*0.3
+  - udds#2/2*0.3
+  - udds#3/2*0.3
+  - udds#4/2*0.3
+  - udds#5/2*0.3
+  - udds#6/2*0.3
+  - udds#7/2*0.3
+  - udds#8/2*0.3
+  - udds#9/2*0.3
+  - udds#10/2*0.3
+  - udds#11/2*0.3
+  - udds#12/2*0.3
+  - udds#13/2*0.3
+  - udds#14/2*0.3
+  - udds#15/2*0.3
+  - markov_train_1000000*0.3
+  - markov_train_1000001*0.3
+  - markov_train_1000002*0.3
+  - markov_train_1000003*0.3
+  - markov_train_1000004*0.3
+  - markov_train_1000005*0.3
+  - markov_train_1000006*0.3
+  - markov_train_1000007*0.3
+  - markov_train_1000008*0.3
+  - markov_train_1000009*0.3
+  - markov_train_1000010*0.3
+  - markov_train_1000011*0.3
+  - markov_train_1000012*0.3
+  - markov_train_1000013*0.3
+  - markov_train_1000014*0.3
+  - markov_train_1000015*0.3
+  - markov_train_1000016*0.3
+  - markov_train_1000017*0.3
+  - markov_train_1000018*0.3
+  - markov_train_1000019*0.3
+  - markov_train_1000020*0.3
+  - markov_train_1000021*0.3
+  - markov_train_1000022*0.3
+  - markov_train_1000023*0.3
+  - markov_train_1000024*0.3
+  - markov_train_1000025*0.3
+  - markov_train_1000026*0.3
+  - markov_train_1000027*0.3
+  - markov_train_1000028*0.3
+  - markov_train_1000029*0.3
+  - markov_train_1000030*0.3
+  - markov_train_1000031*0.3
+  - markov_train_1000032*0.3
+  - markov_train_1000033*0.3
+  - markov_train_1000034*0.3
+  - markov_train_1000035*0.3
+  - markov_train_1000036*0.3
+  - markov_train_1000037*0.3
+  - markov_train_1000038*0.3
+  - markov_train_1000039*0.3
+  - markov_train_1000040*0.3
+  - markov_train_1000041*0.3
+  - markov_train_1000042*0.3
+  - markov_train_1000043*0.3
+  - markov_train_1000044*0.3
+  - markov_train_1000045*0.3
+  - markov_train_1000046*0.3
+  - markov_train_1000047*0.3
+  - markov_train_1000048*0.3
+  - markov_train_1000049*0.3
+  - markov_train_1000050*0.3
+  - markov_train_1000051*0.3
+  - markov_train_1000052*0.3
+  - markov_train_1000053*0.3
+  - markov_train_1000054*0.3
+  - markov_train_1000055*0.3
+  - markov_train_1000056*0.3
+  - markov_train_1000057*0.3
+  - markov_train_1000058*0.3
+  - markov_train_1000059*0.3
+  - markov_train_1000060*0.3
+  - markov_train_1000061*0.3
+  - markov_train_1000062*0.3
+  - markov_train_1000063*0.3
+  - markov_train_1000064*0.3
+  - markov_train_1000065*0.3
+  - markov_train_1000066*0.3
+  - markov_train_1000067*0.3
+  - markov_train_1000068*0.3
+  - markov_train_1000069*0.3
+  - markov_train_1000070*0.3
+  - markov_train_1000071*0.3
+  - markov_train_1000072*0.3
+  - markov_train_1000073*0.3
+  - markov_train_1000074*0.3
+  - markov_train_1000075*0.3
+  - markov_train_1000076*0.3
+  - markov_train_1000077*0.3
+  - markov_train_1000078*0.3
+  - markov_train_1000079*0.3
+  - markov_train_1000080*0.3
+  - markov_train_1000081*0.3
+  - markov_train_1000082*0.3
+  - markov_train_1000083*0.3
+  - markov_train_1000084*0.3
+  - markov_train_1000085*0.3
+  - markov_train_1000086*0.3
+  - markov_train_1000087*0.3
+  - markov_train_1000088*0.3
+  - markov_train_1000089*0.3
+  - markov_train_1000090*0.3
+  - markov_train_1000091*0.3
+  - markov_train_1000092*0.3
+  - markov_train_1000093*0.3
+  - markov_train_1000094*0.3
+  - markov_train_1000095*0.3
+  - markov_train_1000096*0.3
+  - markov_train_1000097*0.3
+  - markov_train_1000098*0.3
+  - markov_train_1000099*0.3
   params:
     drivetrain: variator
     engine:
@@ -445,6 +741,7 @@ environment:
     excuse_full_throttle: true
     brake_time_constant_s: 0.5
     hold_brake_n: 3000.0
+    hold_yields_to_throttle: true
     terminate_on_stall: true
     terminate_on_overheat: true
   designs:
@@ -2598,9 +2895,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1385.7799377441406
-env_time_s: 133.04465812032868
-env_share_of_wall_time: 0.09600706035397445
+wall_time_s: 1300.688019990921
+env_time_s: 137.51164165542832
+env_share_of_wall_time: 0.10572223280444158
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2612,494 +2909,618 @@ selection:
   - markov_504
   - markov_507/2
   - markov_508/2
+  - markov_509*0.3
+  - markov_510*0.3
   from_step: 10000000
   passive_l_per_100km:
-    markov_500: 12.080081095635187
-    markov_501: 11.457242604820498
-    markov_502: 11.329669468091968
-    markov_503: 11.111010415740152
-    markov_504: 10.68621575874767
-    markov_507/2: 16.32815199711293
-    markov_508/2: 13.50538474887926
+    markov_500: 11.973534363833759
+    markov_501: 11.375455824514896
+    markov_502: 11.23679299928437
+    markov_503: 11.072617747846452
+    markov_504: 10.65517124077094
+    markov_507/2: 16.041004742131058
+    markov_508/2: 13.46159033374919
+    markov_509*0.3: 11.928972510565387
+    markov_510*0.3: 9.183583717538239
   chosen: 18000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: -0.010634939177127878
-    mean_change: -0.03224476734974619
+    worst_change: 0.030767384840973966
+    mean_change: -0.01969241001324171
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.850379188150976
+        fuel_l_per_100km: 11.774311667041355
         valid: true
         reason: ''
-        change: -0.019014930915257522
+        change: -0.016638587299181995
       markov_501:
-        fuel_l_per_100km: 11.219481597850349
+        fuel_l_per_100km: 11.171086661149717
         valid: true
         reason: ''
-        change: -0.020752026920518807
+        change: -0.01796579992203473
       markov_502:
-        fuel_l_per_100km: 11.209179122401848
+        fuel_l_per_100km: 11.077018001744403
         valid: true
         reason: ''
-        change: -0.010634939177127878
+        change: -0.01421891437798517
       markov_503:
-        fuel_l_per_100km: 10.90587533142531
+        fuel_l_per_100km: 10.916045296506423
         valid: true
         reason: ''
-        change: -0.018462324904694682
+        change: -0.014140509038206517
       markov_504:
-        fuel_l_per_100km: 10.504704434075396
+        fuel_l_per_100km: 10.493465710395443
         valid: true
         reason: ''
-        change: -0.016985556792982526
+        change: -0.015176248858089436
       markov_507/2:
-        fuel_l_per_100km: 14.85395422712707
+        fuel_l_per_100km: 14.446675711076967
         valid: true
         reason: ''
-        change: -0.09028564715997989
+        change: -0.09939084594038239
       markov_508/2:
-        fuel_l_per_100km: 12.835815518793938
+        fuel_l_per_100km: 12.854438856172589
         valid: true
         reason: ''
-        change: -0.04957794557766204
+        change: -0.04510250739501609
+      markov_509*0.3:
+        fuel_l_per_100km: 12.295995798555353
+        valid: true
+        reason: ''
+        change: 0.030767384840973966
+      markov_510*0.3:
+        fuel_l_per_100km: 9.317979384524984
+        valid: true
+        reason: ''
+        change: 0.014634337870746972
   - step: 11000000
     valid: true
-    worst_change: -0.010540919841949048
-    mean_change: -0.03232976604201005
+    worst_change: 0.02929628055269995
+    mean_change: -0.022252385548510428
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.861607193109522
+        fuel_l_per_100km: 11.75370310433367
         valid: true
         reason: ''
-        change: -0.018085466545800233
+        change: -0.018359763526807238
       markov_501:
-        fuel_l_per_100km: 11.228895384511594
+        fuel_l_per_100km: 11.157340730051525
         valid: true
         reason: ''
-        change: -0.019930381871536063
+        change: -0.01917418500217971
       markov_502:
-        fuel_l_per_100km: 11.210244330393033
+        fuel_l_per_100km: 11.061055603693514
         valid: true
         reason: ''
-        change: -0.010540919841949048
+        change: -0.015639461864434767
       markov_503:
-        fuel_l_per_100km: 10.910801476916333
+        fuel_l_per_100km: 10.871886666853001
         valid: true
         reason: ''
-        change: -0.018018967792541862
+        change: -0.018128602067247535
       markov_504:
-        fuel_l_per_100km: 10.508053829245636
+        fuel_l_per_100km: 10.472867441817025
         valid: true
         reason: ''
-        change: -0.016672125430014062
+        change: -0.017109419908367896
       markov_507/2:
-        fuel_l_per_100km: 14.794103429567997
+        fuel_l_per_100km: 14.413864592928352
         valid: true
         reason: ''
-        change: -0.0939511444905814
+        change: -0.10143629874561955
       markov_508/2:
-        fuel_l_per_100km: 12.842143996985602
+        fuel_l_per_100km: 12.77878657642428
         valid: true
         reason: ''
-        change: -0.0491093563216477
+        change: -0.05072236937808683
+      markov_509*0.3:
+        fuel_l_per_100km: 12.278447035940356
+        valid: true
+        reason: ''
+        change: 0.02929628055269995
+      markov_510*0.3:
+        fuel_l_per_100km: 9.284624719884578
+        valid: true
+        reason: ''
+        change: 0.011002350003449735
   - step: 12000000
     valid: true
-    worst_change: -0.011003252984356893
-    mean_change: -0.03161560069301734
+    worst_change: 0.02735272613466
+    mean_change: -0.023209165796559787
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.87349304960329
+        fuel_l_per_100km: 11.753243761212923
         valid: true
         reason: ''
-        change: -0.017101544633383425
+        change: -0.018398126729082254
       markov_501:
-        fuel_l_per_100km: 11.234174739040963
+        fuel_l_per_100km: 11.150172306686821
         valid: true
         reason: ''
-        change: -0.019469594340760676
+        change: -0.01980435081489862
       markov_502:
-        fuel_l_per_100km: 11.205006248705407
+        fuel_l_per_100km: 11.072312925126232
         valid: true
         reason: ''
-        change: -0.011003252984356893
+        change: -0.014637634970103397
       markov_503:
-        fuel_l_per_100km: 10.914165854621631
+        fuel_l_per_100km: 10.816908021447816
         valid: true
         reason: ''
-        change: -0.017716171054944385
+        change: -0.023093881882481737
       markov_504:
-        fuel_l_per_100km: 10.50440493185795
+        fuel_l_per_100km: 10.458161236056835
         valid: true
         reason: ''
-        change: -0.01701358376007811
+        change: -0.018489614128421206
       markov_507/2:
-        fuel_l_per_100km: 14.816296399717372
+        fuel_l_per_100km: 14.438180675846867
         valid: true
         reason: ''
-        change: -0.0925919600492987
+        change: -0.09992042843017412
       markov_508/2:
-        fuel_l_per_100km: 12.87855800261963
+        fuel_l_per_100km: 12.74280580780027
         valid: true
         reason: ''
-        change: -0.04641309802829918
+        change: -0.05339521617641818
+      markov_509*0.3:
+        fuel_l_per_100km: 12.25526242871477
+        valid: true
+        reason: ''
+        change: 0.02735272613466
+      markov_510*0.3:
+        fuel_l_per_100km: 9.289231984469563
+        valid: true
+        reason: ''
+        change: 0.011504034827881426
   - step: 13000000
     valid: true
-    worst_change: -0.010576751220018332
-    mean_change: -0.02891391584596167
+    worst_change: 0.02519388056673111
+    mean_change: -0.02474732293962741
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.881271288764129
+        fuel_l_per_100km: 11.715987180036148
         valid: true
         reason: ''
-        change: -0.016457654985684855
+        change: -0.021509704317176026
       markov_501:
-        fuel_l_per_100km: 11.238012868890777
+        fuel_l_per_100km: 11.125657147173213
         valid: true
         reason: ''
-        change: -0.019134598392590796
+        change: -0.021959443313326443
       markov_502:
-        fuel_l_per_100km: 11.209838372722922
+        fuel_l_per_100km: 11.051387810934045
         valid: true
         reason: ''
-        change: -0.010576751220018332
+        change: -0.016499831256314157
       markov_503:
-        fuel_l_per_100km: 10.928332955584327
+        fuel_l_per_100km: 10.799871378417315
         valid: true
         reason: ''
-        change: -0.016441120413048904
+        change: -0.02463251018325674
       markov_504:
-        fuel_l_per_100km: 10.506405880357597
+        fuel_l_per_100km: 10.434629795812587
         valid: true
         reason: ''
-        change: -0.016826338008652075
+        change: -0.020698066692206085
       markov_507/2:
-        fuel_l_per_100km: 14.976495235791928
+        fuel_l_per_100km: 14.454065114120937
         valid: true
         reason: ''
-        change: -0.08278075568870225
+        change: -0.09893018882053495
       markov_508/2:
-        fuel_l_per_100km: 12.962735793758307
+        fuel_l_per_100km: 12.738604916625771
         valid: true
         reason: ''
-        change: -0.04018019221303448
+        change: -0.053707281175452315
+      markov_509*0.3:
+        fuel_l_per_100km: 12.22950961928039
+        valid: true
+        reason: ''
+        change: 0.02519388056673111
+      markov_510*0.3:
+        fuel_l_per_100km: 9.275577868078658
+        valid: true
+        reason: ''
+        change: 0.010017238734888911
   - step: 14000000
     valid: true
-    worst_change: -0.012615647848315592
-    mean_change: -0.03263565306014656
+    worst_change: 0.023588821117636716
+    mean_change: -0.02611837656768354
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.861479715910805
+        fuel_l_per_100km: 11.687825715448906
         valid: true
         reason: ''
-        change: -0.018096019223196036
+        change: -0.023861680244376293
       markov_501:
-        fuel_l_per_100km: 11.228534657935827
+        fuel_l_per_100km: 11.09978469434134
         valid: true
         reason: ''
-        change: -0.019961866460647903
+        change: -0.024233853519914916
       markov_502:
-        fuel_l_per_100km: 11.186738347844706
+        fuel_l_per_100km: 11.037460020682612
         valid: true
         reason: ''
-        change: -0.012615647848315592
+        change: -0.017739312152003972
       markov_503:
-        fuel_l_per_100km: 10.913279402094776
+        fuel_l_per_100km: 10.776783281072502
         valid: true
         reason: ''
-        change: -0.017795952505387347
+        change: -0.026717662752467786
       markov_504:
-        fuel_l_per_100km: 10.495820873049576
+        fuel_l_per_100km: 10.424021694627182
         valid: true
         reason: ''
-        change: -0.017816867074037623
+        change: -0.02169364911370808
       markov_507/2:
-        fuel_l_per_100km: 14.810384826917305
+        fuel_l_per_100km: 14.447276185534768
         valid: true
         reason: ''
-        change: -0.09295400792839192
+        change: -0.09935341222176841
       markov_508/2:
-        fuel_l_per_100km: 12.840795429494642
+        fuel_l_per_100km: 12.74675932921411
         valid: true
         reason: ''
-        change: -0.04920921038104953
+        change: -0.05310152714593808
+      markov_509*0.3:
+        fuel_l_per_100km: 12.21036290923432
+        valid: true
+        reason: ''
+        change: 0.023588821117636716
+      markov_510*0.3:
+        fuel_l_per_100km: 9.257482977264745
+        valid: true
+        reason: ''
+        change: 0.008046886923388952
   - step: 15000000
     valid: true
-    worst_change: -0.013018838619951123
-    mean_change: -0.031843591575325285
+    worst_change: 0.019470894072376455
+    mean_change: -0.02836300986192222
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.87138456185276
+        fuel_l_per_100km: 11.650728391145272
         valid: true
         reason: ''
-        change: -0.017276087149599717
+        change: -0.026959957091995057
       markov_501:
-        fuel_l_per_100km: 11.242472865861652
+        fuel_l_per_100km: 11.071288801916147
         valid: true
         reason: ''
-        change: -0.018745325238071264
+        change: -0.026738886537034268
       markov_502:
-        fuel_l_per_100km: 11.182170329669491
+        fuel_l_per_100km: 11.007304488550806
         valid: true
         reason: ''
-        change: -0.013018838619951123
+        change: -0.02042295437391961
       markov_503:
-        fuel_l_per_100km: 10.916789451894372
+        fuel_l_per_100km: 10.765804868112689
         valid: true
         reason: ''
-        change: -0.017480045160487068
+        change: -0.027709154846733197
       markov_504:
-        fuel_l_per_100km: 10.493070137557144
+        fuel_l_per_100km: 10.408976179798305
         valid: true
         reason: ''
-        change: -0.018074276764664665
+        change: -0.02310568787769407
       markov_507/2:
-        fuel_l_per_100km: 14.82448286753981
+        fuel_l_per_100km: 14.416327714333278
         valid: true
         reason: ''
-        change: -0.09209058868627573
+        change: -0.10128274717921071
       markov_508/2:
-        fuel_l_per_100km: 12.881166143885872
+        fuel_l_per_100km: 12.730935961707532
         valid: true
         reason: ''
-        change: -0.04621997940822742
+        change: -0.054276972774149446
+      markov_509*0.3:
+        fuel_l_per_100km: 12.161240270710897
+        valid: true
+        reason: ''
+        change: 0.019470894072376455
+      markov_510*0.3:
+        fuel_l_per_100km: 9.236466262610666
+        valid: true
+        reason: ''
+        change: 0.005758377851059926
   - step: 16000000
     valid: true
-    worst_change: -0.012770370805192388
-    mean_change: -0.03166528470207487
+    worst_change: 0.020182232180588233
+    mean_change: -0.029281632824061005
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.869309188327227
+        fuel_l_per_100km: 11.644344316741813
         valid: true
         reason: ''
-        change: -0.01744788844042744
+        change: -0.027493139209277095
       markov_501:
-        fuel_l_per_100km: 11.240356754099809
+        fuel_l_per_100km: 11.060168401866562
         valid: true
         reason: ''
-        change: -0.018930021664151364
+        change: -0.027716464949814834
       markov_502:
-        fuel_l_per_100km: 11.184985387884167
+        fuel_l_per_100km: 10.967657412528668
         valid: true
         reason: ''
-        change: -0.012770370805192388
+        change: -0.02395128100809918
       markov_503:
-        fuel_l_per_100km: 10.916481415416493
+        fuel_l_per_100km: 10.737925790785681
         valid: true
         reason: ''
-        change: -0.01750776869474302
+        change: -0.03022699461704681
       markov_504:
-        fuel_l_per_100km: 10.494266446941841
+        fuel_l_per_100km: 10.381319364561218
         valid: true
         reason: ''
-        change: -0.017962327931541178
+        change: -0.02570131159993516
       markov_507/2:
-        fuel_l_per_100km: 14.85170908261746
+        fuel_l_per_100km: 14.437719103664465
         valid: true
         reason: ''
-        change: -0.09042314860594924
+        change: -0.0999492029483432
       markov_508/2:
-        fuel_l_per_100km: 12.875824934867788
+        fuel_l_per_100km: 12.728903733470554
         valid: true
         reason: ''
-        change: -0.04661546677251949
+        change: -0.05442793771860199
+      markov_509*0.3:
+        fuel_l_per_100km: 12.169725803449472
+        valid: true
+        reason: ''
+        change: 0.020182232180588233
+      markov_510*0.3:
+        fuel_l_per_100km: 9.236383854667361
+        valid: true
+        reason: ''
+        change: 0.0057494044539809774
   - step: 17000000
     valid: true
-    worst_change: -0.012424407925381686
-    mean_change: -0.031050546381426663
+    worst_change: 0.019126536519374904
+    mean_change: -0.03024454532421393
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.87509643983836
+        fuel_l_per_100km: 11.631396900494055
         valid: true
         reason: ''
-        change: -0.01696881454470467
+        change: -0.028574475417478706
       markov_501:
-        fuel_l_per_100km: 11.238316874430089
+        fuel_l_per_100km: 11.03922734484547
         valid: true
         reason: ''
-        change: -0.019108064474282815
+        change: -0.029557363226256905
       markov_502:
-        fuel_l_per_100km: 11.188905032960651
+        fuel_l_per_100km: 10.95415272496214
         valid: true
         reason: ''
-        change: -0.012424407925381686
+        change: -0.025153108572902427
       markov_503:
-        fuel_l_per_100km: 10.916988764822099
+        fuel_l_per_100km: 10.724590253603479
         valid: true
         reason: ''
-        change: -0.017462106834424063
+        change: -0.03143136538879099
       markov_504:
-        fuel_l_per_100km: 10.49761883733924
+        fuel_l_per_100km: 10.375608521105978
         valid: true
         reason: ''
-        change: -0.017648616279719476
+        change: -0.026237280785807005
       markov_507/2:
-        fuel_l_per_100km: 14.895496645635935
+        fuel_l_per_100km: 14.425454362953875
         valid: true
         reason: ''
-        change: -0.0877414266923966
+        change: -0.10071378976243328
       markov_508/2:
-        fuel_l_per_100km: 12.884131811434424
+        fuel_l_per_100km: 12.716056022039874
         valid: true
         reason: ''
-        change: -0.046000387919077346
+        change: -0.05538233546152471
+      markov_509*0.3:
+        fuel_l_per_100km: 12.157132438927336
+        valid: true
+        reason: ''
+        change: 0.019126536519374904
+      markov_510*0.3:
+        fuel_l_per_100km: 9.236134701505634
+        valid: true
+        reason: ''
+        change: 0.005722274177893727
   - step: 18000000
     valid: true
-    worst_change: -0.013454762502014161
-    mean_change: -0.03127357637477057
+    worst_change: 0.018424714455933966
+    mean_change: -0.031170218610408067
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.874425555085997
+        fuel_l_per_100km: 11.612673896751001
         valid: true
         reason: ''
-        change: -0.017024350989125248
+        change: -0.030138174420139552
       markov_501:
-        fuel_l_per_100km: 11.237767452163133
+        fuel_l_per_100km: 11.01723058495011
         valid: true
         reason: ''
-        change: -0.019156018618740167
+        change: -0.03149106682765068
       markov_502:
-        fuel_l_per_100km: 11.17723145617247
+        fuel_l_per_100km: 10.943184192924631
         valid: true
         reason: ''
-        change: -0.013454762502014161
+        change: -0.026129235127712813
       markov_503:
-        fuel_l_per_100km: 10.910979296588636
+        fuel_l_per_100km: 10.719774087769295
         valid: true
         reason: ''
-        change: -0.018002963876997846
+        change: -0.03186632719672666
       markov_504:
-        fuel_l_per_100km: 10.491799637630915
+        fuel_l_per_100km: 10.361972751214346
         valid: true
         reason: ''
-        change: -0.018193168237091495
+        change: -0.02751701337606849
       markov_507/2:
-        fuel_l_per_100km: 14.919916565996502
+        fuel_l_per_100km: 14.411893256199285
         valid: true
         reason: ''
-        change: -0.08624585509526284
+        change: -0.10155919233992727
       markov_508/2:
-        fuel_l_per_100km: 12.872820681861128
+        fuel_l_per_100km: 12.714998057432314
         valid: true
         reason: ''
-        change: -0.04683791530416226
+        change: -0.05546092681524517
+      markov_509*0.3:
+        fuel_l_per_100km: 12.148760422825239
+        valid: true
+        reason: ''
+        change: 0.018424714455933966
+      markov_510*0.3:
+        fuel_l_per_100km: 9.231386604831314
+        valid: true
+        reason: ''
+        change: 0.005205254153864081
   - step: 19000000
     valid: true
-    worst_change: -0.013133077533791893
-    mean_change: -0.03134818681765222
+    worst_change: 0.018447352815130325
+    mean_change: -0.030810531511349937
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.878818194102738
+        fuel_l_per_100km: 11.628486032971477
         valid: true
         reason: ''
-        change: -0.016660724372551616
+        change: -0.028817583879368613
       markov_501:
-        fuel_l_per_100km: 11.237613117769852
+        fuel_l_per_100km: 11.020032396410281
         valid: true
         reason: ''
-        change: -0.019169489084418956
+        change: -0.031244763602233272
       markov_502:
-        fuel_l_per_100km: 11.180876040535281
+        fuel_l_per_100km: 10.948228791480929
         valid: true
         reason: ''
-        change: -0.013133077533791893
+        change: -0.025680299336458212
       markov_503:
-        fuel_l_per_100km: 10.904650347406331
+        fuel_l_per_100km: 10.72023046739442
         valid: true
         reason: ''
-        change: -0.018572574465548608
+        change: -0.03182511023832357
       markov_504:
-        fuel_l_per_100km: 10.48980224126335
+        fuel_l_per_100km: 10.368948698599231
         valid: true
         reason: ''
-        change: -0.018380081585339214
+        change: -0.02686231274036288
       markov_507/2:
-        fuel_l_per_100km: 14.944133402626537
+        fuel_l_per_100km: 14.428154810818544
         valid: true
         reason: ''
-        change: -0.08476272114144379
+        change: -0.10054544320883019
       markov_508/2:
-        fuel_l_per_100km: 12.846880562053276
+        fuel_l_per_100km: 12.71853411923621
         valid: true
         reason: ''
-        change: -0.04875863954047144
+        change: -0.05519824895057779
+      markov_509*0.3:
+        fuel_l_per_100km: 12.149030475189777
+        valid: true
+        reason: ''
+        change: 0.018447352815130325
+      markov_510*0.3:
+        fuel_l_per_100km: 9.224281921679276
+        valid: true
+        reason: ''
+        change: 0.004431625538874773
   - step: 20000000
     valid: true
-    worst_change: -0.01310299469971632
-    mean_change: -0.031253927113550475
+    worst_change: 0.021090853434807322
+    mean_change: -0.029765586404268504
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.872718672478282
+        fuel_l_per_100km: 11.646864573048061
         valid: true
         reason: ''
-        change: -0.0171656482696817
+        change: -0.027282653630861797
       markov_501:
-        fuel_l_per_100km: 11.239592678345529
+        fuel_l_per_100km: 11.029235347027708
         valid: true
         reason: ''
-        change: -0.018996710987283727
+        change: -0.030435745417872306
       markov_502:
-        fuel_l_per_100km: 11.181216869102022
+        fuel_l_per_100km: 10.957661102382708
         valid: true
         reason: ''
-        change: -0.01310299469971632
+        change: -0.02484088626705494
       markov_503:
-        fuel_l_per_100km: 10.904622283933561
+        fuel_l_per_100km: 10.732383306595699
         valid: true
         reason: ''
-        change: -0.018575100200987626
+        change: -0.03072755232762614
       markov_504:
-        fuel_l_per_100km: 10.48948148775575
+        fuel_l_per_100km: 10.375831990082169
         valid: true
         reason: ''
-        change: -0.01841009721620812
+        change: -0.026216307966962393
       markov_507/2:
-        fuel_l_per_100km: 14.930381774529094
+        fuel_l_per_100km: 14.432925962030115
         valid: true
         reason: ''
-        change: -0.08560492472332337
+        change: -0.10024800852264493
       markov_508/2:
-        fuel_l_per_100km: 12.87168490070028
+        fuel_l_per_100km: 12.716649649011387
         valid: true
         reason: ''
-        change: -0.046922013697652476
+        change: -0.055338237627851505
+      markov_509*0.3:
+        fuel_l_per_100km: 12.180564721413567
+        valid: true
+        reason: ''
+        change: 0.021090853434807322
+      markov_510*0.3:
+        fuel_l_per_100km: 9.239679440931821
+        valid: true
+        reason: ''
+        change: 0.0061082606876501355
   - step: final
     valid: true
-    worst_change: -0.013109004889692577
-    mean_change: -0.03129126331136457
+    worst_change: 0.020982705334570806
+    mean_change: -0.029783394185411784
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.872494477131493
+        fuel_l_per_100km: 11.646946537943522
         valid: true
         reason: ''
-        change: -0.017184207362539894
+        change: -0.027275808125351797
       markov_501:
-        fuel_l_per_100km: 11.23968824761709
+        fuel_l_per_100km: 11.029457074338351
         valid: true
         reason: ''
-        change: -0.018988369602287558
+        change: -0.030416253688128503
       markov_502:
-        fuel_l_per_100km: 11.18114877563615
+        fuel_l_per_100km: 10.958693550062414
         valid: true
         reason: ''
-        change: -0.013109004889692577
+        change: -0.024749005275763958
       markov_503:
-        fuel_l_per_100km: 10.904612816289312
+        fuel_l_per_100km: 10.731007758381722
         valid: true
         reason: ''
-        change: -0.01857595229669229
+        change: -0.030851782048664234
       markov_504:
-        fuel_l_per_100km: 10.48964018120686
+        fuel_l_per_100km: 10.375049401884105
         valid: true
         reason: ''
-        change: -0.01839524692170791
+        change: -0.026289754763863082
       markov_507/2:
-        fuel_l_per_100km: 14.930339426233182
+        fuel_l_per_100km: 14.430201091786136
         valid: true
         reason: ''
-        change: -0.08560751829888047
+        change: -0.1004178775731055
       markov_508/2:
-        fuel_l_per_100km: 12.868220362863724
+        fuel_l_per_100km: 12.71785762306445
         valid: true
         reason: ''
-        change: -0.04717854380775133
+        change: -0.05524850275826232
+      markov_509*0.3:
+        fuel_l_per_100km: 12.179274625698776
+        valid: true
+        reason: ''
+        change: 0.020982705334570806
+      markov_510*0.3:
+        fuel_l_per_100km: 9.240666405653398
+        valid: true
+        reason: ''
+        change: 0.00621573122986252

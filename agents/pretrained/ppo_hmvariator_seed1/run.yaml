@@ -1,11 +1,11 @@
 env_id: HMVariator-v0
-package_version: 0.2.0
-results_hash: 706bc50e03f5104f
+package_version: 0.3.0
+results_hash: 5469e4df663eebe8
 algorithm: PPO (stable-baselines3)
 seed: 1
-command: python agents/train_ppo.py --config configs/ppo/experiments/wide_catch.yaml
-  --run /work/runs/wide_catch_seed1 --seed 1
-commit: 1d1a977525002c4af4a1d2ccd422777cac30bf0b
+command: python agents/train_ppo.py --config configs/ppo/experiments/crawl_third.yaml
+  --run /work/runs/crawl_third_seed1 --seed 1
+commit: 6fddedaabd4231b1b58cf80bda8d3cb672867cf5
 status: complete
 timesteps_done: 20004864
 config:
@@ -41,6 +41,10 @@ config:
   time_scales:
   - 1.0
   - 2.0
+  speed_scales:
+  - 1.0
+  - 1.0
+  - 0.3
   synthetic:
     count: 100
     duration_s: 600
@@ -216,6 +220,298 @@ environment:
   - markov_train_1010097
   - markov_train_1010098
   - markov_train_1010099
+  - wltc_3b#0
+  - wltc_3b#1
+  - wltc_3b#2
+  - wltc_3b#3
+  - wltc_3b#4
+  - wltc_3b#5
+  - wltc_3b#6
+  - udds#0
+  - udds#1
+  - udds#2
+  - udds#3
+  - udds#4
+  - udds#5
+  - udds#6
+  - udds#7
+  - udds#8
+  - udds#9
+  - udds#10
+  - udds#11
+  - udds#12
+  - udds#13
+  - udds#14
+  - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
+  - markov_train_1010000
+  - markov_train_1010001
+  - markov_train_1010002
+  - markov_train_1010003
+  - markov_train_1010004
+  - markov_train_1010005
+  - markov_train_1010006
+  - markov_train_1010007
+  - markov_train_1010008
+  - markov_train_1010009
+  - markov_train_1010010
+  - markov_train_1010011
+  - markov_train_1010012
+  - markov_train_1010013
+  - markov_train_1010014
+  - markov_train_1010015
+  - markov_train_1010016
+  - markov_train_1010017
+  - markov_train_1010018
+  - markov_train_1010019
+  - markov_train_1010020
+  - markov_train_1010021
+  - markov_train_1010022
+  - markov_train_1010023
+  - markov_train_1010024
+  - markov_train_1010025
+  - markov_train_1010026
+  - markov_train_1010027
+  - markov_train_1010028
+  - markov_train_1010029
+  - markov_train_1010030
+  - markov_train_1010031
+  - markov_train_1010032
+  - markov_train_1010033
+  - markov_train_1010034
+  - markov_train_1010035
+  - markov_train_1010036
+  - markov_train_1010037
+  - markov_train_1010038
+  - markov_train_1010039
+  - markov_train_1010040
+  - markov_train_1010041
+  - markov_train_1010042
+  - markov_train_1010043
+  - markov_train_1010044
+  - markov_train_1010045
+  - markov_train_1010046
+  - markov_train_1010047
+  - markov_train_1010048
+  - markov_train_1010049
+  - markov_train_1010050
+  - markov_train_1010051
+  - markov_train_1010052
+  - markov_train_1010053
+  - markov_train_1010054
+  - markov_train_1010055
+  - markov_train_1010056
+  - markov_train_1010057
+  - markov_train_1010058
+  - markov_train_1010059
+  - markov_train_1010060
+  - markov_train_1010061
+  - markov_train_1010062
+  - markov_train_1010063
+  - markov_train_1010064
+  - markov_train_1010065
+  - markov_train_1010066
+  - markov_train_1010067
+  - markov_train_1010068
+  - markov_train_1010069
+  - markov_train_1010070
+  - markov_train_1010071
+  - markov_train_1010072
+  - markov_train_1010073
+  - markov_train_1010074
+  - markov_train_1010075
+  - markov_train_1010076
+  - markov_train_1010077
+  - markov_train_1010078
+  - markov_train_1010079
+  - markov_train_1010080
+  - markov_train_1010081
+  - markov_train_1010082
+  - markov_train_1010083
+  - markov_train_1010084
+  - markov_train_1010085
+  - markov_train_1010086
+  - markov_train_1010087
+  - markov_train_1010088
+  - markov_train_1010089
+  - markov_train_1010090
+  - markov_train_1010091
+  - markov_train_1010092
+  - markov_train_1010093
+  - markov_train_1010094
+  - markov_train_1010095
+  - markov_train_1010096
+  - markov_train_1010097
+  - markov_train_1010098
+  - markov_train_1010099
+  - wltc_3b#0*0.3
+  - wltc_3b#1*0.3
+  - wltc_3b#2*0.3
+  - wltc_3b#3*0.3
+  - wltc_3b#4*0.3
+  - wltc_3b#5*0.3
+  - wltc_3b#6*0.3
+  - udds#0*0.3
+  - udds#1*0.3
+  - udds#2*0.3
+  - udds#3*0.3
+  - udds#4*0.3
+  - udds#5*0.3
+  - udds#6*0.3
+  - udds#7*0.3
+  - udds#8*0.3
+  - udds#9*0.3
+  - udds#10*0.3
+  - udds#11*0.3
+  - udds#12*0.3
+  - udds#13*0.3
+  - udds#14*0.3
+  - udds#15*0.3
+  - wltc_3b#0/2*0.3
+  - wltc_3b#1/2*0.3
+  - wltc_3b#2/2*0.3
+  - wltc_3b#3/2*0.3
+  - wltc_3b#4/2*0.3
+  - wltc_3b#5/2*0.3
+  - wltc_3b#6/2*0.3
+  - udds#0/2*0.3
+  - udds#1/2*0.3
+  - udds#2/2*0.3
+  - udds#3/2*0.3
+  - udds#4/2*0.3
+  - udds#5/2*0.3
+  - udds#6/2*0.3
+  - udds#7/2*0.3
+  - udds#8/2*0.3
+  - udds#9/2*0.3
+  - udds#10/2*0.3
+  - udds#11/2*0.3
+  - udds#12/2*0.3
+  - udds#13/2*0.3
+  - udds#14/2*0.3
+  - udds#15/2*0.3
+  - markov_train_1010000*0.3
+  - markov_train_1010001*0.3
+  - markov_train_1010002*0.3
+  - markov_train_1010003*0.3
+  - markov_train_1010004*0.3
+  - markov_train_1010005*0.3
+  - markov_train_1010006*0.3
+  - markov_train_1010007*0.3
+  - markov_train_1010008*0.3
+  - markov_train_1010009*0.3
+  - markov_train_1010010*0.3
+  - markov_train_1010011*0.3
+  - markov_train_1010012*0.3
+  - markov_train_1010013*0.3
+  - markov_train_1010014*0.3
+  - markov_train_1010015*0.3
+  - markov_train_1010016*0.3
+  - markov_train_1010017*0.3
+  - markov_train_1010018*0.3
+  - markov_train_1010019*0.3
+  - markov_train_1010020*0.3
+  - markov_train_1010021*0.3
+  - markov_train_1010022*0.3
+  - markov_train_1010023*0.3
+  - markov_train_1010024*0.3
+  - markov_train_1010025*0.3
+  - markov_train_1010026*0.3
+  - markov_train_1010027*0.3
+  - markov_train_1010028*0.3
+  - markov_train_1010029*0.3
+  - markov_train_1010030*0.3
+  - markov_train_1010031*0.3
+  - markov_train_1010032*0.3
+  - markov_train_1010033*0.3
+  - markov_train_1010034*0.3
+  - markov_train_1010035*0.3
+  - markov_train_1010036*0.3
+  - markov_train_1010037*0.3
+  - markov_train_1010038*0.3
+  - markov_train_1010039*0.3
+  - markov_train_1010040*0.3
+  - markov_train_1010041*0.3
+  - markov_train_1010042*0.3
+  - markov_train_1010043*0.3
+  - markov_train_1010044*0.3
+  - markov_train_1010045*0.3
+  - markov_train_1010046*0.3
+  - markov_train_1010047*0.3
+  - markov_train_1010048*0.3
+  - markov_train_1010049*0.3
+  - markov_train_1010050*0.3
+  - markov_train_1010051*0.3
+  - markov_train_1010052*0.3
+  - markov_train_1010053*0.3
+  - markov_train_1010054*0.3
+  - markov_train_1010055*0.3
+  - markov_train_1010056*0.3
+  - markov_train_1010057*0.3
+  - markov_train_1010058*0.3
+  - markov_train_1010059*0.3
+  - markov_train_1010060*0.3
+  - markov_train_1010061*0.3
+  - markov_train_1010062*0.3
+  - markov_train_1010063*0.3
+  - markov_train_1010064*0.3
+  - markov_train_1010065*0.3
+  - markov_train_1010066*0.3
+  - markov_train_1010067*0.3
+  - markov_train_1010068*0.3
+  - markov_train_1010069*0.3
+  - markov_train_1010070*0.3
+  - markov_train_1010071*0.3
+  - markov_train_1010072*0.3
+  - markov_train_1010073*0.3
+  - markov_train_1010074*0.3
+  - markov_train_1010075*0.3
+  - markov_train_1010076*0.3
+  - markov_train_1010077*0.3
+  - markov_train_1010078*0.3
+  - markov_train_1010079*0.3
+  - markov_train_1010080*0.3
+  - markov_train_1010081*0.3
+  - markov_train_1010082*0.3
+  - markov_train_1010083*0.3
+  - markov_train_1010084*0.3
+  - markov_train_1010085*0.3
+  - markov_train_1010086*0.3
+  - markov_train_1010087*0.3
+  - markov_train_1010088*0.3
+  - markov_train_1010089*0.3
+  - markov_train_1010090*0.3
+  - markov_train_1010091*0.3
+  - markov_train_1010092*0.3
+  - markov_train_1010093*0.3
+  - markov_train_1010094*0.3
+  - markov_train_1010095*0.3
+  - markov_train_1010096*0.3
+  - markov_train_1010097*0.3
+  - markov_train_1010098*0.3
+  - markov_train_1010099*0.3
   params:
     drivetrain: variator
     engine:
@@ -445,6 +741,7 @@ environment:
     excuse_full_throttle: true
     brake_time_constant_s: 0.5
     hold_brake_n: 3000.0
+    hold_yields_to_throttle: true
     terminate_on_stall: true
     terminate_on_overheat: true
   designs:
@@ -2598,9 +2895,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1418.6820447444916
-env_time_s: 134.95315488790948
-env_share_of_wall_time: 0.09512572277054152
+wall_time_s: 1316.50199842453
+env_time_s: 137.1029875983495
+env_share_of_wall_time: 0.10414187579086237
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2612,494 +2909,618 @@ selection:
   - markov_504
   - markov_507/2
   - markov_508/2
+  - markov_509*0.3
+  - markov_510*0.3
   from_step: 10000000
   passive_l_per_100km:
-    markov_500: 12.080081095635187
-    markov_501: 11.457242604820498
-    markov_502: 11.329669468091968
-    markov_503: 11.111010415740152
-    markov_504: 10.68621575874767
-    markov_507/2: 16.32815199711293
-    markov_508/2: 13.50538474887926
-  chosen: 11000000
+    markov_500: 11.973534363833759
+    markov_501: 11.375455824514896
+    markov_502: 11.23679299928437
+    markov_503: 11.072617747846452
+    markov_504: 10.65517124077094
+    markov_507/2: 16.041004742131058
+    markov_508/2: 13.46159033374919
+    markov_509*0.3: 11.928972510565387
+    markov_510*0.3: 9.183583717538239
+  chosen: 20000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: -0.005102197762834826
-    mean_change: -0.02542544047893225
+    worst_change: 0.021712597843718706
+    mean_change: -0.024748872562576702
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.868974500430568
+        fuel_l_per_100km: 11.708967120710906
         valid: true
         reason: ''
-        change: -0.017475594206142975
+        change: -0.022096002323422792
       markov_501:
-        fuel_l_per_100km: 11.26074719120318
+        fuel_l_per_100km: 11.12602722215335
         valid: true
         reason: ''
-        change: -0.01715032319684373
+        change: -0.021926910552807044
       markov_502:
-        fuel_l_per_100km: 11.27186325387821
+        fuel_l_per_100km: 11.024965619142119
         valid: true
         reason: ''
-        change: -0.005102197762834826
+        change: -0.018851230965609256
       markov_503:
-        fuel_l_per_100km: 10.923262967607808
+        fuel_l_per_100km: 10.798251780166119
         valid: true
         reason: ''
-        change: -0.01689742346622014
+        change: -0.024778780766065545
       markov_504:
-        fuel_l_per_100km: 10.534717149687571
+        fuel_l_per_100km: 10.426751758756218
         valid: true
         reason: ''
-        change: -0.014177012001286071
+        change: -0.0214374294746853
       markov_507/2:
-        fuel_l_per_100km: 15.270094568553228
+        fuel_l_per_100km: 14.581426072139552
         valid: true
         reason: ''
-        change: -0.06479958226422577
+        change: -0.09099047680959671
       markov_508/2:
-        fuel_l_per_100km: 12.933081233885416
+        fuel_l_per_100km: 12.737163138100781
         valid: true
         reason: ''
-        change: -0.04237595045497222
+        change: -0.0538143843103156
+      markov_509*0.3:
+        fuel_l_per_100km: 12.187981493376068
+        valid: true
+        reason: ''
+        change: 0.021712597843718706
+      markov_510*0.3:
+        fuel_l_per_100km: 9.2703021339718
+        valid: true
+        reason: ''
+        change: 0.009442764295593209
   - step: 11000000
     valid: true
-    worst_change: -0.006833931816953465
-    mean_change: -0.028315008861154473
+    worst_change: 0.021795161996615908
+    mean_change: -0.02558887347139829
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.863435925108277
+        fuel_l_per_100km: 11.69491060050393
         valid: true
         reason: ''
-        change: -0.01793408246283945
+        change: -0.023269968153381337
       markov_501:
-        fuel_l_per_100km: 11.234151273219346
+        fuel_l_per_100km: 11.111580091220048
         valid: true
         reason: ''
-        change: -0.019471642461973304
+        change: -0.023196937104373205
       markov_502:
-        fuel_l_per_100km: 11.252243279438408
+        fuel_l_per_100km: 11.025261856671085
         valid: true
         reason: ''
-        change: -0.006833931816953465
+        change: -0.018824867791616073
       markov_503:
-        fuel_l_per_100km: 10.915069640119482
+        fuel_l_per_100km: 10.778118004465561
         valid: true
         reason: ''
-        change: -0.017634829622974246
+        change: -0.026597120038589717
       markov_504:
-        fuel_l_per_100km: 10.524368011270393
+        fuel_l_per_100km: 10.429297149202775
         valid: true
         reason: ''
-        change: -0.015145468810583318
+        change: -0.021198541671848647
       markov_507/2:
-        fuel_l_per_100km: 15.111303867280363
+        fuel_l_per_100km: 14.533330950906507
         valid: true
         reason: ''
-        change: -0.07452454693266719
+        change: -0.09398873795384566
       markov_508/2:
-        fuel_l_per_100km: 12.875215934560305
+        fuel_l_per_100km: 12.736900955532285
         valid: true
         reason: ''
-        change: -0.04666055992009033
+        change: -0.05383386065464013
+      markov_509*0.3:
+        fuel_l_per_100km: 12.188966398886338
+        valid: true
+        reason: ''
+        change: 0.021795161996615908
+      markov_510*0.3:
+        fuel_l_per_100km: 9.264537101029724
+        valid: true
+        reason: ''
+        change: 0.008815010129094247
   - step: 12000000
     valid: true
-    worst_change: -0.005078007672626117
-    mean_change: -0.02809912816472715
+    worst_change: 0.02001461804900484
+    mean_change: -0.02520874938549606
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.863238453675553
+        fuel_l_per_100km: 11.711269396798633
         valid: true
         reason: ''
-        change: -0.0179504293260071
+        change: -0.021903721914166008
       markov_501:
-        fuel_l_per_100km: 11.232134233796732
+        fuel_l_per_100km: 11.112434045055902
         valid: true
         reason: ''
-        change: -0.01964769175168335
+        change: -0.023121867247918426
       markov_502:
-        fuel_l_per_100km: 11.27213731960468
+        fuel_l_per_100km: 11.031402473085373
         valid: true
         reason: ''
-        change: -0.005078007672626117
+        change: -0.018278393685109084
       markov_503:
-        fuel_l_per_100km: 10.921321399309567
+        fuel_l_per_100km: 10.796548744327488
         valid: true
         reason: ''
-        change: -0.017072166196682392
+        change: -0.024932586837711268
       markov_504:
-        fuel_l_per_100km: 10.52520280825206
+        fuel_l_per_100km: 10.441609077460203
         valid: true
         reason: ''
-        change: -0.015067349764466997
+        change: -0.02004305313213206
       markov_507/2:
-        fuel_l_per_100km: 15.103453066905143
+        fuel_l_per_100km: 14.538330477493922
         valid: true
         reason: ''
-        change: -0.07500536070611863
+        change: -0.09367706629313699
       markov_508/2:
-        fuel_l_per_100km: 12.872348311698696
+        fuel_l_per_100km: 12.755866602494825
         valid: true
         reason: ''
-        change: -0.04687289173550546
+        change: -0.05242498945203111
+      markov_509*0.3:
+        fuel_l_per_100km: 12.167726339081431
+        valid: true
+        reason: ''
+        change: 0.02001461804900484
+      markov_510*0.3:
+        fuel_l_per_100km: 9.25235329482927
+        valid: true
+        reason: ''
+        change: 0.007488316043735566
   - step: 13000000
     valid: true
-    worst_change: -0.005768689476635669
-    mean_change: -0.02806774082829631
+    worst_change: 0.021455305519117118
+    mean_change: -0.02555213313566149
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.862608842571106
+        fuel_l_per_100km: 11.707026042962717
         valid: true
         reason: ''
-        change: -0.01800254910065613
+        change: -0.022258116339986755
       markov_501:
-        fuel_l_per_100km: 11.236704225859263
+        fuel_l_per_100km: 11.106398820459944
         valid: true
         reason: ''
-        change: -0.0192488181116498
+        change: -0.023652415182793374
       markov_502:
-        fuel_l_per_100km: 11.264312123057625
+        fuel_l_per_100km: 11.034411599938789
         valid: true
         reason: ''
-        change: -0.005768689476635669
+        change: -0.01801060136628574
       markov_503:
-        fuel_l_per_100km: 10.914064150932322
+        fuel_l_per_100km: 10.795670743834487
         valid: true
         reason: ''
-        change: -0.017725324469935688
+        change: -0.0250118815910384
       markov_504:
-        fuel_l_per_100km: 10.521488327681839
+        fuel_l_per_100km: 10.43480172283942
         valid: true
         reason: ''
-        change: -0.015414945270123881
+        change: -0.02068193114422201
       markov_507/2:
-        fuel_l_per_100km: 15.123254570878547
+        fuel_l_per_100km: 14.507910214539091
         valid: true
         reason: ''
-        change: -0.07379263902292355
+        change: -0.09557347262452676
       markov_508/2:
-        fuel_l_per_100km: 12.877097769117121
+        fuel_l_per_100km: 12.724057053229595
         valid: true
         reason: ''
-        change: -0.04652122034614947
+        change: -0.05478797543485958
+      markov_509*0.3:
+        fuel_l_per_100km: 12.184912260308717
+        valid: true
+        reason: ''
+        change: 0.021455305519117118
+      markov_510*0.3:
+        fuel_l_per_100km: 9.262120714778849
+        valid: true
+        reason: ''
+        change: 0.008551889943642088
   - step: 14000000
     valid: true
-    worst_change: -0.006165912279272434
-    mean_change: -0.027310534794770462
+    worst_change: 0.0207789056081491
+    mean_change: -0.025181064171685245
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.863831364760216
+        fuel_l_per_100km: 11.718713184782517
         valid: true
         reason: ''
-        change: -0.01790134761207085
+        change: -0.021282035137505595
       markov_501:
-        fuel_l_per_100km: 11.232043666969256
+        fuel_l_per_100km: 11.11638467367948
         valid: true
         reason: ''
-        change: -0.019655596518179053
+        change: -0.022774573153991673
       markov_502:
-        fuel_l_per_100km: 11.259811719998561
+        fuel_l_per_100km: 11.04164047817595
         valid: true
         reason: ''
-        change: -0.006165912279272434
+        change: -0.01736727918017611
       markov_503:
-        fuel_l_per_100km: 10.908539446308282
+        fuel_l_per_100km: 10.7988839195307
         valid: true
         reason: ''
-        change: -0.018222552392268887
+        change: -0.024721690439371558
       markov_504:
-        fuel_l_per_100km: 10.524107231260622
+        fuel_l_per_100km: 10.418191446481133
         valid: true
         reason: ''
-        change: -0.015169872211717839
+        change: -0.02224082456629395
       markov_507/2:
-        fuel_l_per_100km: 15.165092089506206
+        fuel_l_per_100km: 14.522986801104182
         valid: true
         reason: ''
-        change: -0.07123034546789919
+        change: -0.09463359468000543
       markov_508/2:
-        fuel_l_per_100km: 12.926974549617006
+        fuel_l_per_100km: 12.726326596052516
         valid: true
         reason: ''
-        change: -0.04282811708198497
+        change: -0.054619381474810824
+      markov_509*0.3:
+        fuel_l_per_100km: 12.176843504364632
+        valid: true
+        reason: ''
+        change: 0.0207789056081491
+      markov_510*0.3:
+        fuel_l_per_100km: 9.27754000267354
+        valid: true
+        reason: ''
+        change: 0.01023089547883882
   - step: 15000000
     valid: true
-    worst_change: -0.005829056831926471
-    mean_change: -0.02610517352507948
+    worst_change: 0.0173232845936655
+    mean_change: -0.024849362854814476
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.867787337681142
+        fuel_l_per_100km: 11.737424181499277
         valid: true
         reason: ''
-        change: -0.017573868608444343
+        change: -0.019719338932007946
       markov_501:
-        fuel_l_per_100km: 11.238654158109645
+        fuel_l_per_100km: 11.139843202949491
         valid: true
         reason: ''
-        change: -0.01907862600543042
+        change: -0.020712367504222895
       markov_502:
-        fuel_l_per_100km: 11.263628180875518
+        fuel_l_per_100km: 11.049766113698366
         valid: true
         reason: ''
-        change: -0.005829056831926471
+        change: -0.01664415154732446
       markov_503:
-        fuel_l_per_100km: 10.914971599771828
+        fuel_l_per_100km: 10.807964276177005
         valid: true
         reason: ''
-        change: -0.01764365333422868
+        change: -0.02390161727753315
       markov_504:
-        fuel_l_per_100km: 10.53327867494702
+        fuel_l_per_100km: 10.437881333914223
         valid: true
         reason: ''
-        change: -0.014311622304224558
+        change: -0.020392906124800603
       markov_507/2:
-        fuel_l_per_100km: 15.220693196074047
+        fuel_l_per_100km: 14.531530689354353
         valid: true
         reason: ''
-        change: -0.06782511586336892
+        change: -0.09410096668147794
       markov_508/2:
-        fuel_l_per_100km: 12.95876413676284
+        fuel_l_per_100km: 12.729568458682802
         valid: true
         reason: ''
-        change: -0.04047427172793294
+        change: -0.054378558321683146
+      markov_509*0.3:
+        fuel_l_per_100km: 12.135621496275924
+        valid: true
+        reason: ''
+        change: 0.0173232845936655
+      markov_510*0.3:
+        fuel_l_per_100km: 9.265155578410441
+        valid: true
+        reason: ''
+        change: 0.008882356102054345
   - step: 16000000
     valid: true
-    worst_change: -0.00457437880552003
-    mean_change: -0.0248343867435549
+    worst_change: 0.019053929282341953
+    mean_change: -0.023983668640403046
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.868666941673581
+        fuel_l_per_100km: 11.768672512192548
         valid: true
         reason: ''
-        change: -0.017501054197226695
+        change: -0.01710955557617122
       markov_501:
-        fuel_l_per_100km: 11.245407562555341
+        fuel_l_per_100km: 11.129132847502653
         valid: true
         reason: ''
-        change: -0.01848918187138937
+        change: -0.02165389948430896
       markov_502:
-        fuel_l_per_100km: 11.277843268203581
+        fuel_l_per_100km: 11.05496293693176
         valid: true
         reason: ''
-        change: -0.00457437880552003
+        change: -0.016181668770101076
       markov_503:
-        fuel_l_per_100km: 10.912235653292058
+        fuel_l_per_100km: 10.800607103719509
         valid: true
         reason: ''
-        change: -0.017889890748955195
+        change: -0.02456606471219036
       markov_504:
-        fuel_l_per_100km: 10.53810218909268
+        fuel_l_per_100km: 10.422496117326393
         valid: true
         reason: ''
-        change: -0.013860245104422964
+        change: -0.02183682628714967
       markov_507/2:
-        fuel_l_per_100km: 15.333754614435762
+        fuel_l_per_100km: 14.578200874413541
         valid: true
         reason: ''
-        change: -0.060900791642127805
+        change: -0.09119153639269995
       markov_508/2:
-        fuel_l_per_100km: 12.956726267292673
+        fuel_l_per_100km: 12.753277062472902
         valid: true
         reason: ''
-        change: -0.040625164835242256
+        change: -0.05261735454097827
+      markov_509*0.3:
+        fuel_l_per_100km: 12.1562663091927
+        valid: true
+        reason: ''
+        change: 0.019053929282341953
+      markov_510*0.3:
+        fuel_l_per_100km: 9.277715071522906
+        valid: true
+        reason: ''
+        change: 0.010249958717630125
   - step: 17000000
     valid: true
-    worst_change: -0.0044622194822664385
-    mean_change: -0.023904731681136066
+    worst_change: 0.018695648411632737
+    mean_change: -0.023490684879731147
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.870951464696175
+        fuel_l_per_100km: 11.770706840431856
         valid: true
         reason: ''
-        change: -0.017311939322541048
+        change: -0.016939653509037922
       markov_501:
-        fuel_l_per_100km: 11.257940504071685
+        fuel_l_per_100km: 11.14037740987769
         valid: true
         reason: ''
-        change: -0.017395293756366725
+        change: -0.020665406139646403
       markov_502:
-        fuel_l_per_100km: 11.279113996263808
+        fuel_l_per_100km: 11.066505808806308
         valid: true
         reason: ''
-        change: -0.0044622194822664385
+        change: -0.015154429781602863
       markov_503:
-        fuel_l_per_100km: 10.91890908075492
+        fuel_l_per_100km: 10.81043799522613
         valid: true
         reason: ''
-        change: -0.017289276834183798
+        change: -0.023678208585437233
       markov_504:
-        fuel_l_per_100km: 10.536237081326975
+        fuel_l_per_100km: 10.444124313243687
         valid: true
         reason: ''
-        change: -0.014034779084253768
+        change: -0.019806995378891967
       markov_507/2:
-        fuel_l_per_100km: 15.366865388911553
+        fuel_l_per_100km: 14.565657524623774
         valid: true
         reason: ''
-        change: -0.05887295808927717
+        change: -0.09197349176216774
       markov_508/2:
-        fuel_l_per_100km: 12.99263046278787
+        fuel_l_per_100km: 12.75066837062379
         valid: true
         reason: ''
-        change: -0.037966655199063504
+        change: -0.05281114233160589
+      markov_509*0.3:
+        fuel_l_per_100km: 12.15199238653495
+        valid: true
+        reason: ''
+        change: 0.018695648411632737
+      markov_510*0.3:
+        fuel_l_per_100km: 9.283845631990033
+        valid: true
+        reason: ''
+        change: 0.010917515159176938
   - step: 18000000
     valid: true
-    worst_change: -0.004303989934472008
-    mean_change: -0.024599739257158557
+    worst_change: 0.01720947316397803
+    mean_change: -0.024045725058340645
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.861687351178553
+        fuel_l_per_100km: 11.773616890295491
         valid: true
         reason: ''
-        change: -0.0180788309886053
+        change: -0.016696613336002253
       markov_501:
-        fuel_l_per_100km: 11.241671344757963
+        fuel_l_per_100km: 11.15044903326669
         valid: true
         reason: ''
-        change: -0.018815282830079605
+        change: -0.019780024178310263
       markov_502:
-        fuel_l_per_100km: 11.280906684740405
+        fuel_l_per_100km: 11.054065123631485
         valid: true
         reason: ''
-        change: -0.004303989934472008
+        change: -0.016261568195171217
       markov_503:
-        fuel_l_per_100km: 10.905293991463171
+        fuel_l_per_100km: 10.809642512089438
         valid: true
         reason: ''
-        change: -0.01851464597545127
+        change: -0.023750050958650792
       markov_504:
-        fuel_l_per_100km: 10.52040050171466
+        fuel_l_per_100km: 10.425073815309581
         valid: true
         reason: ''
-        change: -0.015516742388181237
+        change: -0.021594906385071888
       markov_507/2:
-        fuel_l_per_100km: 15.410723823548246
+        fuel_l_per_100km: 14.563343772470596
         valid: true
         reason: ''
-        change: -0.05618689572015856
+        change: -0.09211773161436987
       markov_508/2:
-        fuel_l_per_100km: 12.95461102519493
+        fuel_l_per_100km: 12.75614658204684
         valid: true
         reason: ''
-        change: -0.040781786963161926
+        change: -0.052404191051168
+      markov_509*0.3:
+        fuel_l_per_100km: 12.134263842859793
+        valid: true
+        reason: ''
+        change: 0.01720947316397803
+      markov_510*0.3:
+        fuel_l_per_100km: 9.266089832901143
+        valid: true
+        reason: ''
+        change: 0.008984087029700438
   - step: 19000000
     valid: true
-    worst_change: -0.004839459741246777
-    mean_change: -0.024603806364740053
+    worst_change: 0.018064329631497733
+    mean_change: -0.02382444049412301
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.872492563188924
+        fuel_l_per_100km: 11.775075908824054
         valid: true
         reason: ''
-        change: -0.0171843658004307
+        change: -0.016574759714153564
       markov_501:
-        fuel_l_per_100km: 11.237069582221041
+        fuel_l_per_100km: 11.14938867294159
         valid: true
         reason: ''
-        change: -0.01921692943002029
+        change: -0.019873238933082127
       markov_502:
-        fuel_l_per_100km: 11.274839988819505
+        fuel_l_per_100km: 11.056094247077844
         valid: true
         reason: ''
-        change: -0.004839459741246777
+        change: -0.01608098967543803
       markov_503:
-        fuel_l_per_100km: 10.90771211137728
+        fuel_l_per_100km: 10.800453286465656
         valid: true
         reason: ''
-        change: -0.018297013210866298
+        change: -0.024579956391408087
       markov_504:
-        fuel_l_per_100km: 10.522767254920769
+        fuel_l_per_100km: 10.427123014457868
         valid: true
         reason: ''
-        change: -0.015295265182448059
+        change: -0.02140258670273354
       markov_507/2:
-        fuel_l_per_100km: 15.369103884283547
+        fuel_l_per_100km: 14.550660002575736
         valid: true
         reason: ''
-        change: -0.05873586386254592
+        change: -0.09290844080614169
       markov_508/2:
-        fuel_l_per_100km: 12.983296997721773
+        fuel_l_per_100km: 12.755536560288952
         valid: true
         reason: ''
-        change: -0.03865774732562233
+        change: -0.052449506778564525
+      markov_509*0.3:
+        fuel_l_per_100km: 12.144461402161316
+        valid: true
+        reason: ''
+        change: 0.018064329631497733
+      markov_510*0.3:
+        fuel_l_per_100km: 9.2881405164175
+        valid: true
+        reason: ''
+        change: 0.011385184922916736
   - step: 20000000
     valid: true
-    worst_change: -0.005051929531879273
-    mean_change: -0.02468218698947606
+    worst_change: 0.016892977601233206
+    mean_change: -0.025350845039104588
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.869425027252685
+        fuel_l_per_100km: 11.754518550421677
         valid: true
         reason: ''
-        change: -0.017438299189780793
+        change: -0.018291659484740097
       markov_501:
-        fuel_l_per_100km: 11.234387892224156
+        fuel_l_per_100km: 11.121239051951537
         valid: true
         reason: ''
-        change: -0.01945099011018403
+        change: -0.02234783172516952
       markov_502:
-        fuel_l_per_100km: 11.272432776319683
+        fuel_l_per_100km: 11.042319205918911
         valid: true
         reason: ''
-        change: -0.005051929531879273
+        change: -0.017306876915668457
       markov_503:
-        fuel_l_per_100km: 10.90830916018483
+        fuel_l_per_100km: 10.780558622902003
         valid: true
         reason: ''
-        change: -0.01824327833121009
+        change: -0.02637670075816112
       markov_504:
-        fuel_l_per_100km: 10.517751603528987
+        fuel_l_per_100km: 10.416432631268085
         valid: true
         reason: ''
-        change: -0.015764622296791875
+        change: -0.02240589138439608
       markov_507/2:
-        fuel_l_per_100km: 15.399562774142543
+        fuel_l_per_100km: 14.520089568863446
         valid: true
         reason: ''
-        change: -0.05687044211338643
+        change: -0.09481420881779246
       markov_508/2:
-        fuel_l_per_100km: 12.965767007946631
+        fuel_l_per_100km: 12.725330837925975
         valid: true
         reason: ''
-        change: -0.039955747353099924
+        change: -0.05469335179346213
+      markov_509*0.3:
+        fuel_l_per_100km: 12.130488375992094
+        valid: true
+        reason: ''
+        change: 0.016892977601233206
+      markov_510*0.3:
+        fuel_l_per_100km: 9.286310714942823
+        valid: true
+        reason: ''
+        change: 0.011185937926215361
   - step: final
     valid: true
-    worst_change: -0.005043803390162194
-    mean_change: -0.024643155467750612
+    worst_change: 0.01689606790560183
+    mean_change: -0.025416175420510174
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.869735613645698
+        fuel_l_per_100km: 11.75448785191027
         valid: true
         reason: ''
-        change: -0.017412588568258114
+        change: -0.018294223348548022
       markov_501:
-        fuel_l_per_100km: 11.234274725033645
+        fuel_l_per_100km: 11.121135323342616
         valid: true
         reason: ''
-        change: -0.019460867459771047
+        change: -0.022356950358349836
       markov_502:
-        fuel_l_per_100km: 11.272524842819388
+        fuel_l_per_100km: 11.04199706425572
         valid: true
         reason: ''
-        change: -0.005043803390162194
+        change: -0.017335545385685824
       markov_503:
-        fuel_l_per_100km: 10.90809730264183
+        fuel_l_per_100km: 10.7747284324319
         valid: true
         reason: ''
-        change: -0.018262345682879544
+        change: -0.026903242051545595
       markov_504:
-        fuel_l_per_100km: 10.518436217039625
+        fuel_l_per_100km: 10.416401440356461
         valid: true
         reason: ''
-        change: -0.015700557194037734
+        change: -0.02240881868710387
       markov_507/2:
-        fuel_l_per_100km: 15.402740209944914
+        fuel_l_per_100km: 14.520041472067126
         valid: true
         reason: ''
-        change: -0.056675843496045486
+        change: -0.09481720718336195
       markov_508/2:
-        fuel_l_per_100km: 12.965897535734527
+        fuel_l_per_100km: 12.725001022649373
         valid: true
         reason: ''
-        change: -0.039946082483100165
+        change: -0.054717852262457733
+      markov_509*0.3:
+        fuel_l_per_100km: 12.130525240147957
+        valid: true
+        reason: ''
+        change: 0.01689606790560183
+      markov_510*0.3:
+        fuel_l_per_100km: 9.286368155142474
+        valid: true
+        reason: ''
+        change: 0.01119219258685944

@@ -1,11 +1,11 @@
 env_id: HMVariator-v0
-package_version: 0.2.0
-results_hash: 706bc50e03f5104f
+package_version: 0.3.0
+results_hash: 5469e4df663eebe8
 algorithm: PPO (stable-baselines3)
 seed: 2
-command: python agents/train_ppo.py --config configs/ppo/experiments/wide_catch.yaml
-  --run /work/runs/wide_catch_seed2 --seed 2
-commit: 1d1a977525002c4af4a1d2ccd422777cac30bf0b
+command: python agents/train_ppo.py --config configs/ppo/experiments/crawl_third.yaml
+  --run /work/runs/crawl_third_seed2 --seed 2
+commit: 6fddedaabd4231b1b58cf80bda8d3cb672867cf5
 status: complete
 timesteps_done: 20004864
 config:
@@ -41,6 +41,10 @@ config:
   time_scales:
   - 1.0
   - 2.0
+  speed_scales:
+  - 1.0
+  - 1.0
+  - 0.3
   synthetic:
     count: 100
     duration_s: 600
@@ -216,6 +220,298 @@ environment:
   - markov_train_1020097
   - markov_train_1020098
   - markov_train_1020099
+  - wltc_3b#0
+  - wltc_3b#1
+  - wltc_3b#2
+  - wltc_3b#3
+  - wltc_3b#4
+  - wltc_3b#5
+  - wltc_3b#6
+  - udds#0
+  - udds#1
+  - udds#2
+  - udds#3
+  - udds#4
+  - udds#5
+  - udds#6
+  - udds#7
+  - udds#8
+  - udds#9
+  - udds#10
+  - udds#11
+  - udds#12
+  - udds#13
+  - udds#14
+  - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
+  - markov_train_1020000
+  - markov_train_1020001
+  - markov_train_1020002
+  - markov_train_1020003
+  - markov_train_1020004
+  - markov_train_1020005
+  - markov_train_1020006
+  - markov_train_1020007
+  - markov_train_1020008
+  - markov_train_1020009
+  - markov_train_1020010
+  - markov_train_1020011
+  - markov_train_1020012
+  - markov_train_1020013
+  - markov_train_1020014
+  - markov_train_1020015
+  - markov_train_1020016
+  - markov_train_1020017
+  - markov_train_1020018
+  - markov_train_1020019
+  - markov_train_1020020
+  - markov_train_1020021
+  - markov_train_1020022
+  - markov_train_1020023
+  - markov_train_1020024
+  - markov_train_1020025
+  - markov_train_1020026
+  - markov_train_1020027
+  - markov_train_1020028
+  - markov_train_1020029
+  - markov_train_1020030
+  - markov_train_1020031
+  - markov_train_1020032
+  - markov_train_1020033
+  - markov_train_1020034
+  - markov_train_1020035
+  - markov_train_1020036
+  - markov_train_1020037
+  - markov_train_1020038
+  - markov_train_1020039
+  - markov_train_1020040
+  - markov_train_1020041
+  - markov_train_1020042
+  - markov_train_1020043
+  - markov_train_1020044
+  - markov_train_1020045
+  - markov_train_1020046
+  - markov_train_1020047
+  - markov_train_1020048
+  - markov_train_1020049
+  - markov_train_1020050
+  - markov_train_1020051
+  - markov_train_1020052
+  - markov_train_1020053
+  - markov_train_1020054
+  - markov_train_1020055
+  - markov_train_1020056
+  - markov_train_1020057
+  - markov_train_1020058
+  - markov_train_1020059
+  - markov_train_1020060
+  - markov_train_1020061
+  - markov_train_1020062
+  - markov_train_1020063
+  - markov_train_1020064
+  - markov_train_1020065
+  - markov_train_1020066
+  - markov_train_1020067
+  - markov_train_1020068
+  - markov_train_1020069
+  - markov_train_1020070
+  - markov_train_1020071
+  - markov_train_1020072
+  - markov_train_1020073
+  - markov_train_1020074
+  - markov_train_1020075
+  - markov_train_1020076
+  - markov_train_1020077
+  - markov_train_1020078
+  - markov_train_1020079
+  - markov_train_1020080
+  - markov_train_1020081
+  - markov_train_1020082
+  - markov_train_1020083
+  - markov_train_1020084
+  - markov_train_1020085
+  - markov_train_1020086
+  - markov_train_1020087
+  - markov_train_1020088
+  - markov_train_1020089
+  - markov_train_1020090
+  - markov_train_1020091
+  - markov_train_1020092
+  - markov_train_1020093
+  - markov_train_1020094
+  - markov_train_1020095
+  - markov_train_1020096
+  - markov_train_1020097
+  - markov_train_1020098
+  - markov_train_1020099
+  - wltc_3b#0*0.3
+  - wltc_3b#1*0.3
+  - wltc_3b#2*0.3
+  - wltc_3b#3*0.3
+  - wltc_3b#4*0.3
+  - wltc_3b#5*0.3
+  - wltc_3b#6*0.3
+  - udds#0*0.3
+  - udds#1*0.3
+  - udds#2*0.3
+  - udds#3*0.3
+  - udds#4*0.3
+  - udds#5*0.3
+  - udds#6*0.3
+  - udds#7*0.3
+  - udds#8*0.3
+  - udds#9*0.3
+  - udds#10*0.3
+  - udds#11*0.3
+  - udds#12*0.3
+  - udds#13*0.3
+  - udds#14*0.3
+  - udds#15*0.3
+  - wltc_3b#0/2*0.3
+  - wltc_3b#1/2*0.3
+  - wltc_3b#2/2*0.3
+  - wltc_3b#3/2*0.3
+  - wltc_3b#4/2*0.3
+  - wltc_3b#5/2*0.3
+  - wltc_3b#6/2*0.3
+  - udds#0/2*0.3
+  - udds#1/2*0.3
+  - udds#2/2*0.3
+  - udds#3/2*0.3
+  - udds#4/2*0.3
+  - udds#5/2*0.3
+  - udds#6/2*0.3
+  - udds#7/2*0.3
+  - udds#8/2*0.3
+  - udds#9/2*0.3
+  - udds#10/2*0.3
+  - udds#11/2*0.3
+  - udds#12/2*0.3
+  - udds#13/2*0.3
+  - udds#14/2*0.3
+  - udds#15/2*0.3
+  - markov_train_1020000*0.3
+  - markov_train_1020001*0.3
+  - markov_train_1020002*0.3
+  - markov_train_1020003*0.3
+  - markov_train_1020004*0.3
+  - markov_train_1020005*0.3
+  - markov_train_1020006*0.3
+  - markov_train_1020007*0.3
+  - markov_train_1020008*0.3
+  - markov_train_1020009*0.3
+  - markov_train_1020010*0.3
+  - markov_train_1020011*0.3
+  - markov_train_1020012*0.3
+  - markov_train_1020013*0.3
+  - markov_train_1020014*0.3
+  - markov_train_1020015*0.3
+  - markov_train_1020016*0.3
+  - markov_train_1020017*0.3
+  - markov_train_1020018*0.3
+  - markov_train_1020019*0.3
+  - markov_train_1020020*0.3
+  - markov_train_1020021*0.3
+  - markov_train_1020022*0.3
+  - markov_train_1020023*0.3
+  - markov_train_1020024*0.3
+  - markov_train_1020025*0.3
+  - markov_train_1020026*0.3
+  - markov_train_1020027*0.3
+  - markov_train_1020028*0.3
+  - markov_train_1020029*0.3
+  - markov_train_1020030*0.3
+  - markov_train_1020031*0.3
+  - markov_train_1020032*0.3
+  - markov_train_1020033*0.3
+  - markov_train_1020034*0.3
+  - markov_train_1020035*0.3
+  - markov_train_1020036*0.3
+  - markov_train_1020037*0.3
+  - markov_train_1020038*0.3
+  - markov_train_1020039*0.3
+  - markov_train_1020040*0.3
+  - markov_train_1020041*0.3
+  - markov_train_1020042*0.3
+  - markov_train_1020043*0.3
+  - markov_train_1020044*0.3
+  - markov_train_1020045*0.3
+  - markov_train_1020046*0.3
+  - markov_train_1020047*0.3
+  - markov_train_1020048*0.3
+  - markov_train_1020049*0.3
+  - markov_train_1020050*0.3
+  - markov_train_1020051*0.3
+  - markov_train_1020052*0.3
+  - markov_train_1020053*0.3
+  - markov_train_1020054*0.3
+  - markov_train_1020055*0.3
+  - markov_train_1020056*0.3
+  - markov_train_1020057*0.3
+  - markov_train_1020058*0.3
+  - markov_train_1020059*0.3
+  - markov_train_1020060*0.3
+  - markov_train_1020061*0.3
+  - markov_train_1020062*0.3
+  - markov_train_1020063*0.3
+  - markov_train_1020064*0.3
+  - markov_train_1020065*0.3
+  - markov_train_1020066*0.3
+  - markov_train_1020067*0.3
+  - markov_train_1020068*0.3
+  - markov_train_1020069*0.3
+  - markov_train_1020070*0.3
+  - markov_train_1020071*0.3
+  - markov_train_1020072*0.3
+  - markov_train_1020073*0.3
+  - markov_train_1020074*0.3
+  - markov_train_1020075*0.3
+  - markov_train_1020076*0.3
+  - markov_train_1020077*0.3
+  - markov_train_1020078*0.3
+  - markov_train_1020079*0.3
+  - markov_train_1020080*0.3
+  - markov_train_1020081*0.3
+  - markov_train_1020082*0.3
+  - markov_train_1020083*0.3
+  - markov_train_1020084*0.3
+  - markov_train_1020085*0.3
+  - markov_train_1020086*0.3
+  - markov_train_1020087*0.3
+  - markov_train_1020088*0.3
+  - markov_train_1020089*0.3
+  - markov_train_1020090*0.3
+  - markov_train_1020091*0.3
+  - markov_train_1020092*0.3
+  - markov_train_1020093*0.3
+  - markov_train_1020094*0.3
+  - markov_train_1020095*0.3
+  - markov_train_1020096*0.3
+  - markov_train_1020097*0.3
+  - markov_train_1020098*0.3
+  - markov_train_1020099*0.3
   params:
     drivetrain: variator
     engine:
@@ -445,6 +741,7 @@ environment:
     excuse_full_throttle: true
     brake_time_constant_s: 0.5
     hold_brake_n: 3000.0
+    hold_yields_to_throttle: true
     terminate_on_stall: true
     terminate_on_overheat: true
   designs:
@@ -2598,9 +2895,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1378.1921904087067
-env_time_s: 134.16356421147793
-env_share_of_wall_time: 0.09734749996783204
+wall_time_s: 1298.0773782730103
+env_time_s: 137.1660415965216
+env_share_of_wall_time: 0.10566861721218054
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2612,494 +2909,618 @@ selection:
   - markov_504
   - markov_507/2
   - markov_508/2
+  - markov_509*0.3
+  - markov_510*0.3
   from_step: 10000000
   passive_l_per_100km:
-    markov_500: 12.080081095635187
-    markov_501: 11.457242604820498
-    markov_502: 11.329669468091968
-    markov_503: 11.111010415740152
-    markov_504: 10.68621575874767
-    markov_507/2: 16.32815199711293
-    markov_508/2: 13.50538474887926
-  chosen: 18000000
+    markov_500: 11.973534363833759
+    markov_501: 11.375455824514896
+    markov_502: 11.23679299928437
+    markov_503: 11.072617747846452
+    markov_504: 10.65517124077094
+    markov_507/2: 16.041004742131058
+    markov_508/2: 13.46159033374919
+    markov_509*0.3: 11.928972510565387
+    markov_510*0.3: 9.183583717538239
+  chosen: 10000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: -0.015401314346350059
-    mean_change: -0.033207787574705265
+    worst_change: 0.013454918606303767
+    mean_change: -0.019559156466724213
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.856021295574566
+        fuel_l_per_100km: 11.816565349327409
         valid: true
         reason: ''
-        change: -0.01854787217790932
+        change: -0.0131096641757239
       markov_501:
-        fuel_l_per_100km: 11.150558979046952
+        fuel_l_per_100km: 11.179067252961783
         valid: true
         reason: ''
-        change: -0.02676766446793344
+        change: -0.01726423754640949
       markov_502:
-        fuel_l_per_100km: 11.15517766717364
+        fuel_l_per_100km: 11.13169424995866
         valid: true
         reason: ''
-        change: -0.015401314346350059
+        change: -0.009353091165104188
       markov_503:
-        fuel_l_per_100km: 10.856093679381967
+        fuel_l_per_100km: 10.913271049575064
         valid: true
         reason: ''
-        change: -0.02294271419249716
+        change: -0.014391059268923145
       markov_504:
-        fuel_l_per_100km: 10.43580388443622
+        fuel_l_per_100km: 10.524006129605048
         valid: true
         reason: ''
-        change: -0.02343316661059025
+        change: -0.012309995607015844
       markov_507/2:
-        fuel_l_per_100km: 15.164332837746281
+        fuel_l_per_100km: 14.665740847029936
         valid: true
         reason: ''
-        change: -0.07127684502033238
+        change: -0.0857342739566086
       markov_508/2:
-        fuel_l_per_100km: 12.774946876280756
+        fuel_l_per_100km: 12.867827170225173
         valid: true
         reason: ''
-        change: -0.05408493620732424
+        change: -0.04410795075492746
+      markov_509*0.3:
+        fuel_l_per_100km: 12.08947586475188
+        valid: true
+        reason: ''
+        change: 0.013454918606303767
+      markov_510*0.3:
+        fuel_l_per_100km: 9.24587546693083
+        valid: true
+        reason: ''
+        change: 0.0067829456678909494
   - step: 11000000
     valid: true
-    worst_change: -0.01771318760309004
-    mean_change: -0.034675951679940545
+    worst_change: 0.014220013419166788
+    mean_change: -0.01783687267953815
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.828869116003016
+        fuel_l_per_100km: 11.833137484961782
         valid: true
         reason: ''
-        change: -0.020795554073137712
+        change: -0.011725600362082589
       markov_501:
-        fuel_l_per_100km: 11.121446242356402
+        fuel_l_per_100km: 11.185514859769956
         valid: true
         reason: ''
-        change: -0.02930865427627538
+        change: -0.016697437682945737
       markov_502:
-        fuel_l_per_100km: 11.128984907322653
+        fuel_l_per_100km: 11.150004126101317
         valid: true
         reason: ''
-        change: -0.01771318760309004
+        change: -0.007723633708352606
       markov_503:
-        fuel_l_per_100km: 10.852393679211742
+        fuel_l_per_100km: 10.91934033768435
         valid: true
         reason: ''
-        change: -0.02327571722568511
+        change: -0.013842924379098509
       markov_504:
-        fuel_l_per_100km: 10.41714965500233
+        fuel_l_per_100km: 10.525366170611203
         valid: true
         reason: ''
-        change: -0.02517880134743522
+        change: -0.012182354204036683
       markov_507/2:
-        fuel_l_per_100km: 15.147433399633718
+        fuel_l_per_100km: 14.790963600278799
         valid: true
         reason: ''
-        change: -0.07231183282027143
+        change: -0.07792785813279368
       markov_508/2:
-        fuel_l_per_100km: 12.774096331373006
+        fuel_l_per_100km: 12.889046484742927
         valid: true
         reason: ''
-        change: -0.054147914413688936
+        change: -0.04253166489332638
+      markov_509*0.3:
+        fuel_l_per_100km: 12.098602659742498
+        valid: true
+        reason: ''
+        change: 0.014220013419166788
+      markov_510*0.3:
+        fuel_l_per_100km: 9.255946737317444
+        valid: true
+        reason: ''
+        change: 0.007879605827626035
   - step: 12000000
     valid: true
-    worst_change: -0.020806595585545873
-    mean_change: -0.03735470856607522
+    worst_change: 0.014512327602535624
+    mean_change: -0.018003968685216254
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.815977996166618
+        fuel_l_per_100km: 11.837967244380765
         valid: true
         reason: ''
-        change: -0.021862692591028687
+        change: -0.011322230791141807
       markov_501:
-        fuel_l_per_100km: 11.107058733986682
+        fuel_l_per_100km: 11.178599956250668
         valid: true
         reason: ''
-        change: -0.03056441090690365
+        change: -0.01730531692980508
       markov_502:
-        fuel_l_per_100km: 11.093937617351472
+        fuel_l_per_100km: 11.14420008272434
         valid: true
         reason: ''
-        change: -0.020806595585545873
+        change: -0.008240155048324427
       markov_503:
-        fuel_l_per_100km: 10.837749736762564
+        fuel_l_per_100km: 10.918526076908098
         valid: true
         reason: ''
-        change: -0.024593683990294823
+        change: -0.013916462615023883
       markov_504:
-        fuel_l_per_100km: 10.421771212335454
+        fuel_l_per_100km: 10.527386766908872
         valid: true
         reason: ''
-        change: -0.02474632296243351
+        change: -0.01199271893192233
       markov_507/2:
-        fuel_l_per_100km: 14.98031609888857
+        fuel_l_per_100km: 14.745262438641854
         valid: true
         reason: ''
-        change: -0.08254675106299092
+        change: -0.08077687927402633
       markov_508/2:
-        fuel_l_per_100km: 12.744187462300191
+        fuel_l_per_100km: 12.887337143780112
         valid: true
         reason: ''
-        change: -0.05636250286332911
+        change: -0.04265864401841013
+      markov_509*0.3:
+        fuel_l_per_100km: 12.102089667600353
+        valid: true
+        reason: ''
+        change: 0.014512327602535624
+      markov_510*0.3:
+        fuel_l_per_100km: 9.272337193564859
+        valid: true
+        reason: ''
+        change: 0.009664361839172075
   - step: 13000000
     valid: true
-    worst_change: -0.021192538435814257
-    mean_change: -0.03713208473166479
+    worst_change: 0.014571937447509953
+    mean_change: -0.018178762303928675
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.80440098758194
+        fuel_l_per_100km: 11.832395601002762
         valid: true
         reason: ''
-        change: -0.022821047795188787
+        change: -0.011787560676929987
       markov_501:
-        fuel_l_per_100km: 11.112102948184003
+        fuel_l_per_100km: 11.181855069839346
         valid: true
         reason: ''
-        change: -0.03012414666782759
+        change: -0.017019164564669786
       markov_502:
-        fuel_l_per_100km: 11.089565012424357
+        fuel_l_per_100km: 11.15280199801166
         valid: true
         reason: ''
-        change: -0.021192538435814257
+        change: -0.0074746416773949775
       markov_503:
-        fuel_l_per_100km: 10.843524939506121
+        fuel_l_per_100km: 10.921960796735588
         valid: true
         reason: ''
-        change: -0.024073911032888917
+        change: -0.013606263174773314
       markov_504:
-        fuel_l_per_100km: 10.41909908757571
+        fuel_l_per_100km: 10.524268125028316
         valid: true
         reason: ''
-        change: -0.024996376378916052
+        change: -0.012285407037076701
       markov_507/2:
-        fuel_l_per_100km: 15.011982064640481
+        fuel_l_per_100km: 14.749979036013999
         valid: true
         reason: ''
-        change: -0.08060740325697402
+        change: -0.08048284548699325
       markov_508/2:
-        fuel_l_per_100km: 12.747608826111795
+        fuel_l_per_100km: 12.887463516318597
         valid: true
         reason: ''
-        change: -0.05610916955404388
+        change: -0.042649256380296596
+      markov_509*0.3:
+        fuel_l_per_100km: 12.102800751802413
+        valid: true
+        reason: ''
+        change: 0.014571937447509953
+      markov_510*0.3:
+        fuel_l_per_100km: 9.249010697847515
+        valid: true
+        reason: ''
+        change: 0.007124340815266583
   - step: 14000000
     valid: true
-    worst_change: -0.01728922494251739
-    mean_change: -0.03328062468120723
+    worst_change: 0.015282554739126208
+    mean_change: -0.018113680492243725
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.83549960133214
+        fuel_l_per_100km: 11.846586317571598
         valid: true
         reason: ''
-        change: -0.02024667652201606
+        change: -0.010602387098466837
       markov_501:
-        fuel_l_per_100km: 11.155443519157709
+        fuel_l_per_100km: 11.1941504871797
         valid: true
         reason: ''
-        change: -0.026341336748495814
+        change: -0.015938292067775528
       markov_502:
-        fuel_l_per_100km: 11.133788264133754
+        fuel_l_per_100km: 11.167066728233436
         valid: true
         reason: ''
-        change: -0.01728922494251739
+        change: -0.006205175360565418
       markov_503:
-        fuel_l_per_100km: 10.84167446571413
+        fuel_l_per_100km: 10.908165587284403
         valid: true
         reason: ''
-        change: -0.024240455183488385
+        change: -0.014852148273070687
       markov_504:
-        fuel_l_per_100km: 10.42716107643696
+        fuel_l_per_100km: 10.528850505796417
         valid: true
         reason: ''
-        change: -0.024241947585481705
+        change: -0.011855345364246261
       markov_507/2:
-        fuel_l_per_100km: 15.241451650325278
+        fuel_l_per_100km: 14.717462273062932
         valid: true
         reason: ''
-        change: -0.06655378679594581
+        change: -0.08250994812013834
       markov_508/2:
-        fuel_l_per_100km: 12.775405940741976
+        fuel_l_per_100km: 12.871484908020411
         valid: true
         reason: ''
-        change: -0.054050944990505445
+        change: -0.04383623413716142
+      markov_509*0.3:
+        fuel_l_per_100km: 12.111277685939633
+        valid: true
+        reason: ''
+        change: 0.015282554739126208
+      markov_510*0.3:
+        fuel_l_per_100km: 9.252404127878723
+        valid: true
+        reason: ''
+        change: 0.007493851252104777
   - step: 15000000
     valid: true
-    worst_change: -0.018759192597490815
-    mean_change: -0.03398045380918099
+    worst_change: 0.01610128153342294
+    mean_change: -0.019277411425777657
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.829928882519228
+        fuel_l_per_100km: 11.826035291559181
         valid: true
         reason: ''
-        change: -0.020707825645834843
+        change: -0.012318758003493135
       markov_501:
-        fuel_l_per_100km: 11.14325636667081
+        fuel_l_per_100km: 11.187518955190535
         valid: true
         reason: ''
-        change: -0.027405044038919302
+        change: -0.01652126053000391
       markov_502:
-        fuel_l_per_100km: 11.11713401647412
+        fuel_l_per_100km: 11.1606276073911
         valid: true
         reason: ''
-        change: -0.018759192597490815
+        change: -0.006778214380038894
       markov_503:
-        fuel_l_per_100km: 10.84959646183343
+        fuel_l_per_100km: 10.891121892201811
         valid: true
         reason: ''
-        change: -0.023527469071255247
+        change: -0.016391413464981297
       markov_504:
-        fuel_l_per_100km: 10.422624770799654
+        fuel_l_per_100km: 10.509161805109498
         valid: true
         reason: ''
-        change: -0.02466644824499653
+        change: -0.013703152428254928
       markov_507/2:
-        fuel_l_per_100km: 15.202737907475612
+        fuel_l_per_100km: 14.648863727427688
         valid: true
         reason: ''
-        change: -0.06892476808375547
+        change: -0.08678639755320106
       markov_508/2:
-        fuel_l_per_100km: 12.777816868120478
+        fuel_l_per_100km: 12.84809543549667
         valid: true
         reason: ''
-        change: -0.05387242898201472
+        change: -0.045573731115144844
+      markov_509*0.3:
+        fuel_l_per_100km: 12.121044255362463
+        valid: true
+        reason: ''
+        change: 0.01610128153342294
+      markov_510*0.3:
+        fuel_l_per_100km: 9.261414067087507
+        valid: true
+        reason: ''
+        change: 0.008474943109696209
   - step: 16000000
     valid: true
-    worst_change: -0.01930308397425351
-    mean_change: -0.034346586270972757
+    worst_change: 0.015516298140615614
+    mean_change: -0.01922742469440169
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.825283080132241
+        fuel_l_per_100km: 11.824343467654527
         valid: true
         reason: ''
-        change: -0.0210924093543553
+        change: -0.012460054955023558
       markov_501:
-        fuel_l_per_100km: 11.140271902156696
+        fuel_l_per_100km: 11.188008822048221
         valid: true
         reason: ''
-        change: -0.027665531192508808
+        change: -0.01647819703740694
       markov_502:
-        fuel_l_per_100km: 11.110971906948853
+        fuel_l_per_100km: 11.170850680119614
         valid: true
         reason: ''
-        change: -0.01930308397425351
+        change: -0.00586842875622573
       markov_503:
-        fuel_l_per_100km: 10.847454061115185
+        fuel_l_per_100km: 10.873235832413208
         valid: true
         reason: ''
-        change: -0.023720286883324837
+        change: -0.018006755039658318
       markov_504:
-        fuel_l_per_100km: 10.433656622280582
+        fuel_l_per_100km: 10.509012287981045
         valid: true
         reason: ''
-        change: -0.023634104173906878
+        change: -0.013717184781660952
       markov_507/2:
-        fuel_l_per_100km: 15.16018406859617
+        fuel_l_per_100km: 14.68675346871113
         valid: true
         reason: ''
-        change: -0.07153093189745385
+        change: -0.08442434218992789
       markov_508/2:
-        fuel_l_per_100km: 12.783120062137227
+        fuel_l_per_100km: 12.83452284736453
         valid: true
         reason: ''
-        change: -0.05347975642100611
+        change: -0.04658197663410946
+      markov_509*0.3:
+        fuel_l_per_100km: 12.114066004550526
+        valid: true
+        reason: ''
+        change: 0.015516298140615614
+      markov_510*0.3:
+        fuel_l_per_100km: 9.265995535625507
+        valid: true
+        reason: ''
+        change: 0.008973819003782024
   - step: 17000000
     valid: true
-    worst_change: -0.01943461668744817
-    mean_change: -0.028258957971962397
+    worst_change: 0.015436703685220321
+    mean_change: -0.018925155172413333
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.818585044342433
+        fuel_l_per_100km: 11.827262640705113
         valid: true
         reason: ''
-        change: -0.02164687879349081
+        change: -0.012216252835959729
       markov_501:
-        fuel_l_per_100km: 11.124403374025134
+        fuel_l_per_100km: 11.186900406757864
         valid: true
         reason: ''
-        change: -0.029050552761737514
+        change: -0.016575636235225066
       markov_502:
-        fuel_l_per_100km: 11.109481684784116
+        fuel_l_per_100km: 11.169978537259942
         valid: true
         reason: ''
-        change: -0.01943461668744817
+        change: -0.005946043682453106
       markov_503:
-        fuel_l_per_100km: 10.851922196436256
+        fuel_l_per_100km: 10.869153465883308
         valid: true
         reason: ''
-        change: -0.023318151060039094
+        change: -0.018375445318946082
       markov_504:
-        fuel_l_per_100km: 10.421480581964111
+        fuel_l_per_100km: 10.513003046497237
         valid: true
         reason: ''
-        change: -0.024773519715512782
+        change: -0.013342647533407082
       markov_507/2:
-        fuel_l_per_100km: 15.848016634633094
+        fuel_l_per_100km: 14.717454135926728
         valid: true
         reason: ''
-        change: -0.0294053707097246
+        change: -0.08251045539111879
       markov_508/2:
-        fuel_l_per_100km: 12.827635705685758
+        fuel_l_per_100km: 12.827641182855897
         valid: true
         reason: ''
-        change: -0.05018361607578381
+        change: -0.047093184027739654
+      markov_509*0.3:
+        fuel_l_per_100km: 12.113116524480123
+        valid: true
+        reason: ''
+        change: 0.015436703685220321
+      markov_510*0.3:
+        fuel_l_per_100km: 9.27814308227106
+        valid: true
+        reason: ''
+        change: 0.01029656478790919
   - step: 18000000
     valid: true
-    worst_change: -0.023122468107413474
-    mean_change: -0.03313721579758888
+    worst_change: 0.015206008078323618
+    mean_change: -0.019315485764991844
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.800759805766393
+        fuel_l_per_100km: 11.825274508492576
         valid: true
         reason: ''
-        change: -0.023122468107413474
+        change: -0.012382296725100939
       markov_501:
-        fuel_l_per_100km: 11.09973699251574
+        fuel_l_per_100km: 11.183941271281569
         valid: true
         reason: ''
-        change: -0.031203460085094226
+        change: -0.0168357695891711
       markov_502:
-        fuel_l_per_100km: 11.052651086195718
+        fuel_l_per_100km: 11.165727351140411
         valid: true
         reason: ''
-        change: -0.024450702880293496
+        change: -0.006324371032596643
       markov_503:
-        fuel_l_per_100km: 10.816535076451002
+        fuel_l_per_100km: 10.87442732247577
         valid: true
         reason: ''
-        change: -0.026503020721858728
+        change: -0.01789914814039617
       markov_504:
-        fuel_l_per_100km: 10.402789537525305
+        fuel_l_per_100km: 10.507994648996164
         valid: true
         reason: ''
-        change: -0.026522599545152792
+        change: -0.013812691363571883
       markov_507/2:
-        fuel_l_per_100km: 15.54659189431129
+        fuel_l_per_100km: 14.68847244679685
         valid: true
         reason: ''
-        change: -0.04786580275219343
+        change: -0.08431718069266803
       markov_508/2:
-        fuel_l_per_100km: 12.79915500450271
+        fuel_l_per_100km: 12.829463541679255
         valid: true
         reason: ''
-        change: -0.052292456491116024
+        change: -0.0469578093225097
+      markov_509*0.3:
+        fuel_l_per_100km: 12.110364562927144
+        valid: true
+        reason: ''
+        change: 0.015206008078323618
+      markov_510*0.3:
+        fuel_l_per_100km: 9.270679786877439
+        valid: true
+        reason: ''
+        change: 0.00948388690276425
   - step: 19000000
-    valid: false
-    worst_change: 0.3917583068288879
-    mean_change: 0.03114607558384343
+    valid: true
+    worst_change: 0.014259055596212988
+    mean_change: -0.01962791700950685
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.789224877142876
+        fuel_l_per_100km: 11.814789887658408
         valid: true
         reason: ''
-        change: -0.024077339894465033
+        change: -0.013257946346639349
       markov_501:
-        fuel_l_per_100km: 11.085146698206403
+        fuel_l_per_100km: 11.183491684348109
         valid: true
         reason: ''
-        change: -0.03247691608254333
+        change: -0.016875292131423136
       markov_502:
-        fuel_l_per_100km: 11.051498384113824
+        fuel_l_per_100km: 11.161189757258095
         valid: true
         reason: ''
-        change: -0.02455244477886709
+        change: -0.0067281867727820854
       markov_503:
-        fuel_l_per_100km: 10.802444881316685
+        fuel_l_per_100km: 10.87370286771515
         valid: true
         reason: ''
-        change: -0.02777114977647266
+        change: -0.017964575736391764
       markov_504:
-        fuel_l_per_100km: 10.397805518035044
+        fuel_l_per_100km: 10.501953128097037
         valid: true
         reason: ''
-        change: -0.02698899659372256
+        change: -0.014379695005522719
       markov_507/2:
-        fuel_l_per_100km: 22.724841177146615
-        valid: false
-        reason: oil over its limit
-        change: 0.3917583068288879
-      markov_508/2:
-        fuel_l_per_100km: 12.993950270882738
+        fuel_l_per_100km: 14.698182479134987
         valid: true
         reason: ''
-        change: -0.03786893061591323
+        change: -0.08371185499803524
+      markov_508/2:
+        fuel_l_per_100km: 12.828808709424832
+        valid: true
+        reason: ''
+        change: -0.04700645381682189
+      markov_509*0.3:
+        fuel_l_per_100km: 12.099068392799236
+        valid: true
+        reason: ''
+        change: 0.014259055596212988
+      markov_510*0.3:
+        fuel_l_per_100km: 9.266361750514355
+        valid: true
+        reason: ''
+        change: 0.009013696125841575
   - step: 20000000
-    valid: false
-    worst_change: 0.38655973003370114
-    mean_change: 0.02753510612387414
+    valid: true
+    worst_change: 0.014765352220132755
+    mean_change: -0.01982699587794174
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.768923641800125
+        fuel_l_per_100km: 11.811273828550918
         valid: true
         reason: ''
-        change: -0.025757894452173025
+        change: -0.013551598914097629
       markov_501:
-        fuel_l_per_100km: 11.068560159395556
+        fuel_l_per_100km: 11.178997173654432
         valid: true
         reason: ''
-        change: -0.03392460636745254
+        change: -0.01727039811776876
       markov_502:
-        fuel_l_per_100km: 10.996701659882564
+        fuel_l_per_100km: 11.15871691985577
         valid: true
         reason: ''
-        change: -0.02938901343478284
+        change: -0.0069482528897322204
       markov_503:
-        fuel_l_per_100km: 10.768223765681899
+        fuel_l_per_100km: 10.868619178246064
         valid: true
         reason: ''
-        change: -0.030851078095710527
+        change: -0.018423698374313013
       markov_504:
-        fuel_l_per_100km: 10.352103652421954
+        fuel_l_per_100km: 10.498015590144842
         valid: true
         reason: ''
-        change: -0.031265708448026897
+        change: -0.014749237443013374
       markov_507/2:
-        fuel_l_per_100km: 22.639958025066143
-        valid: false
-        reason: oil over its limit
-        change: 0.38655973003370114
-      markov_508/2:
-        fuel_l_per_100km: 12.92970845428847
+        fuel_l_per_100km: 14.68576377811303
         valid: true
         reason: ''
-        change: -0.04262568636843633
+        change: -0.08448603973406621
+      markov_508/2:
+        fuel_l_per_100km: 12.82239694145295
+        valid: true
+        reason: ''
+        change: -0.04748275474508645
+      markov_509*0.3:
+        fuel_l_per_100km: 12.105107991308167
+        valid: true
+        reason: ''
+        change: 0.014765352220132755
+      markov_510*0.3:
+        fuel_l_per_100km: 9.272698138318619
+        valid: true
+        reason: ''
+        change: 0.00970366509646925
   - step: final
-    valid: false
-    worst_change: 0.386613652607422
-    mean_change: 0.027537829831704306
+    valid: true
+    worst_change: 0.0147654392980483
+    mean_change: -0.019828268432525126
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.76883269937542
+        fuel_l_per_100km: 11.811272346274746
         valid: true
         reason: ''
-        change: -0.025765422748049938
+        change: -0.01355172271014038
       markov_501:
-        fuel_l_per_100km: 11.067078970119384
+        fuel_l_per_100km: 11.179372895957918
         valid: true
         reason: ''
-        change: -0.034053886101439224
+        change: -0.017237368909156614
       markov_502:
-        fuel_l_per_100km: 10.997115060240137
+        fuel_l_per_100km: 11.158726419866234
         valid: true
         reason: ''
-        change: -0.029352525136625784
+        change: -0.006947407451851073
       markov_503:
-        fuel_l_per_100km: 10.769139165863725
+        fuel_l_per_100km: 10.868644488866527
         valid: true
         reason: ''
-        change: -0.03076869133270932
+        change: -0.018421412499279755
       markov_504:
-        fuel_l_per_100km: 10.352526628745984
+        fuel_l_per_100km: 10.498568674985373
         valid: true
         reason: ''
-        change: -0.031226126959726597
+        change: -0.014697329798543546
       markov_507/2:
-        fuel_l_per_100km: 22.64083848104593
-        valid: false
-        reason: oil over its limit
-        change: 0.386613652607422
-      markov_508/2:
-        fuel_l_per_100km: 12.928945330652676
+        fuel_l_per_100km: 14.685819484429912
         valid: true
         reason: ''
-        change: -0.04268219150694097
+        change: -0.08448256698919898
+      markov_508/2:
+        fuel_l_per_100km: 12.821004289681985
+        valid: true
+        reason: ''
+        change: -0.04758620847799888
+      markov_509*0.3:
+        fuel_l_per_100km: 12.105109030058227
+        valid: true
+        reason: ''
+        change: 0.0147654392980483
+      markov_510*0.3:
+        fuel_l_per_100km: 9.272702698417245
+        valid: true
+        reason: ''
+        change: 0.009704161645394782
