@@ -40,13 +40,13 @@ a mistake would end or spoil the episode, from the observation alone:
   trainings learnt both (experiments/departure_cost.yaml: the seed-0 agent held 0.17 throttle,
   1220 rpm, at every stop; a seed-2 checkpoint shut the valve in the last second before US06's
   final launch and stalled the engine against the held wheels);
-* ``fresh_integral_at_rest`` (on by default since 0.2.0's committed agents were trained; false gives
-  the behaviour they were trained with): while the car and the trace stand still, the residual's
-  passive driver forgets its integral term, so the controls ``hold_at_rest`` passes are the passive
-  driver's own. Without it that integral keeps what the agent's driving below the trace wound into it
-  (up to its limit, +0.3 throttle), and in the second before each launch, when the passive driver's
-  feedforward already presses the throttle against the hold brake, the agent's car pressed 0.64
-  where the passive car presses 0.48 (UDDS; docs/agents.md, item 17).
+* ``fresh_integral_at_rest`` (on by default, and in the training of the 0.3.0 agents; false gives the
+  behaviour the 0.2.0 agents were trained with): while the car and the trace stand still, the
+  residual's passive driver forgets its integral term, so the controls ``hold_at_rest`` passes are the
+  passive driver's own. Without it that integral keeps what the agent's driving below the trace wound
+  into it (up to its limit, +0.3 throttle), and in the second before each launch, when the passive
+  driver's feedforward already presses the throttle (under 0.2.0 against the hold brake), the agent's
+  car pressed 0.64 where the passive car pressed 0.48 (UDDS; docs/agents.md, item 17).
 
 One optional training cost, ``departure_cost_g_per_s``: the training reward (not the env's, and
 not the evaluation) is charged this many grams of fuel per second for a departure from the passive
