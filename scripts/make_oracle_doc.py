@@ -27,6 +27,14 @@ CYCLES = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a", "udds", "wltc_3b")
 FIGURES = ("hwfet", "ftp75")
 
 
+def _span(savings: list[float]) -> str:
+    """A range of savings (% below passive) in words; a negative saving is a replay dearer than passive."""
+    lo, hi = min(savings), max(savings)
+    if lo >= 0.0:
+        return f"{lo:.1f}-{hi:.1f} % below"
+    return f"from {-lo:.1f} % above to {hi:.1f} % below"
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the oracle on every cycle, the convergence study, the figures; write the page."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -132,8 +140,8 @@ def main(argv: list[str] | None = None) -> int:
         "",
         f"The bound lies {min(bound_saving):.0f}-{max(bound_saving):.0f} % below the passive baseline: a "
         "pulse-and-glide strategy (drive hard near the engine's best BSFC, then coast with the engine idling)",
-        f"inside the ±2 km/h band. The valid replays realise {min(replay_saving):.1f}-{max(replay_saving):.1f} % "
-        "below passive; the gap between bound and replay is the open problem of this page (below).",
+        f"inside the ±2 km/h band. The valid replays realise {_span(replay_saving)} passive; the gap between bound "
+        "and replay is the open problem of this page (below).",
         "",
         "## What the optimum does differently",
         "",
