@@ -159,7 +159,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
       old rule the passive driver, whose feedforward aims at the trace a second
       ahead, pressed the throttle for the second before every launch against the
       held car, and the brakes took the engine's work. Fuel, rewards and the
-      results hash change (passive UDDS 11.08 -> 10.98 L/100 km, FTP-75
+      results hash change (passive UDDS 11.07 -> 10.98 L/100 km, FTP-75
       11.00 -> 10.88); results under 0.2.0 are not comparable.
     """
 

@@ -39,9 +39,10 @@ VALIDATION_CYCLES = (
 driven twice as fast (every acceleration doubled, as training's ``time_scales``), so that a checkpoint that
 stalls or falls behind in hard launches, as US06 has them, is not chosen; and, since 0.3.0, two in slow
 traffic (every speed times 0.3, up to 39 km/h, as training's ``speed_scales`` in items 15 and 16 of
-docs/agents.md), so that a checkpoint that is dearer than passive when crawling is not chosen either: no
-validation cycle crawled before, and the committed agents were dearer than passive in the crawling traffic
-jam of ``scripts/unseen_trips.py``.
+docs/agents.md), so that the choice weighs what crawling costs too: no validation cycle crawled before,
+and the agents retrained under 0.3.0 were dearer than passive in the crawling traffic jam of
+``scripts/unseen_trips.py`` (every checkpoint of every seed trained since is dearer than passive on these two,
+by 1.4-4.2 %: the least dear is chosen; item 20).
 
 The doubled two are the first after ``markov_504`` on which the passive baseline is valid. The 0.2.0 agents
 were chosen on ``markov_505/2`` and ``markov_506/2``, where the passive car's oil passes its limit (120 C)
