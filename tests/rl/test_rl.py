@@ -387,6 +387,42 @@ def test_the_oil_cost_charges_the_training_reward_above_its_temperature_only() -
         ppo_config({"oil_cost": [110, -1]})
 
 
+def test_the_shortfall_cost_adds_up_to_the_price_of_the_final_shortfall() -> None:
+    """Charged as the shortfall changes, an episode pays its price times the distance it ends behind the trace."""
+    from hmv_gym import cycles
+    from hmv_gym.evaluation import passive_drives
+    from hmv_gym.rl.train import shortfall_prices
+
+    trip = cycles.micro_trips(cycles.load("udds"))[1]
+    price = shortfall_prices([trip], {"dt": 0.1})
+    passive = passive_drives([(None, trip)])
+    assert price[0] == pytest.approx(passive[0]["fuel_g"] / (1e3 * passive[0]["distance_km"]))
+    plain = HMVariatorSB3VecEnv(1, trip)
+    costly = HMVariatorSB3VecEnv(1, trip, shortfall_price_g_per_m=[0.5])
+    from hmv_gym.baselines import PassiveDriver
+
+    driver = PassiveDriver.for_env(plain)
+    obs = plain.reset()
+    costly.reset()
+    paid = 0.0
+    for _ in range(100000):
+        a = driver(obs) - np.array([0.2, 0.0], dtype=np.float32)  # 0.1 less throttle: the car falls behind
+        plain.step_async(a), costly.step_async(a)
+        (obs, r0, done, info), (_, r1, _, _) = plain.step_wait(), costly.step_wait()
+        paid += float(r0[0]) - float(r1[0])
+        if done[0]:
+            break
+    summary = info[0]["episode_summary"]
+    behind_m = 1e3 * (summary["target_distance_km"] - summary["distance_km"])
+    assert behind_m > 5.0 and not summary["stalled"]
+    assert paid == pytest.approx(0.5 * behind_m, rel=1e-3)  # float32 rewards
+    with pytest.raises(ValueError, match=r"shortfall_price_g_per_m: 2 value\(s\) .*expected one finite price >= 0"):
+        HMVariatorSB3VecEnv(1, trip, shortfall_price_g_per_m=[0.1, 0.2])
+    assert ppo_config({"shortfall_cost": True}).shortfall_cost is True
+    with pytest.raises(ValueError, match=r"ppo config.shortfall_cost = 1: expected bool"):
+        ppo_config({"shortfall_cost": 1})
+
+
 def test_synthetic_training_cycles_come_after_the_pieces_and_depend_on_the_seed() -> None:
     from hmv_gym.rl.train import training_cycles
 

@@ -60,6 +60,7 @@ class PPOConfig:
     payload_kg: list[float] | None = None  # [low, high]: each training episode's payload, drawn (HMVariatorSB3VecEnv)
     selection: dict[str, Any] | None = None  # {from_step, cycles}: choose the model on validation cycles (rl.select)
     oil_cost: list[float] | None = None  # [from_c, g_per_k_s]: training reward charged for oil above from_c
+    shortfall_cost: bool = False  # training reward charged for distance behind the trace (HMVariatorSB3VecEnv)
     torch_threads: int = 1
 
     def __post_init__(self) -> None:
@@ -162,6 +163,7 @@ _FIELD_TYPES: dict[str, tuple[type, ...]] = {
     "env_kwargs": (dict,),
     "train_cycles": (list,),
     "micro_trips": (bool,),
+    "shortfall_cost": (bool,),
     "time_scales": (list,),
     "speed_scales": (list,),
     "eval_cycle": (str,),
@@ -173,6 +175,7 @@ _FIELD_TYPES: dict[str, tuple[type, ...]] = {
 }
 _INT_FIELDS = {"n_envs", "n_timesteps", "n_steps", "batch_size", "n_epochs", "eval_freq", "checkpoint_freq",
                "torch_threads"}  # fmt: skip
+_BOOL_FIELDS = {"micro_trips", "shortfall_cost"}
 _FLOAT_FIELDS = {"gamma", "gae_lambda", "clip_range", "ent_coef", "vf_coef", "max_grad_norm"}
 
 
@@ -191,7 +194,7 @@ def ppo_config(data: Mapping[str, Any], where: str = "ppo config") -> PPOConfig:
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(f"{where}.{key} = {value!r}: expected a number")
             value = float(value)
-        elif not isinstance(value, _FIELD_TYPES[key]) or (key != "micro_trips" and isinstance(value, bool)):
+        elif not isinstance(value, _FIELD_TYPES[key]) or (key not in _BOOL_FIELDS and isinstance(value, bool)):
             expected = " or ".join(t.__name__ for t in _FIELD_TYPES[key])
             raise ValueError(f"{where}.{key} = {value!r}: expected {expected}")
         kwargs[key] = value

@@ -17,6 +17,14 @@ charged ``g_per_k_s`` grams of fuel per second per kelvin the oil is above ``fro
 that heat costs before the env's limit ends the episode (the env's own oil part charges only
 above the limit).
 
+With ``shortfall_price_g_per_m`` (one price per cycle of the batch, grams of fuel per metre), the rewards
+returned for training are also charged, at each step, that price times the step's change in the distance
+by which the car is behind the trace (the trace's distance driven minus the car's, both by the trapezoid
+rule). The charges of an episode add up to the price times its final shortfall: what a per-km fuel figure
+charges for ending a trip short of the trace inside the band, and nothing for lagging that is made up.
+Inside the band a car can end every micro-trip short, and where fuel is paid per second (crawling, valve 17
+slipping) that shortfall only raises the fuel per km (docs/agents.md, item 20).
+
 With a :class:`~hmv_gym.rl.residual.Residual`, the agent's action is a
 correction added to the passive driver's (see that module); its ``departure_cost_g_per_s``, if
 any, is charged to the rewards this adapter returns for training (the batch's own rewards, what the
@@ -85,11 +93,21 @@ class HMVariatorSB3VecEnv(VecEnv):
         shuffle: bool = False,
         payload_kg: Sequence[float] | None = None,
         oil_cost: Sequence[float] | None = None,
+        shortfall_price_g_per_m: Sequence[float] | None = None,
     ) -> None:
         """Build the batch (arguments as for :class:`~hmv_gym.envs.vector.HMVariatorVectorEnv`)."""
         self.batch = DriveBatch(num_envs, cycles, dt=dt, config=config, episode=episode_params)
         require_variator(self.batch, "HMVariator-v0 (SB3 vector env)")
         self.oil_cost = None if oil_cost is None else check_oil_cost(list(oil_cost), "oil_cost")
+        self.shortfall_price = None
+        if shortfall_price_g_per_m is not None:
+            price = np.asarray(shortfall_price_g_per_m, dtype=float)
+            if price.shape != (len(self.batch.cycles),) or not np.all(np.isfinite(price) & (price >= 0.0)):
+                raise ValueError(
+                    f"shortfall_price_g_per_m: {price.size} value(s) {price.tolist()[:4]}...; expected one finite "
+                    f"price >= 0 (g/m) per cycle of the batch ({len(self.batch.cycles)})"
+                )
+            self.shortfall_price = price
         self.payloads_kg = np.zeros(1)  # the payload of each design of the batch
         if payload_kg is not None:
             lo, hi = check_payload(list(payload_kg), "payload_kg")
@@ -147,9 +165,16 @@ class HMVariatorSB3VecEnv(VecEnv):
         self.clipped_actions += clipped
         if self.residual is not None:
             throttle, valve = self.residual.combine(b.obs, np.clip(action, spec.ACTION_LOW, spec.ACTION_HIGH))
+        if self.shortfall_price is not None:
+            ep = b.episodes
+            car0, ref0 = ep["distance_m"].copy(), ep["ref_mps"].copy()
         b.step(throttle, valve, self._active)
         obs = b.obs.copy()
         reward = b.reward
+        if self.shortfall_price is not None:
+            behind_m = 0.5 * (ref0 + ep["ref_mps"]) * b.dt - (ep["distance_m"] - car0)
+            cost_g = self.shortfall_price[b.env_cycle] * behind_m
+            reward = reward - b.episode_params.fuel_weight_per_g * cost_g
         if self.residual is not None and self.residual.departure_cost_g_per_s > 0.0:
             cost_g = self.residual.departure_cost_g_per_s * b.dt * self.residual.departure
             reward = reward - b.episode_params.fuel_weight_per_g * cost_g
