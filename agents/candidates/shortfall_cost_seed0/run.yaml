@@ -1,0 +1,3527 @@
+env_id: HMVariator-v0
+package_version: 0.3.0
+results_hash: 5469e4df663eebe8
+algorithm: PPO (stable-baselines3)
+seed: 0
+command: python agents/train_ppo.py --config configs/ppo/experiments/shortfall_cost.yaml
+  --run /work/runs/shortfall_seed0 --seed 0
+commit: 8144632b04bf7fb4d2f25a4784bf5ac40e88e8c3
+status: complete
+timesteps_done: 20004864
+config:
+  policy: MlpPolicy
+  n_envs: 64
+  n_timesteps: 20000000
+  learning_rate: lin_3.0e-4
+  n_steps: 256
+  batch_size: 4096
+  n_epochs: 10
+  gamma: 0.995
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  policy_kwargs:
+    net_arch:
+    - 64
+    - 64
+    log_std_init: -2.0
+  normalize:
+    norm_obs: true
+    norm_reward: true
+  env_kwargs:
+    dt: 0.1
+    episode_params:
+      excuse_full_throttle: true
+  train_cycles:
+  - wltc_3b
+  - udds
+  micro_trips: true
+  time_scales:
+  - 1.0
+  - 2.0
+  speed_scales:
+  - 1.0
+  - 1.0
+  - 0.3
+  synthetic:
+    count: 100
+    duration_s: 600
+    max_grade: 0.03
+  eval_cycle: nedc
+  eval_freq: 1000000
+  checkpoint_freq: 1000000
+  residual:
+    throttle_scale: 0.7
+    valve_scale: 0.5
+    lug_guard_rpm: 1000
+    lug_guard_held_rpm: 1000
+    stall_guard_rpm: 700
+    catch_up_kmh: 1.5
+    departure_cost_g_per_s: 0.05
+    hold_at_rest: true
+  payload_kg:
+  - 0.0
+  - 300.0
+  selection:
+    from_step: 10000000.0
+  oil_cost:
+  - 105.0
+  - 0.1
+  shortfall_cost: true
+  torch_threads: 1
+environment:
+  dt: 0.1
+  substeps: 4
+  cycles:
+  - wltc_3b#0
+  - wltc_3b#1
+  - wltc_3b#2
+  - wltc_3b#3
+  - wltc_3b#4
+  - wltc_3b#5
+  - wltc_3b#6
+  - udds#0
+  - udds#1
+  - udds#2
+  - udds#3
+  - udds#4
+  - udds#5
+  - udds#6
+  - udds#7
+  - udds#8
+  - udds#9
+  - udds#10
+  - udds#11
+  - udds#12
+  - udds#13
+  - udds#14
+  - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
+  - markov_train_1000000
+  - markov_train_1000001
+  - markov_train_1000002
+  - markov_train_1000003
+  - markov_train_1000004
+  - markov_train_1000005
+  - markov_train_1000006
+  - markov_train_1000007
+  - markov_train_1000008
+  - markov_train_1000009
+  - markov_train_1000010
+  - markov_train_1000011
+  - markov_train_1000012
+  - markov_train_1000013
+  - markov_train_1000014
+  - markov_train_1000015
+  - markov_train_1000016
+  - markov_train_1000017
+  - markov_train_1000018
+  - markov_train_1000019
+  - markov_train_1000020
+  - markov_train_1000021
+  - markov_train_1000022
+  - markov_train_1000023
+  - markov_train_1000024
+  - markov_train_1000025
+  - markov_train_1000026
+  - markov_train_1000027
+  - markov_train_1000028
+  - markov_train_1000029
+  - markov_train_1000030
+  - markov_train_1000031
+  - markov_train_1000032
+  - markov_train_1000033
+  - markov_train_1000034
+  - markov_train_1000035
+  - markov_train_1000036
+  - markov_train_1000037
+  - markov_train_1000038
+  - markov_train_1000039
+  - markov_train_1000040
+  - markov_train_1000041
+  - markov_train_1000042
+  - markov_train_1000043
+  - markov_train_1000044
+  - markov_train_1000045
+  - markov_train_1000046
+  - markov_train_1000047
+  - markov_train_1000048
+  - markov_train_1000049
+  - markov_train_1000050
+  - markov_train_1000051
+  - markov_train_1000052
+  - markov_train_1000053
+  - markov_train_1000054
+  - markov_train_1000055
+  - markov_train_1000056
+  - markov_train_1000057
+  - markov_train_1000058
+  - markov_train_1000059
+  - markov_train_1000060
+  - markov_train_1000061
+  - markov_train_1000062
+  - markov_train_1000063
+  - markov_train_1000064
+  - markov_train_1000065
+  - markov_train_1000066
+  - markov_train_1000067
+  - markov_train_1000068
+  - markov_train_1000069
+  - markov_train_1000070
+  - markov_train_1000071
+  - markov_train_1000072
+  - markov_train_1000073
+  - markov_train_1000074
+  - markov_train_1000075
+  - markov_train_1000076
+  - markov_train_1000077
+  - markov_train_1000078
+  - markov_train_1000079
+  - markov_train_1000080
+  - markov_train_1000081
+  - markov_train_1000082
+  - markov_train_1000083
+  - markov_train_1000084
+  - markov_train_1000085
+  - markov_train_1000086
+  - markov_train_1000087
+  - markov_train_1000088
+  - markov_train_1000089
+  - markov_train_1000090
+  - markov_train_1000091
+  - markov_train_1000092
+  - markov_train_1000093
+  - markov_train_1000094
+  - markov_train_1000095
+  - markov_train_1000096
+  - markov_train_1000097
+  - markov_train_1000098
+  - markov_train_1000099
+  - wltc_3b#0
+  - wltc_3b#1
+  - wltc_3b#2
+  - wltc_3b#3
+  - wltc_3b#4
+  - wltc_3b#5
+  - wltc_3b#6
+  - udds#0
+  - udds#1
+  - udds#2
+  - udds#3
+  - udds#4
+  - udds#5
+  - udds#6
+  - udds#7
+  - udds#8
+  - udds#9
+  - udds#10
+  - udds#11
+  - udds#12
+  - udds#13
+  - udds#14
+  - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
+  - markov_train_1000000
+  - markov_train_1000001
+  - markov_train_1000002
+  - markov_train_1000003
+  - markov_train_1000004
+  - markov_train_1000005
+  - markov_train_1000006
+  - markov_train_1000007
+  - markov_train_1000008
+  - markov_train_1000009
+  - markov_train_1000010
+  - markov_train_1000011
+  - markov_train_1000012
+  - markov_train_1000013
+  - markov_train_1000014
+  - markov_train_1000015
+  - markov_train_1000016
+  - markov_train_1000017
+  - markov_train_1000018
+  - markov_train_1000019
+  - markov_train_1000020
+  - markov_train_1000021
+  - markov_train_1000022
+  - markov_train_1000023
+  - markov_train_1000024
+  - markov_train_1000025
+  - markov_train_1000026
+  - markov_train_1000027
+  - markov_train_1000028
+  - markov_train_1000029
+  - markov_train_1000030
+  - markov_train_1000031
+  - markov_train_1000032
+  - markov_train_1000033
+  - markov_train_1000034
+  - markov_train_1000035
+  - markov_train_1000036
+  - markov_train_1000037
+  - markov_train_1000038
+  - markov_train_1000039
+  - markov_train_1000040
+  - markov_train_1000041
+  - markov_train_1000042
+  - markov_train_1000043
+  - markov_train_1000044
+  - markov_train_1000045
+  - markov_train_1000046
+  - markov_train_1000047
+  - markov_train_1000048
+  - markov_train_1000049
+  - markov_train_1000050
+  - markov_train_1000051
+  - markov_train_1000052
+  - markov_train_1000053
+  - markov_train_1000054
+  - markov_train_1000055
+  - markov_train_1000056
+  - markov_train_1000057
+  - markov_train_1000058
+  - markov_train_1000059
+  - markov_train_1000060
+  - markov_train_1000061
+  - markov_train_1000062
+  - markov_train_1000063
+  - markov_train_1000064
+  - markov_train_1000065
+  - markov_train_1000066
+  - markov_train_1000067
+  - markov_train_1000068
+  - markov_train_1000069
+  - markov_train_1000070
+  - markov_train_1000071
+  - markov_train_1000072
+  - markov_train_1000073
+  - markov_train_1000074
+  - markov_train_1000075
+  - markov_train_1000076
+  - markov_train_1000077
+  - markov_train_1000078
+  - markov_train_1000079
+  - markov_train_1000080
+  - markov_train_1000081
+  - markov_train_1000082
+  - markov_train_1000083
+  - markov_train_1000084
+  - markov_train_1000085
+  - markov_train_1000086
+  - markov_train_1000087
+  - markov_train_1000088
+  - markov_train_1000089
+  - markov_train_1000090
+  - markov_train_1000091
+  - markov_train_1000092
+  - markov_train_1000093
+  - markov_train_1000094
+  - markov_train_1000095
+  - markov_train_1000096
+  - markov_train_1000097
+  - markov_train_1000098
+  - markov_train_1000099
+  - wltc_3b#0*0.3
+  - wltc_3b#1*0.3
+  - wltc_3b#2*0.3
+  - wltc_3b#3*0.3
+  - wltc_3b#4*0.3
+  - wltc_3b#5*0.3
+  - wltc_3b#6*0.3
+  - udds#0*0.3
+  - udds#1*0.3
+  - udds#2*0.3
+  - udds#3*0.3
+  - udds#4*0.3
+  - udds#5*0.3
+  - udds#6*0.3
+  - udds#7*0.3
+  - udds#8*0.3
+  - udds#9*0.3
+  - udds#10*0.3
+  - udds#11*0.3
+  - udds#12*0.3
+  - udds#13*0.3
+  - udds#14*0.3
+  - udds#15*0.3
+  - wltc_3b#0/2*0.3
+  - wltc_3b#1/2*0.3
+  - wltc_3b#2/2*0.3
+  - wltc_3b#3/2*0.3
+  - wltc_3b#4/2*0.3
+  - wltc_3b#5/2*0.3
+  - wltc_3b#6/2*0.3
+  - udds#0/2*0.3
+  - udds#1/2*0.3
+  - udds#2/2*0.3
+  - udds#3/2*0.3
+  - udds#4/2*0.3
+  - udds#5/2*0.3
+  - udds#6/2*0.3
+  - udds#7/2*0.3
+  - udds#8/2*0.3
+  - udds#9/2*0.3
+  - udds#10/2*0.3
+  - udds#11/2*0.3
+  - udds#12/2*0.3
+  - udds#13/2*0.3
+  - udds#14/2*0.3
+  - udds#15/2*0.3
+  - markov_train_1000000*0.3
+  - markov_train_1000001*0.3
+  - markov_train_1000002*0.3
+  - markov_train_1000003*0.3
+  - markov_train_1000004*0.3
+  - markov_train_1000005*0.3
+  - markov_train_1000006*0.3
+  - markov_train_1000007*0.3
+  - markov_train_1000008*0.3
+  - markov_train_1000009*0.3
+  - markov_train_1000010*0.3
+  - markov_train_1000011*0.3
+  - markov_train_1000012*0.3
+  - markov_train_1000013*0.3
+  - markov_train_1000014*0.3
+  - markov_train_1000015*0.3
+  - markov_train_1000016*0.3
+  - markov_train_1000017*0.3
+  - markov_train_1000018*0.3
+  - markov_train_1000019*0.3
+  - markov_train_1000020*0.3
+  - markov_train_1000021*0.3
+  - markov_train_1000022*0.3
+  - markov_train_1000023*0.3
+  - markov_train_1000024*0.3
+  - markov_train_1000025*0.3
+  - markov_train_1000026*0.3
+  - markov_train_1000027*0.3
+  - markov_train_1000028*0.3
+  - markov_train_1000029*0.3
+  - markov_train_1000030*0.3
+  - markov_train_1000031*0.3
+  - markov_train_1000032*0.3
+  - markov_train_1000033*0.3
+  - markov_train_1000034*0.3
+  - markov_train_1000035*0.3
+  - markov_train_1000036*0.3
+  - markov_train_1000037*0.3
+  - markov_train_1000038*0.3
+  - markov_train_1000039*0.3
+  - markov_train_1000040*0.3
+  - markov_train_1000041*0.3
+  - markov_train_1000042*0.3
+  - markov_train_1000043*0.3
+  - markov_train_1000044*0.3
+  - markov_train_1000045*0.3
+  - markov_train_1000046*0.3
+  - markov_train_1000047*0.3
+  - markov_train_1000048*0.3
+  - markov_train_1000049*0.3
+  - markov_train_1000050*0.3
+  - markov_train_1000051*0.3
+  - markov_train_1000052*0.3
+  - markov_train_1000053*0.3
+  - markov_train_1000054*0.3
+  - markov_train_1000055*0.3
+  - markov_train_1000056*0.3
+  - markov_train_1000057*0.3
+  - markov_train_1000058*0.3
+  - markov_train_1000059*0.3
+  - markov_train_1000060*0.3
+  - markov_train_1000061*0.3
+  - markov_train_1000062*0.3
+  - markov_train_1000063*0.3
+  - markov_train_1000064*0.3
+  - markov_train_1000065*0.3
+  - markov_train_1000066*0.3
+  - markov_train_1000067*0.3
+  - markov_train_1000068*0.3
+  - markov_train_1000069*0.3
+  - markov_train_1000070*0.3
+  - markov_train_1000071*0.3
+  - markov_train_1000072*0.3
+  - markov_train_1000073*0.3
+  - markov_train_1000074*0.3
+  - markov_train_1000075*0.3
+  - markov_train_1000076*0.3
+  - markov_train_1000077*0.3
+  - markov_train_1000078*0.3
+  - markov_train_1000079*0.3
+  - markov_train_1000080*0.3
+  - markov_train_1000081*0.3
+  - markov_train_1000082*0.3
+  - markov_train_1000083*0.3
+  - markov_train_1000084*0.3
+  - markov_train_1000085*0.3
+  - markov_train_1000086*0.3
+  - markov_train_1000087*0.3
+  - markov_train_1000088*0.3
+  - markov_train_1000089*0.3
+  - markov_train_1000090*0.3
+  - markov_train_1000091*0.3
+  - markov_train_1000092*0.3
+  - markov_train_1000093*0.3
+  - markov_train_1000094*0.3
+  - markov_train_1000095*0.3
+  - markov_train_1000096*0.3
+  - markov_train_1000097*0.3
+  - markov_train_1000098*0.3
+  - markov_train_1000099*0.3
+  params:
+    drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1500.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  episode_params:
+    fuel_weight_per_g: 1.0
+    band_weight_per_kmh_s: 5.0
+    outside_weight_per_s: 1.0
+    stall_penalty: 200.0
+    oil_weight_per_k_s: 10.0
+    overspeed_weight_per_s: 10.0
+    band_speed_kmh: 2.0
+    band_time_s: 1.0
+    full_throttle: 0.98
+    excuse_full_throttle: true
+    brake_time_constant_s: 0.5
+    hold_brake_n: 3000.0
+    hold_yields_to_throttle: true
+    terminate_on_stall: true
+    terminate_on_overheat: true
+  designs:
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1500.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1500.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1537.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1575.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1612.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1650.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1687.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1725.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1762.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1800.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+wall_time_s: 995.7186062335968
+env_time_s: 104.65726695587
+env_share_of_wall_time: 0.1051072725774869
+selection:
+  rule: least worst-cycle fuel change against passive on the validation cycles, among
+    checkpoints valid on all of them
+  cycles:
+  - markov_500
+  - markov_501
+  - markov_502
+  - markov_503
+  - markov_504
+  - markov_507/2
+  - markov_508/2
+  - markov_509*0.3
+  - markov_510*0.3
+  from_step: 10000000
+  passive_l_per_100km:
+    markov_500: 11.973534363833759
+    markov_501: 11.375455824514896
+    markov_502: 11.23679299928437
+    markov_503: 11.072617747846452
+    markov_504: 10.65517124077094
+    markov_507/2: 16.041004742131058
+    markov_508/2: 13.46159033374919
+    markov_509*0.3: 11.928972510565387
+    markov_510*0.3: 9.183583717538239
+  chosen: 18000000
+  candidates:
+  - step: 10000000
+    valid: true
+    worst_change: 0.02401060671526345
+    mean_change: -0.024001338888434625
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.727565529926816
+        valid: true
+        reason: ''
+        change: -0.020542709147759686
+      markov_501:
+        fuel_l_per_100km: 11.140224817950946
+        valid: true
+        reason: ''
+        change: -0.020678820276987087
+      markov_502:
+        fuel_l_per_100km: 11.067166625118528
+        valid: true
+        reason: ''
+        change: -0.015095621515555657
+      markov_503:
+        fuel_l_per_100km: 10.849168615648315
+        valid: true
+        reason: ''
+        change: -0.020180334703742142
+      markov_504:
+        fuel_l_per_100km: 10.467879472453252
+        valid: true
+        reason: ''
+        change: -0.01757754653449728
+      markov_507/2:
+        fuel_l_per_100km: 14.403690622283131
+        valid: true
+        reason: ''
+        change: -0.10207054646318925
+      markov_508/2:
+        fuel_l_per_100km: 12.76451184415486
+        valid: true
+        reason: ''
+        change: -0.051782773974832885
+      markov_509*0.3:
+        fuel_l_per_100km: 12.21539437803376
+        valid: true
+        reason: ''
+        change: 0.02401060671526345
+      markov_510*0.3:
+        fuel_l_per_100km: 9.256186337730778
+        valid: true
+        reason: ''
+        change: 0.00790569590538892
+  - step: 11000000
+    valid: true
+    worst_change: 0.022978142857974282
+    mean_change: -0.02614407937960385
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.702449326272188
+        valid: true
+        reason: ''
+        change: -0.02264035240758877
+      markov_501:
+        fuel_l_per_100km: 11.123716799413339
+        valid: true
+        reason: ''
+        change: -0.022130016500880978
+      markov_502:
+        fuel_l_per_100km: 11.03619712491363
+        valid: true
+        reason: ''
+        change: -0.017851701493790673
+      markov_503:
+        fuel_l_per_100km: 10.80982485849179
+        valid: true
+        reason: ''
+        change: -0.023733582729862923
+      markov_504:
+        fuel_l_per_100km: 10.44674134572312
+        valid: true
+        reason: ''
+        change: -0.019561383889381667
+      markov_507/2:
+        fuel_l_per_100km: 14.39009497998965
+        valid: true
+        reason: ''
+        change: -0.1029181019942822
+      markov_508/2:
+        fuel_l_per_100km: 12.7303741772547
+        valid: true
+        reason: ''
+        change: -0.05431870517269255
+      markov_509*0.3:
+        fuel_l_per_100km: 12.203078145062006
+        valid: true
+        reason: ''
+        change: 0.022978142857974282
+      markov_510*0.3:
+        fuel_l_per_100km: 9.228390302320383
+        valid: true
+        reason: ''
+        change: 0.004878986914070849
+  - step: 12000000
+    valid: true
+    worst_change: 0.020698918947246847
+    mean_change: -0.028069878051647797
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.67729456921403
+        valid: true
+        reason: ''
+        change: -0.02474121555240405
+      markov_501:
+        fuel_l_per_100km: 11.10920602955343
+        valid: true
+        reason: ''
+        change: -0.023405637459175788
+      markov_502:
+        fuel_l_per_100km: 11.031963685044442
+        valid: true
+        reason: ''
+        change: -0.0182284495454329
+      markov_503:
+        fuel_l_per_100km: 10.776921099120138
+        valid: true
+        reason: ''
+        change: -0.026705216007644195
+      markov_504:
+        fuel_l_per_100km: 10.411146960579158
+        valid: true
+        reason: ''
+        change: -0.022901957620169222
+      markov_507/2:
+        fuel_l_per_100km: 14.374870892443756
+        valid: true
+        reason: ''
+        change: -0.10386717518456112
+      markov_508/2:
+        fuel_l_per_100km: 12.705850262127386
+        valid: true
+        reason: ''
+        change: -0.05614047470506567
+      markov_509*0.3:
+        fuel_l_per_100km: 12.175889345685516
+        valid: true
+        reason: ''
+        change: 0.020698918947246847
+      markov_510*0.3:
+        fuel_l_per_100km: 9.208033215286761
+        valid: true
+        reason: ''
+        change: 0.002662304662375936
+  - step: 13000000
+    valid: true
+    worst_change: 0.01821836699482149
+    mean_change: -0.030716694239698732
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.642144388642096
+        valid: true
+        reason: ''
+        change: -0.027676871767506772
+      markov_501:
+        fuel_l_per_100km: 11.069228751671883
+        valid: true
+        reason: ''
+        change: -0.02691998259824213
+      markov_502:
+        fuel_l_per_100km: 10.992859223027555
+        valid: true
+        reason: ''
+        change: -0.021708487134394217
+      markov_503:
+        fuel_l_per_100km: 10.738550969711909
+        valid: true
+        reason: ''
+        change: -0.030170532907587866
+      markov_504:
+        fuel_l_per_100km: 10.37615484305117
+        valid: true
+        reason: ''
+        change: -0.026186007846794812
+      markov_507/2:
+        fuel_l_per_100km: 14.352730529418675
+        valid: true
+        reason: ''
+        change: -0.10524741061126908
+      markov_508/2:
+        fuel_l_per_100km: 12.681526811659907
+        valid: true
+        reason: ''
+        change: -0.05794735263437678
+      markov_509*0.3:
+        fuel_l_per_100km: 12.146298909634003
+        valid: true
+        reason: ''
+        change: 0.01821836699482149
+      markov_510*0.3:
+        fuel_l_per_100km: 9.194494093698639
+        valid: true
+        reason: ''
+        change: 0.0011880303480615861
+  - step: 14000000
+    valid: true
+    worst_change: 0.016670097225329306
+    mean_change: -0.032915522478795624
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.602754637590976
+        valid: true
+        reason: ''
+        change: -0.030966606431825805
+      markov_501:
+        fuel_l_per_100km: 11.035076944972495
+        valid: true
+        reason: ''
+        change: -0.029922218924085753
+      markov_502:
+        fuel_l_per_100km: 10.960247686505438
+        valid: true
+        reason: ''
+        change: -0.024610697446908913
+      markov_503:
+        fuel_l_per_100km: 10.710450827225722
+        valid: true
+        reason: ''
+        change: -0.032708337709135615
+      markov_504:
+        fuel_l_per_100km: 10.344250622019699
+        valid: true
+        reason: ''
+        change: -0.029180255457700643
+      markov_507/2:
+        fuel_l_per_100km: 14.354781442190733
+        valid: true
+        reason: ''
+        change: -0.10511955622776714
+      markov_508/2:
+        fuel_l_per_100km: 12.675137952622288
+        valid: true
+        reason: ''
+        change: -0.058421951762653745
+      markov_509*0.3:
+        fuel_l_per_100km: 12.127829642114794
+        valid: true
+        reason: ''
+        change: 0.016670097225329306
+      markov_510*0.3:
+        fuel_l_per_100km: 9.165398609375199
+        valid: true
+        reason: ''
+        change: -0.001980175574412324
+  - step: 15000000
+    valid: true
+    worst_change: 0.013578579792531631
+    mean_change: -0.034982457046821236
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.556843403351852
+        valid: true
+        reason: ''
+        change: -0.03480099925553537
+      markov_501:
+        fuel_l_per_100km: 11.004820936180238
+        valid: true
+        reason: ''
+        change: -0.03258198124561429
+      markov_502:
+        fuel_l_per_100km: 10.93325895302735
+        valid: true
+        reason: ''
+        change: -0.027012515606218868
+      markov_503:
+        fuel_l_per_100km: 10.692777103491016
+        valid: true
+        reason: ''
+        change: -0.034304502603217935
+      markov_504:
+        fuel_l_per_100km: 10.32177584655861
+        valid: true
+        reason: ''
+        change: -0.031289538823799035
+      markov_507/2:
+        fuel_l_per_100km: 14.345615170102908
+        valid: true
+        reason: ''
+        change: -0.10569098378079
+      markov_508/2:
+        fuel_l_per_100km: 12.679675029278709
+        valid: true
+        reason: ''
+        change: -0.058084913081195344
+      markov_509*0.3:
+        fuel_l_per_100km: 12.090951015643014
+        valid: true
+        reason: ''
+        change: 0.013578579792531631
+      markov_510*0.3:
+        fuel_l_per_100km: 9.140831758460443
+        valid: true
+        reason: ''
+        change: -0.0046552588175519105
+  - step: 16000000
+    valid: true
+    worst_change: 0.013651508318760497
+    mean_change: -0.03844763617503084
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.533569129280352
+        valid: true
+        reason: ''
+        change: -0.036744809108522625
+      markov_501:
+        fuel_l_per_100km: 10.929517239989913
+        valid: true
+        reason: ''
+        change: -0.039201821131769954
+      markov_502:
+        fuel_l_per_100km: 10.846220923796535
+        valid: true
+        reason: ''
+        change: -0.03475832254921041
+      markov_503:
+        fuel_l_per_100km: 10.639357111904083
+        valid: true
+        reason: ''
+        change: -0.039129015902913844
+      markov_504:
+        fuel_l_per_100km: 10.27001821862726
+        valid: true
+        reason: ''
+        change: -0.03614705136506213
+      markov_507/2:
+        fuel_l_per_100km: 14.32433125133541
+        valid: true
+        reason: ''
+        change: -0.10701782827149686
+      markov_508/2:
+        fuel_l_per_100km: 12.631756274106115
+        valid: true
+        reason: ''
+        change: -0.06164457832018699
+      markov_509*0.3:
+        fuel_l_per_100km: 12.091820978027636
+        valid: true
+        reason: ''
+        change: 0.013651508318760497
+      markov_510*0.3:
+        fuel_l_per_100km: 9.137327776535825
+        valid: true
+        reason: ''
+        change: -0.005036807244875208
+  - step: 17000000
+    valid: true
+    worst_change: 0.013300864784636657
+    mean_change: -0.04016843210744235
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.4996197370486
+        valid: true
+        reason: ''
+        change: -0.039580178448948566
+      markov_501:
+        fuel_l_per_100km: 10.90573272195312
+        valid: true
+        reason: ''
+        change: -0.04129268398629704
+      markov_502:
+        fuel_l_per_100km: 10.828181746706019
+        valid: true
+        reason: ''
+        change: -0.03636368958691105
+      markov_503:
+        fuel_l_per_100km: 10.61510346982777
+        valid: true
+        reason: ''
+        change: -0.0413194321738114
+      markov_504:
+        fuel_l_per_100km: 10.242167556332356
+        valid: true
+        reason: ''
+        change: -0.038760867855250125
+      markov_507/2:
+        fuel_l_per_100km: 14.304038070667907
+        valid: true
+        reason: ''
+        change: -0.10828290991655132
+      markov_508/2:
+        fuel_l_per_100km: 12.595008809657484
+        valid: true
+        reason: ''
+        change: -0.06437437944602442
+      markov_509*0.3:
+        fuel_l_per_100km: 12.087638160948064
+        valid: true
+        reason: ''
+        change: 0.013300864784636657
+      markov_510*0.3:
+        fuel_l_per_100km: 9.13911118172225
+        valid: true
+        reason: ''
+        change: -0.004842612337823904
+  - step: 18000000
+    valid: true
+    worst_change: 0.012437858404853896
+    mean_change: -0.03996633255505022
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.500952702992864
+        valid: true
+        reason: ''
+        change: -0.03946885242742815
+      markov_501:
+        fuel_l_per_100km: 10.916174237759895
+        valid: true
+        reason: ''
+        change: -0.040374785313237016
+      markov_502:
+        fuel_l_per_100km: 10.82316849372503
+        valid: true
+        reason: ''
+        change: -0.03680983582999908
+      markov_503:
+        fuel_l_per_100km: 10.613245418930536
+        valid: true
+        reason: ''
+        change: -0.041487238101871715
+      markov_504:
+        fuel_l_per_100km: 10.24279228709703
+        valid: true
+        reason: ''
+        change: -0.03870223615890689
+      markov_507/2:
+        fuel_l_per_100km: 14.326248917609288
+        valid: true
+        reason: ''
+        change: -0.10689828050596062
+      markov_508/2:
+        fuel_l_per_100km: 12.608282451423888
+        valid: true
+        reason: ''
+        change: -0.06338834128579862
+      markov_509*0.3:
+        fuel_l_per_100km: 12.077343381567193
+        valid: true
+        reason: ''
+        change: 0.012437858404853896
+      markov_510*0.3:
+        fuel_l_per_100km: 9.137617293308338
+        valid: true
+        reason: ''
+        change: -0.005005281777103798
+  - step: 19000000
+    valid: true
+    worst_change: 0.014312095473067332
+    mean_change: -0.04091957769813573
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.497977927368055
+        valid: true
+        reason: ''
+        change: -0.039717298336081064
+      markov_501:
+        fuel_l_per_100km: 10.88961393636769
+        valid: true
+        reason: ''
+        change: -0.0427096632998375
+      markov_502:
+        fuel_l_per_100km: 10.77642791883525
+        valid: true
+        reason: ''
+        change: -0.040969436784894064
+      markov_503:
+        fuel_l_per_100km: 10.603820458716104
+        valid: true
+        reason: ''
+        change: -0.042338433404469855
+      markov_504:
+        fuel_l_per_100km: 10.242068701075944
+        valid: true
+        reason: ''
+        change: -0.038770145534057776
+      markov_507/2:
+        fuel_l_per_100km: 14.307182195282065
+        valid: true
+        reason: ''
+        change: -0.10808690445026659
+      markov_508/2:
+        fuel_l_per_100km: 12.596774802089195
+        valid: true
+        reason: ''
+        change: -0.06424319194232486
+      markov_509*0.3:
+        fuel_l_per_100km: 12.099701104032196
+        valid: true
+        reason: ''
+        change: 0.014312095473067332
+      markov_510*0.3:
+        fuel_l_per_100km: 9.130748530799226
+        valid: true
+        reason: ''
+        change: -0.005753221004357156
+  - step: 20000000
+    valid: true
+    worst_change: 0.013900265384808153
+    mean_change: -0.040135650778112666
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.49813568858558
+        valid: true
+        reason: ''
+        change: -0.039704122509066964
+      markov_501:
+        fuel_l_per_100km: 10.909778470450364
+        valid: true
+        reason: ''
+        change: -0.04093702804075461
+      markov_502:
+        fuel_l_per_100km: 10.800368759266052
+        valid: true
+        reason: ''
+        change: -0.03883886087837629
+      markov_503:
+        fuel_l_per_100km: 10.61121534236081
+        valid: true
+        reason: ''
+        change: -0.04167058016388059
+      markov_504:
+        fuel_l_per_100km: 10.247223105696545
+        valid: true
+        reason: ''
+        change: -0.03828639876883655
+      markov_507/2:
+        fuel_l_per_100km: 14.31668268975664
+        valid: true
+        reason: ''
+        change: -0.10749464139522102
+      markov_508/2:
+        fuel_l_per_100km: 12.614650337641258
+        valid: true
+        reason: ''
+        change: -0.06291530013245095
+      markov_509*0.3:
+        fuel_l_per_100km: 12.094788394230328
+        valid: true
+        reason: ''
+        change: 0.013900265384808153
+      markov_510*0.3:
+        fuel_l_per_100km: 9.135147747546268
+        valid: true
+        reason: ''
+        change: -0.005274190499235165
+  - step: final
+    valid: true
+    worst_change: 0.013901336114803708
+    mean_change: -0.04033607208959406
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.492887208454947
+        valid: true
+        reason: ''
+        change: -0.04014246259906462
+      markov_501:
+        fuel_l_per_100km: 10.903401301932684
+        valid: true
+        reason: ''
+        change: -0.041497635775166186
+      markov_502:
+        fuel_l_per_100km: 10.80132978467005
+        valid: true
+        reason: ''
+        change: -0.038753335995604155
+      markov_503:
+        fuel_l_per_100km: 10.611491895907639
+        valid: true
+        reason: ''
+        change: -0.04164560381654103
+      markov_504:
+        fuel_l_per_100km: 10.240481823512335
+        valid: true
+        reason: ''
+        change: -0.038919075807232306
+      markov_507/2:
+        fuel_l_per_100km: 14.318450402282568
+        valid: true
+        reason: ''
+        change: -0.10738444178152196
+      markov_508/2:
+        fuel_l_per_100km: 12.609295072721865
+        valid: true
+        reason: ''
+        change: -0.06331311827923913
+      markov_509*0.3:
+        fuel_l_per_100km: 12.09480116693901
+        valid: true
+        reason: ''
+        change: 0.013901336114803708
+      markov_510*0.3:
+        fuel_l_per_100km: 9.135183376475705
+        valid: true
+        reason: ''
+        change: -0.00527031086678087

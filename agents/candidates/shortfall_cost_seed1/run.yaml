@@ -1,0 +1,3527 @@
+env_id: HMVariator-v0
+package_version: 0.3.0
+results_hash: 5469e4df663eebe8
+algorithm: PPO (stable-baselines3)
+seed: 1
+command: python agents/train_ppo.py --config configs/ppo/experiments/shortfall_cost.yaml
+  --run /work/runs/shortfall_seed1 --seed 1
+commit: 8144632b04bf7fb4d2f25a4784bf5ac40e88e8c3
+status: complete
+timesteps_done: 20004864
+config:
+  policy: MlpPolicy
+  n_envs: 64
+  n_timesteps: 20000000
+  learning_rate: lin_3.0e-4
+  n_steps: 256
+  batch_size: 4096
+  n_epochs: 10
+  gamma: 0.995
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  policy_kwargs:
+    net_arch:
+    - 64
+    - 64
+    log_std_init: -2.0
+  normalize:
+    norm_obs: true
+    norm_reward: true
+  env_kwargs:
+    dt: 0.1
+    episode_params:
+      excuse_full_throttle: true
+  train_cycles:
+  - wltc_3b
+  - udds
+  micro_trips: true
+  time_scales:
+  - 1.0
+  - 2.0
+  speed_scales:
+  - 1.0
+  - 1.0
+  - 0.3
+  synthetic:
+    count: 100
+    duration_s: 600
+    max_grade: 0.03
+  eval_cycle: nedc
+  eval_freq: 1000000
+  checkpoint_freq: 1000000
+  residual:
+    throttle_scale: 0.7
+    valve_scale: 0.5
+    lug_guard_rpm: 1000
+    lug_guard_held_rpm: 1000
+    stall_guard_rpm: 700
+    catch_up_kmh: 1.5
+    departure_cost_g_per_s: 0.05
+    hold_at_rest: true
+  payload_kg:
+  - 0.0
+  - 300.0
+  selection:
+    from_step: 10000000.0
+  oil_cost:
+  - 105.0
+  - 0.1
+  shortfall_cost: true
+  torch_threads: 1
+environment:
+  dt: 0.1
+  substeps: 4
+  cycles:
+  - wltc_3b#0
+  - wltc_3b#1
+  - wltc_3b#2
+  - wltc_3b#3
+  - wltc_3b#4
+  - wltc_3b#5
+  - wltc_3b#6
+  - udds#0
+  - udds#1
+  - udds#2
+  - udds#3
+  - udds#4
+  - udds#5
+  - udds#6
+  - udds#7
+  - udds#8
+  - udds#9
+  - udds#10
+  - udds#11
+  - udds#12
+  - udds#13
+  - udds#14
+  - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
+  - markov_train_1010000
+  - markov_train_1010001
+  - markov_train_1010002
+  - markov_train_1010003
+  - markov_train_1010004
+  - markov_train_1010005
+  - markov_train_1010006
+  - markov_train_1010007
+  - markov_train_1010008
+  - markov_train_1010009
+  - markov_train_1010010
+  - markov_train_1010011
+  - markov_train_1010012
+  - markov_train_1010013
+  - markov_train_1010014
+  - markov_train_1010015
+  - markov_train_1010016
+  - markov_train_1010017
+  - markov_train_1010018
+  - markov_train_1010019
+  - markov_train_1010020
+  - markov_train_1010021
+  - markov_train_1010022
+  - markov_train_1010023
+  - markov_train_1010024
+  - markov_train_1010025
+  - markov_train_1010026
+  - markov_train_1010027
+  - markov_train_1010028
+  - markov_train_1010029
+  - markov_train_1010030
+  - markov_train_1010031
+  - markov_train_1010032
+  - markov_train_1010033
+  - markov_train_1010034
+  - markov_train_1010035
+  - markov_train_1010036
+  - markov_train_1010037
+  - markov_train_1010038
+  - markov_train_1010039
+  - markov_train_1010040
+  - markov_train_1010041
+  - markov_train_1010042
+  - markov_train_1010043
+  - markov_train_1010044
+  - markov_train_1010045
+  - markov_train_1010046
+  - markov_train_1010047
+  - markov_train_1010048
+  - markov_train_1010049
+  - markov_train_1010050
+  - markov_train_1010051
+  - markov_train_1010052
+  - markov_train_1010053
+  - markov_train_1010054
+  - markov_train_1010055
+  - markov_train_1010056
+  - markov_train_1010057
+  - markov_train_1010058
+  - markov_train_1010059
+  - markov_train_1010060
+  - markov_train_1010061
+  - markov_train_1010062
+  - markov_train_1010063
+  - markov_train_1010064
+  - markov_train_1010065
+  - markov_train_1010066
+  - markov_train_1010067
+  - markov_train_1010068
+  - markov_train_1010069
+  - markov_train_1010070
+  - markov_train_1010071
+  - markov_train_1010072
+  - markov_train_1010073
+  - markov_train_1010074
+  - markov_train_1010075
+  - markov_train_1010076
+  - markov_train_1010077
+  - markov_train_1010078
+  - markov_train_1010079
+  - markov_train_1010080
+  - markov_train_1010081
+  - markov_train_1010082
+  - markov_train_1010083
+  - markov_train_1010084
+  - markov_train_1010085
+  - markov_train_1010086
+  - markov_train_1010087
+  - markov_train_1010088
+  - markov_train_1010089
+  - markov_train_1010090
+  - markov_train_1010091
+  - markov_train_1010092
+  - markov_train_1010093
+  - markov_train_1010094
+  - markov_train_1010095
+  - markov_train_1010096
+  - markov_train_1010097
+  - markov_train_1010098
+  - markov_train_1010099
+  - wltc_3b#0
+  - wltc_3b#1
+  - wltc_3b#2
+  - wltc_3b#3
+  - wltc_3b#4
+  - wltc_3b#5
+  - wltc_3b#6
+  - udds#0
+  - udds#1
+  - udds#2
+  - udds#3
+  - udds#4
+  - udds#5
+  - udds#6
+  - udds#7
+  - udds#8
+  - udds#9
+  - udds#10
+  - udds#11
+  - udds#12
+  - udds#13
+  - udds#14
+  - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
+  - markov_train_1010000
+  - markov_train_1010001
+  - markov_train_1010002
+  - markov_train_1010003
+  - markov_train_1010004
+  - markov_train_1010005
+  - markov_train_1010006
+  - markov_train_1010007
+  - markov_train_1010008
+  - markov_train_1010009
+  - markov_train_1010010
+  - markov_train_1010011
+  - markov_train_1010012
+  - markov_train_1010013
+  - markov_train_1010014
+  - markov_train_1010015
+  - markov_train_1010016
+  - markov_train_1010017
+  - markov_train_1010018
+  - markov_train_1010019
+  - markov_train_1010020
+  - markov_train_1010021
+  - markov_train_1010022
+  - markov_train_1010023
+  - markov_train_1010024
+  - markov_train_1010025
+  - markov_train_1010026
+  - markov_train_1010027
+  - markov_train_1010028
+  - markov_train_1010029
+  - markov_train_1010030
+  - markov_train_1010031
+  - markov_train_1010032
+  - markov_train_1010033
+  - markov_train_1010034
+  - markov_train_1010035
+  - markov_train_1010036
+  - markov_train_1010037
+  - markov_train_1010038
+  - markov_train_1010039
+  - markov_train_1010040
+  - markov_train_1010041
+  - markov_train_1010042
+  - markov_train_1010043
+  - markov_train_1010044
+  - markov_train_1010045
+  - markov_train_1010046
+  - markov_train_1010047
+  - markov_train_1010048
+  - markov_train_1010049
+  - markov_train_1010050
+  - markov_train_1010051
+  - markov_train_1010052
+  - markov_train_1010053
+  - markov_train_1010054
+  - markov_train_1010055
+  - markov_train_1010056
+  - markov_train_1010057
+  - markov_train_1010058
+  - markov_train_1010059
+  - markov_train_1010060
+  - markov_train_1010061
+  - markov_train_1010062
+  - markov_train_1010063
+  - markov_train_1010064
+  - markov_train_1010065
+  - markov_train_1010066
+  - markov_train_1010067
+  - markov_train_1010068
+  - markov_train_1010069
+  - markov_train_1010070
+  - markov_train_1010071
+  - markov_train_1010072
+  - markov_train_1010073
+  - markov_train_1010074
+  - markov_train_1010075
+  - markov_train_1010076
+  - markov_train_1010077
+  - markov_train_1010078
+  - markov_train_1010079
+  - markov_train_1010080
+  - markov_train_1010081
+  - markov_train_1010082
+  - markov_train_1010083
+  - markov_train_1010084
+  - markov_train_1010085
+  - markov_train_1010086
+  - markov_train_1010087
+  - markov_train_1010088
+  - markov_train_1010089
+  - markov_train_1010090
+  - markov_train_1010091
+  - markov_train_1010092
+  - markov_train_1010093
+  - markov_train_1010094
+  - markov_train_1010095
+  - markov_train_1010096
+  - markov_train_1010097
+  - markov_train_1010098
+  - markov_train_1010099
+  - wltc_3b#0*0.3
+  - wltc_3b#1*0.3
+  - wltc_3b#2*0.3
+  - wltc_3b#3*0.3
+  - wltc_3b#4*0.3
+  - wltc_3b#5*0.3
+  - wltc_3b#6*0.3
+  - udds#0*0.3
+  - udds#1*0.3
+  - udds#2*0.3
+  - udds#3*0.3
+  - udds#4*0.3
+  - udds#5*0.3
+  - udds#6*0.3
+  - udds#7*0.3
+  - udds#8*0.3
+  - udds#9*0.3
+  - udds#10*0.3
+  - udds#11*0.3
+  - udds#12*0.3
+  - udds#13*0.3
+  - udds#14*0.3
+  - udds#15*0.3
+  - wltc_3b#0/2*0.3
+  - wltc_3b#1/2*0.3
+  - wltc_3b#2/2*0.3
+  - wltc_3b#3/2*0.3
+  - wltc_3b#4/2*0.3
+  - wltc_3b#5/2*0.3
+  - wltc_3b#6/2*0.3
+  - udds#0/2*0.3
+  - udds#1/2*0.3
+  - udds#2/2*0.3
+  - udds#3/2*0.3
+  - udds#4/2*0.3
+  - udds#5/2*0.3
+  - udds#6/2*0.3
+  - udds#7/2*0.3
+  - udds#8/2*0.3
+  - udds#9/2*0.3
+  - udds#10/2*0.3
+  - udds#11/2*0.3
+  - udds#12/2*0.3
+  - udds#13/2*0.3
+  - udds#14/2*0.3
+  - udds#15/2*0.3
+  - markov_train_1010000*0.3
+  - markov_train_1010001*0.3
+  - markov_train_1010002*0.3
+  - markov_train_1010003*0.3
+  - markov_train_1010004*0.3
+  - markov_train_1010005*0.3
+  - markov_train_1010006*0.3
+  - markov_train_1010007*0.3
+  - markov_train_1010008*0.3
+  - markov_train_1010009*0.3
+  - markov_train_1010010*0.3
+  - markov_train_1010011*0.3
+  - markov_train_1010012*0.3
+  - markov_train_1010013*0.3
+  - markov_train_1010014*0.3
+  - markov_train_1010015*0.3
+  - markov_train_1010016*0.3
+  - markov_train_1010017*0.3
+  - markov_train_1010018*0.3
+  - markov_train_1010019*0.3
+  - markov_train_1010020*0.3
+  - markov_train_1010021*0.3
+  - markov_train_1010022*0.3
+  - markov_train_1010023*0.3
+  - markov_train_1010024*0.3
+  - markov_train_1010025*0.3
+  - markov_train_1010026*0.3
+  - markov_train_1010027*0.3
+  - markov_train_1010028*0.3
+  - markov_train_1010029*0.3
+  - markov_train_1010030*0.3
+  - markov_train_1010031*0.3
+  - markov_train_1010032*0.3
+  - markov_train_1010033*0.3
+  - markov_train_1010034*0.3
+  - markov_train_1010035*0.3
+  - markov_train_1010036*0.3
+  - markov_train_1010037*0.3
+  - markov_train_1010038*0.3
+  - markov_train_1010039*0.3
+  - markov_train_1010040*0.3
+  - markov_train_1010041*0.3
+  - markov_train_1010042*0.3
+  - markov_train_1010043*0.3
+  - markov_train_1010044*0.3
+  - markov_train_1010045*0.3
+  - markov_train_1010046*0.3
+  - markov_train_1010047*0.3
+  - markov_train_1010048*0.3
+  - markov_train_1010049*0.3
+  - markov_train_1010050*0.3
+  - markov_train_1010051*0.3
+  - markov_train_1010052*0.3
+  - markov_train_1010053*0.3
+  - markov_train_1010054*0.3
+  - markov_train_1010055*0.3
+  - markov_train_1010056*0.3
+  - markov_train_1010057*0.3
+  - markov_train_1010058*0.3
+  - markov_train_1010059*0.3
+  - markov_train_1010060*0.3
+  - markov_train_1010061*0.3
+  - markov_train_1010062*0.3
+  - markov_train_1010063*0.3
+  - markov_train_1010064*0.3
+  - markov_train_1010065*0.3
+  - markov_train_1010066*0.3
+  - markov_train_1010067*0.3
+  - markov_train_1010068*0.3
+  - markov_train_1010069*0.3
+  - markov_train_1010070*0.3
+  - markov_train_1010071*0.3
+  - markov_train_1010072*0.3
+  - markov_train_1010073*0.3
+  - markov_train_1010074*0.3
+  - markov_train_1010075*0.3
+  - markov_train_1010076*0.3
+  - markov_train_1010077*0.3
+  - markov_train_1010078*0.3
+  - markov_train_1010079*0.3
+  - markov_train_1010080*0.3
+  - markov_train_1010081*0.3
+  - markov_train_1010082*0.3
+  - markov_train_1010083*0.3
+  - markov_train_1010084*0.3
+  - markov_train_1010085*0.3
+  - markov_train_1010086*0.3
+  - markov_train_1010087*0.3
+  - markov_train_1010088*0.3
+  - markov_train_1010089*0.3
+  - markov_train_1010090*0.3
+  - markov_train_1010091*0.3
+  - markov_train_1010092*0.3
+  - markov_train_1010093*0.3
+  - markov_train_1010094*0.3
+  - markov_train_1010095*0.3
+  - markov_train_1010096*0.3
+  - markov_train_1010097*0.3
+  - markov_train_1010098*0.3
+  - markov_train_1010099*0.3
+  params:
+    drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1500.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  episode_params:
+    fuel_weight_per_g: 1.0
+    band_weight_per_kmh_s: 5.0
+    outside_weight_per_s: 1.0
+    stall_penalty: 200.0
+    oil_weight_per_k_s: 10.0
+    overspeed_weight_per_s: 10.0
+    band_speed_kmh: 2.0
+    band_time_s: 1.0
+    full_throttle: 0.98
+    excuse_full_throttle: true
+    brake_time_constant_s: 0.5
+    hold_brake_n: 3000.0
+    hold_yields_to_throttle: true
+    terminate_on_stall: true
+    terminate_on_overheat: true
+  designs:
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1500.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1500.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1537.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1575.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1612.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1650.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1687.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1725.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1762.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1800.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+wall_time_s: 1027.8489916324615
+env_time_s: 104.68457959599982
+env_share_of_wall_time: 0.10184820965746781
+selection:
+  rule: least worst-cycle fuel change against passive on the validation cycles, among
+    checkpoints valid on all of them
+  cycles:
+  - markov_500
+  - markov_501
+  - markov_502
+  - markov_503
+  - markov_504
+  - markov_507/2
+  - markov_508/2
+  - markov_509*0.3
+  - markov_510*0.3
+  from_step: 10000000
+  passive_l_per_100km:
+    markov_500: 11.973534363833759
+    markov_501: 11.375455824514896
+    markov_502: 11.23679299928437
+    markov_503: 11.072617747846452
+    markov_504: 10.65517124077094
+    markov_507/2: 16.041004742131058
+    markov_508/2: 13.46159033374919
+    markov_509*0.3: 11.928972510565387
+    markov_510*0.3: 9.183583717538239
+  chosen: 15000000
+  candidates:
+  - step: 10000000
+    valid: true
+    worst_change: 0.0097969353493641
+    mean_change: -0.026248413868994062
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.692444415801662
+        valid: true
+        reason: ''
+        change: -0.023475937805058966
+      markov_501:
+        fuel_l_per_100km: 11.116420483289808
+        valid: true
+        reason: ''
+        change: -0.022771425182527505
+      markov_502:
+        fuel_l_per_100km: 11.075728657379747
+        valid: true
+        reason: ''
+        change: -0.014333657469251304
+      markov_503:
+        fuel_l_per_100km: 10.80298199693161
+        valid: true
+        reason: ''
+        change: -0.02435158126607273
+      markov_504:
+        fuel_l_per_100km: 10.473889451895106
+        valid: true
+        reason: ''
+        change: -0.017013503094364002
+      markov_507/2:
+        fuel_l_per_100km: 14.553937670640932
+        valid: true
+        reason: ''
+        change: -0.09270411020978031
+      markov_508/2:
+        fuel_l_per_100km: 12.789214343978577
+        valid: true
+        reason: ''
+        change: -0.0499477382018465
+      markov_509*0.3:
+        fuel_l_per_100km: 12.045839883035738
+        valid: true
+        reason: ''
+        change: 0.0097969353493641
+      markov_510*0.3:
+        fuel_l_per_100km: 9.170407966231673
+        valid: true
+        reason: ''
+        change: -0.0014347069414093472
+  - step: 11000000
+    valid: true
+    worst_change: 0.008607710704836125
+    mean_change: -0.02734619148431884
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.683111761017726
+        valid: true
+        reason: ''
+        change: -0.024255378068923306
+      markov_501:
+        fuel_l_per_100km: 11.095753153852954
+        valid: true
+        reason: ''
+        change: -0.02458826045978424
+      markov_502:
+        fuel_l_per_100km: 11.05703603269632
+        valid: true
+        reason: ''
+        change: -0.015997177005885765
+      markov_503:
+        fuel_l_per_100km: 10.78129989735478
+        valid: true
+        reason: ''
+        change: -0.02630975412732295
+      markov_504:
+        fuel_l_per_100km: 10.455299240596835
+        valid: true
+        reason: ''
+        change: -0.018758215673654766
+      markov_507/2:
+        fuel_l_per_100km: 14.560268985011964
+        valid: true
+        reason: ''
+        change: -0.09230941458610764
+      markov_508/2:
+        fuel_l_per_100km: 12.787816952309543
+        valid: true
+        reason: ''
+        change: -0.050051544040115914
+      markov_509*0.3:
+        fuel_l_per_100km: 12.031653654942277
+        valid: true
+        reason: ''
+        change: 0.008607710704836125
+      markov_510*0.3:
+        fuel_l_per_100km: 9.161050049070443
+        valid: true
+        reason: ''
+        change: -0.002453690101911099
+  - step: 12000000
+    valid: true
+    worst_change: 0.00989804141874484
+    mean_change: -0.024049556229049387
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.725194838565033
+        valid: true
+        reason: ''
+        change: -0.02074070343163159
+      markov_501:
+        fuel_l_per_100km: 11.129221441541596
+        valid: true
+        reason: ''
+        change: -0.02164611130946048
+      markov_502:
+        fuel_l_per_100km: 11.109704739063837
+        valid: true
+        reason: ''
+        change: -0.011310011693605793
+      markov_503:
+        fuel_l_per_100km: 10.79719290572691
+        valid: true
+        reason: ''
+        change: -0.02487441076642527
+      markov_504:
+        fuel_l_per_100km: 10.48842482575413
+        valid: true
+        reason: ''
+        change: -0.01564934164349907
+      markov_507/2:
+        fuel_l_per_100km: 14.674902876510789
+        valid: true
+        reason: ''
+        change: -0.08516311088869999
+      markov_508/2:
+        fuel_l_per_100km: 12.853814220783436
+        valid: true
+        reason: ''
+        change: -0.0451489087022664
+      markov_509*0.3:
+        fuel_l_per_100km: 12.047045974558031
+        valid: true
+        reason: ''
+        change: 0.00989804141874484
+      markov_510*0.3:
+        fuel_l_per_100km: 9.166948123587094
+        valid: true
+        reason: ''
+        change: -0.0018114490446007325
+  - step: 13000000
+    valid: true
+    worst_change: 0.009190411606642135
+    mean_change: -0.023158864708628553
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.75187248097854
+        valid: true
+        reason: ''
+        change: -0.018512652665427898
+      markov_501:
+        fuel_l_per_100km: 11.16338665343093
+        valid: true
+        reason: ''
+        change: -0.018642696552602533
+      markov_502:
+        fuel_l_per_100km: 11.138293801128981
+        valid: true
+        reason: ''
+        change: -0.008765774911192348
+      markov_503:
+        fuel_l_per_100km: 10.801033449972687
+        valid: true
+        reason: ''
+        change: -0.024527560154109618
+      markov_504:
+        fuel_l_per_100km: 10.502079721506453
+        valid: true
+        reason: ''
+        change: -0.014367814069350504
+      markov_507/2:
+        fuel_l_per_100km: 14.640554598096168
+        valid: true
+        reason: ''
+        change: -0.08730439062564854
+      markov_508/2:
+        fuel_l_per_100km: 12.857981066115478
+        valid: true
+        reason: ''
+        change: -0.04483937281321204
+      markov_509*0.3:
+        fuel_l_per_100km: 12.038604677981803
+        valid: true
+        reason: ''
+        change: 0.009190411606642135
+      markov_510*0.3:
+        fuel_l_per_100km: 9.17752317499817
+        valid: true
+        reason: ''
+        change: -0.000659932192755619
+  - step: 14000000
+    valid: true
+    worst_change: 0.010344801305911089
+    mean_change: -0.022934809334225276
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.745003107162344
+        valid: true
+        reason: ''
+        change: -0.019086365790346504
+      markov_501:
+        fuel_l_per_100km: 11.154650620778819
+        valid: true
+        reason: ''
+        change: -0.019410668648567664
+      markov_502:
+        fuel_l_per_100km: 11.133617039556981
+        valid: true
+        reason: ''
+        change: -0.009181975652124308
+      markov_503:
+        fuel_l_per_100km: 10.80050380406825
+        valid: true
+        reason: ''
+        change: -0.024575394001217776
+      markov_504:
+        fuel_l_per_100km: 10.503113846338922
+        valid: true
+        reason: ''
+        change: -0.014270760271799854
+      markov_507/2:
+        fuel_l_per_100km: 14.692177441668234
+        valid: true
+        reason: ''
+        change: -0.08408621044292719
+      markov_508/2:
+        fuel_l_per_100km: 12.87777463159451
+        valid: true
+        reason: ''
+        change: -0.043368999329225666
+      markov_509*0.3:
+        fuel_l_per_100km: 12.052375360970862
+        valid: true
+        reason: ''
+        change: 0.010344801305911089
+      markov_510*0.3:
+        fuel_l_per_100km: 9.158074374394417
+        valid: true
+        reason: ''
+        change: -0.002777711177729625
+  - step: 15000000
+    valid: true
+    worst_change: 0.007801710652925342
+    mean_change: -0.02337025412047801
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.727382831958996
+        valid: true
+        reason: ''
+        change: -0.020557967630532414
+      markov_501:
+        fuel_l_per_100km: 11.138074620665947
+        valid: true
+        reason: ''
+        change: -0.020867841035202894
+      markov_502:
+        fuel_l_per_100km: 11.129116255009777
+        valid: true
+        reason: ''
+        change: -0.009582515605782826
+      markov_503:
+        fuel_l_per_100km: 10.796047712848996
+        valid: true
+        reason: ''
+        change: -0.02497783643359741
+      markov_504:
+        fuel_l_per_100km: 10.508855297606065
+        valid: true
+        reason: ''
+        change: -0.01373191850779576
+      markov_507/2:
+        fuel_l_per_100km: 14.690752482089168
+        valid: true
+        reason: ''
+        change: -0.08417504275748422
+      markov_508/2:
+        fuel_l_per_100km: 12.886965312093125
+        valid: true
+        reason: ''
+        change: -0.04268626569443568
+      markov_509*0.3:
+        fuel_l_per_100km: 12.022038902479519
+        valid: true
+        reason: ''
+        change: 0.007801710652925342
+      markov_510*0.3:
+        fuel_l_per_100km: 9.16930682579026
+        valid: true
+        reason: ''
+        change: -0.001554610072396212
+  - step: 16000000
+    valid: true
+    worst_change: 0.008650790050785506
+    mean_change: -0.022386225981267507
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.758609073613878
+        valid: true
+        reason: ''
+        change: -0.01795002909659371
+      markov_501:
+        fuel_l_per_100km: 11.166176484485844
+        valid: true
+        reason: ''
+        change: -0.01839744650742181
+      markov_502:
+        fuel_l_per_100km: 11.140293836552363
+        valid: true
+        reason: ''
+        change: -0.008587785032451278
+      markov_503:
+        fuel_l_per_100km: 10.795311557498424
+        valid: true
+        reason: ''
+        change: -0.025044320743571435
+      markov_504:
+        fuel_l_per_100km: 10.529452804001052
+        valid: true
+        reason: ''
+        change: -0.011798818989303461
+      markov_507/2:
+        fuel_l_per_100km: 14.697667277280456
+        valid: true
+        reason: ''
+        change: -0.08374397280255019
+      markov_508/2:
+        fuel_l_per_100km: 12.878848148892766
+        valid: true
+        reason: ''
+        change: -0.04328925263721972
+      markov_509*0.3:
+        fuel_l_per_100km: 12.03216754727588
+        valid: true
+        reason: ''
+        change: 0.008650790050785506
+      markov_510*0.3:
+        fuel_l_per_100km: 9.17150548592895
+        valid: true
+        reason: ''
+        change: -0.0013151980730814472
+  - step: 17000000
+    valid: true
+    worst_change: 0.011558331800620492
+    mean_change: -0.02132091081427148
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.747258572144231
+        valid: true
+        reason: ''
+        change: -0.01889799492896571
+      markov_501:
+        fuel_l_per_100km: 11.158026096620791
+        valid: true
+        reason: ''
+        change: -0.019113935410441263
+      markov_502:
+        fuel_l_per_100km: 11.130756396531824
+        valid: true
+        reason: ''
+        change: -0.009436553895697752
+      markov_503:
+        fuel_l_per_100km: 10.796576531402158
+        valid: true
+        reason: ''
+        change: -0.024930077306965948
+      markov_504:
+        fuel_l_per_100km: 10.521460776793063
+        valid: true
+        reason: ''
+        change: -0.012548879877805064
+      markov_507/2:
+        fuel_l_per_100km: 14.87348337965028
+        valid: true
+        reason: ''
+        change: -0.07278355572168937
+      markov_508/2:
+        fuel_l_per_100km: 12.89735953975237
+        valid: true
+        reason: ''
+        change: -0.04191412604365552
+      markov_509*0.3:
+        fuel_l_per_100km: 12.066851532882984
+        valid: true
+        reason: ''
+        change: 0.011558331800620492
+      markov_510*0.3:
+        fuel_l_per_100km: 9.148489516134257
+        valid: true
+        reason: ''
+        change: -0.0038214059438431702
+  - step: 18000000
+    valid: true
+    worst_change: 0.010560389036764262
+    mean_change: -0.0193039720034637
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.759380020452816
+        valid: true
+        reason: ''
+        change: -0.017885641521838247
+      markov_501:
+        fuel_l_per_100km: 11.159749854779905
+        valid: true
+        reason: ''
+        change: -0.018962402303926096
+      markov_502:
+        fuel_l_per_100km: 11.149929591531725
+        valid: true
+        reason: ''
+        change: -0.007730266790371365
+      markov_503:
+        fuel_l_per_100km: 10.815005485231747
+        valid: true
+        reason: ''
+        change: -0.02326570540781192
+      markov_504:
+        fuel_l_per_100km: 10.55764298971489
+        valid: true
+        reason: ''
+        change: -0.00915313783816718
+      markov_507/2:
+        fuel_l_per_100km: 14.96714745674432
+        valid: true
+        reason: ''
+        change: -0.06694451517530542
+      markov_508/2:
+        fuel_l_per_100km: 12.973799602268647
+        valid: true
+        reason: ''
+        change: -0.036235743280466304
+      markov_509*0.3:
+        fuel_l_per_100km: 12.054947101085824
+        valid: true
+        reason: ''
+        change: 0.010560389036764262
+      markov_510*0.3:
+        fuel_l_per_100km: 9.145759063986649
+        valid: true
+        reason: ''
+        change: -0.004118724750051039
+  - step: 19000000
+    valid: true
+    worst_change: 0.012282666926150432
+    mean_change: -0.021588804771683148
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.747511654774144
+        valid: true
+        reason: ''
+        change: -0.01887685809315587
+      markov_501:
+        fuel_l_per_100km: 11.1509128200224
+        valid: true
+        reason: ''
+        change: -0.019739253350058328
+      markov_502:
+        fuel_l_per_100km: 11.126274058517891
+        valid: true
+        reason: ''
+        change: -0.009835452230322117
+      markov_503:
+        fuel_l_per_100km: 10.78343121295757
+        valid: true
+        reason: ''
+        change: -0.02611726887665089
+      markov_504:
+        fuel_l_per_100km: 10.52546324511175
+        valid: true
+        reason: ''
+        change: -0.012173243651202537
+      markov_507/2:
+        fuel_l_per_100km: 14.879027508958588
+        valid: true
+        reason: ''
+        change: -0.07243793339955718
+      markov_508/2:
+        fuel_l_per_100km: 12.900421847629406
+        valid: true
+        reason: ''
+        change: -0.0416866411922292
+      markov_509*0.3:
+        fuel_l_per_100km: 12.075492106683868
+        valid: true
+        reason: ''
+        change: 0.012282666926150432
+      markov_510*0.3:
+        fuel_l_per_100km: 9.131097157326879
+        valid: true
+        reason: ''
+        change: -0.0057152590781226476
+  - step: 20000000
+    valid: true
+    worst_change: 0.01176912866609503
+    mean_change: -0.023488887937358396
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.739600611895472
+        valid: true
+        reason: ''
+        change: -0.019537568843906783
+      markov_501:
+        fuel_l_per_100km: 11.142132075295475
+        valid: true
+        reason: ''
+        change: -0.02051115602036735
+      markov_502:
+        fuel_l_per_100km: 11.093493394974601
+        valid: true
+        reason: ''
+        change: -0.01275271372525022
+      markov_503:
+        fuel_l_per_100km: 10.76919576699126
+        valid: true
+        reason: ''
+        change: -0.02740291300259201
+      markov_504:
+        fuel_l_per_100km: 10.500768127865975
+        valid: true
+        reason: ''
+        change: -0.014490908631684674
+      markov_507/2:
+        fuel_l_per_100km: 14.792313578291264
+        valid: true
+        reason: ''
+        change: -0.07784370018669451
+      markov_508/2:
+        fuel_l_per_100km: 12.863609935589091
+        valid: true
+        reason: ''
+        change: -0.04442122983500085
+      markov_509*0.3:
+        fuel_l_per_100km: 12.069366122896543
+        valid: true
+        reason: ''
+        change: 0.01176912866609503
+      markov_510*0.3:
+        fuel_l_per_100km: 9.126563490401772
+        valid: true
+        reason: ''
+        change: -0.006208929856824197
+  - step: final
+    valid: true
+    worst_change: 0.011768798688392312
+    mean_change: -0.023484982756143524
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.73937405403241
+        valid: true
+        reason: ''
+        change: -0.01955649039673979
+      markov_501:
+        fuel_l_per_100km: 11.142116109782954
+        valid: true
+        reason: ''
+        change: -0.020512559525665663
+      markov_502:
+        fuel_l_per_100km: 11.094943265088531
+        valid: true
+        reason: ''
+        change: -0.012623684907684285
+      markov_503:
+        fuel_l_per_100km: 10.769256762075512
+        valid: true
+        reason: ''
+        change: -0.027397404360856026
+      markov_504:
+        fuel_l_per_100km: 10.498521367853359
+        valid: true
+        reason: ''
+        change: -0.014701769626956018
+      markov_507/2:
+        fuel_l_per_100km: 14.793396295780946
+        valid: true
+        reason: ''
+        change: -0.07777620332430413
+      markov_508/2:
+        fuel_l_per_100km: 12.86448480130621
+        valid: true
+        reason: ''
+        change: -0.0443562400607298
+      markov_509*0.3:
+        fuel_l_per_100km: 12.069362186601596
+        valid: true
+        reason: ''
+        change: 0.011768798688392312
+      markov_510*0.3:
+        fuel_l_per_100km: 9.12656017114307
+        valid: true
+        reason: ''
+        change: -0.00620929129074832

@@ -1,0 +1,3527 @@
+env_id: HMVariator-v0
+package_version: 0.3.0
+results_hash: 5469e4df663eebe8
+algorithm: PPO (stable-baselines3)
+seed: 2
+command: python agents/train_ppo.py --config configs/ppo/experiments/shortfall_cost.yaml
+  --run /work/runs/shortfall_seed2 --seed 2
+commit: 8144632b04bf7fb4d2f25a4784bf5ac40e88e8c3
+status: complete
+timesteps_done: 20004864
+config:
+  policy: MlpPolicy
+  n_envs: 64
+  n_timesteps: 20000000
+  learning_rate: lin_3.0e-4
+  n_steps: 256
+  batch_size: 4096
+  n_epochs: 10
+  gamma: 0.995
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  policy_kwargs:
+    net_arch:
+    - 64
+    - 64
+    log_std_init: -2.0
+  normalize:
+    norm_obs: true
+    norm_reward: true
+  env_kwargs:
+    dt: 0.1
+    episode_params:
+      excuse_full_throttle: true
+  train_cycles:
+  - wltc_3b
+  - udds
+  micro_trips: true
+  time_scales:
+  - 1.0
+  - 2.0
+  speed_scales:
+  - 1.0
+  - 1.0
+  - 0.3
+  synthetic:
+    count: 100
+    duration_s: 600
+    max_grade: 0.03
+  eval_cycle: nedc
+  eval_freq: 1000000
+  checkpoint_freq: 1000000
+  residual:
+    throttle_scale: 0.7
+    valve_scale: 0.5
+    lug_guard_rpm: 1000
+    lug_guard_held_rpm: 1000
+    stall_guard_rpm: 700
+    catch_up_kmh: 1.5
+    departure_cost_g_per_s: 0.05
+    hold_at_rest: true
+  payload_kg:
+  - 0.0
+  - 300.0
+  selection:
+    from_step: 10000000.0
+  oil_cost:
+  - 105.0
+  - 0.1
+  shortfall_cost: true
+  torch_threads: 1
+environment:
+  dt: 0.1
+  substeps: 4
+  cycles:
+  - wltc_3b#0
+  - wltc_3b#1
+  - wltc_3b#2
+  - wltc_3b#3
+  - wltc_3b#4
+  - wltc_3b#5
+  - wltc_3b#6
+  - udds#0
+  - udds#1
+  - udds#2
+  - udds#3
+  - udds#4
+  - udds#5
+  - udds#6
+  - udds#7
+  - udds#8
+  - udds#9
+  - udds#10
+  - udds#11
+  - udds#12
+  - udds#13
+  - udds#14
+  - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
+  - markov_train_1020000
+  - markov_train_1020001
+  - markov_train_1020002
+  - markov_train_1020003
+  - markov_train_1020004
+  - markov_train_1020005
+  - markov_train_1020006
+  - markov_train_1020007
+  - markov_train_1020008
+  - markov_train_1020009
+  - markov_train_1020010
+  - markov_train_1020011
+  - markov_train_1020012
+  - markov_train_1020013
+  - markov_train_1020014
+  - markov_train_1020015
+  - markov_train_1020016
+  - markov_train_1020017
+  - markov_train_1020018
+  - markov_train_1020019
+  - markov_train_1020020
+  - markov_train_1020021
+  - markov_train_1020022
+  - markov_train_1020023
+  - markov_train_1020024
+  - markov_train_1020025
+  - markov_train_1020026
+  - markov_train_1020027
+  - markov_train_1020028
+  - markov_train_1020029
+  - markov_train_1020030
+  - markov_train_1020031
+  - markov_train_1020032
+  - markov_train_1020033
+  - markov_train_1020034
+  - markov_train_1020035
+  - markov_train_1020036
+  - markov_train_1020037
+  - markov_train_1020038
+  - markov_train_1020039
+  - markov_train_1020040
+  - markov_train_1020041
+  - markov_train_1020042
+  - markov_train_1020043
+  - markov_train_1020044
+  - markov_train_1020045
+  - markov_train_1020046
+  - markov_train_1020047
+  - markov_train_1020048
+  - markov_train_1020049
+  - markov_train_1020050
+  - markov_train_1020051
+  - markov_train_1020052
+  - markov_train_1020053
+  - markov_train_1020054
+  - markov_train_1020055
+  - markov_train_1020056
+  - markov_train_1020057
+  - markov_train_1020058
+  - markov_train_1020059
+  - markov_train_1020060
+  - markov_train_1020061
+  - markov_train_1020062
+  - markov_train_1020063
+  - markov_train_1020064
+  - markov_train_1020065
+  - markov_train_1020066
+  - markov_train_1020067
+  - markov_train_1020068
+  - markov_train_1020069
+  - markov_train_1020070
+  - markov_train_1020071
+  - markov_train_1020072
+  - markov_train_1020073
+  - markov_train_1020074
+  - markov_train_1020075
+  - markov_train_1020076
+  - markov_train_1020077
+  - markov_train_1020078
+  - markov_train_1020079
+  - markov_train_1020080
+  - markov_train_1020081
+  - markov_train_1020082
+  - markov_train_1020083
+  - markov_train_1020084
+  - markov_train_1020085
+  - markov_train_1020086
+  - markov_train_1020087
+  - markov_train_1020088
+  - markov_train_1020089
+  - markov_train_1020090
+  - markov_train_1020091
+  - markov_train_1020092
+  - markov_train_1020093
+  - markov_train_1020094
+  - markov_train_1020095
+  - markov_train_1020096
+  - markov_train_1020097
+  - markov_train_1020098
+  - markov_train_1020099
+  - wltc_3b#0
+  - wltc_3b#1
+  - wltc_3b#2
+  - wltc_3b#3
+  - wltc_3b#4
+  - wltc_3b#5
+  - wltc_3b#6
+  - udds#0
+  - udds#1
+  - udds#2
+  - udds#3
+  - udds#4
+  - udds#5
+  - udds#6
+  - udds#7
+  - udds#8
+  - udds#9
+  - udds#10
+  - udds#11
+  - udds#12
+  - udds#13
+  - udds#14
+  - udds#15
+  - wltc_3b#0/2
+  - wltc_3b#1/2
+  - wltc_3b#2/2
+  - wltc_3b#3/2
+  - wltc_3b#4/2
+  - wltc_3b#5/2
+  - wltc_3b#6/2
+  - udds#0/2
+  - udds#1/2
+  - udds#2/2
+  - udds#3/2
+  - udds#4/2
+  - udds#5/2
+  - udds#6/2
+  - udds#7/2
+  - udds#8/2
+  - udds#9/2
+  - udds#10/2
+  - udds#11/2
+  - udds#12/2
+  - udds#13/2
+  - udds#14/2
+  - udds#15/2
+  - markov_train_1020000
+  - markov_train_1020001
+  - markov_train_1020002
+  - markov_train_1020003
+  - markov_train_1020004
+  - markov_train_1020005
+  - markov_train_1020006
+  - markov_train_1020007
+  - markov_train_1020008
+  - markov_train_1020009
+  - markov_train_1020010
+  - markov_train_1020011
+  - markov_train_1020012
+  - markov_train_1020013
+  - markov_train_1020014
+  - markov_train_1020015
+  - markov_train_1020016
+  - markov_train_1020017
+  - markov_train_1020018
+  - markov_train_1020019
+  - markov_train_1020020
+  - markov_train_1020021
+  - markov_train_1020022
+  - markov_train_1020023
+  - markov_train_1020024
+  - markov_train_1020025
+  - markov_train_1020026
+  - markov_train_1020027
+  - markov_train_1020028
+  - markov_train_1020029
+  - markov_train_1020030
+  - markov_train_1020031
+  - markov_train_1020032
+  - markov_train_1020033
+  - markov_train_1020034
+  - markov_train_1020035
+  - markov_train_1020036
+  - markov_train_1020037
+  - markov_train_1020038
+  - markov_train_1020039
+  - markov_train_1020040
+  - markov_train_1020041
+  - markov_train_1020042
+  - markov_train_1020043
+  - markov_train_1020044
+  - markov_train_1020045
+  - markov_train_1020046
+  - markov_train_1020047
+  - markov_train_1020048
+  - markov_train_1020049
+  - markov_train_1020050
+  - markov_train_1020051
+  - markov_train_1020052
+  - markov_train_1020053
+  - markov_train_1020054
+  - markov_train_1020055
+  - markov_train_1020056
+  - markov_train_1020057
+  - markov_train_1020058
+  - markov_train_1020059
+  - markov_train_1020060
+  - markov_train_1020061
+  - markov_train_1020062
+  - markov_train_1020063
+  - markov_train_1020064
+  - markov_train_1020065
+  - markov_train_1020066
+  - markov_train_1020067
+  - markov_train_1020068
+  - markov_train_1020069
+  - markov_train_1020070
+  - markov_train_1020071
+  - markov_train_1020072
+  - markov_train_1020073
+  - markov_train_1020074
+  - markov_train_1020075
+  - markov_train_1020076
+  - markov_train_1020077
+  - markov_train_1020078
+  - markov_train_1020079
+  - markov_train_1020080
+  - markov_train_1020081
+  - markov_train_1020082
+  - markov_train_1020083
+  - markov_train_1020084
+  - markov_train_1020085
+  - markov_train_1020086
+  - markov_train_1020087
+  - markov_train_1020088
+  - markov_train_1020089
+  - markov_train_1020090
+  - markov_train_1020091
+  - markov_train_1020092
+  - markov_train_1020093
+  - markov_train_1020094
+  - markov_train_1020095
+  - markov_train_1020096
+  - markov_train_1020097
+  - markov_train_1020098
+  - markov_train_1020099
+  - wltc_3b#0*0.3
+  - wltc_3b#1*0.3
+  - wltc_3b#2*0.3
+  - wltc_3b#3*0.3
+  - wltc_3b#4*0.3
+  - wltc_3b#5*0.3
+  - wltc_3b#6*0.3
+  - udds#0*0.3
+  - udds#1*0.3
+  - udds#2*0.3
+  - udds#3*0.3
+  - udds#4*0.3
+  - udds#5*0.3
+  - udds#6*0.3
+  - udds#7*0.3
+  - udds#8*0.3
+  - udds#9*0.3
+  - udds#10*0.3
+  - udds#11*0.3
+  - udds#12*0.3
+  - udds#13*0.3
+  - udds#14*0.3
+  - udds#15*0.3
+  - wltc_3b#0/2*0.3
+  - wltc_3b#1/2*0.3
+  - wltc_3b#2/2*0.3
+  - wltc_3b#3/2*0.3
+  - wltc_3b#4/2*0.3
+  - wltc_3b#5/2*0.3
+  - wltc_3b#6/2*0.3
+  - udds#0/2*0.3
+  - udds#1/2*0.3
+  - udds#2/2*0.3
+  - udds#3/2*0.3
+  - udds#4/2*0.3
+  - udds#5/2*0.3
+  - udds#6/2*0.3
+  - udds#7/2*0.3
+  - udds#8/2*0.3
+  - udds#9/2*0.3
+  - udds#10/2*0.3
+  - udds#11/2*0.3
+  - udds#12/2*0.3
+  - udds#13/2*0.3
+  - udds#14/2*0.3
+  - udds#15/2*0.3
+  - markov_train_1020000*0.3
+  - markov_train_1020001*0.3
+  - markov_train_1020002*0.3
+  - markov_train_1020003*0.3
+  - markov_train_1020004*0.3
+  - markov_train_1020005*0.3
+  - markov_train_1020006*0.3
+  - markov_train_1020007*0.3
+  - markov_train_1020008*0.3
+  - markov_train_1020009*0.3
+  - markov_train_1020010*0.3
+  - markov_train_1020011*0.3
+  - markov_train_1020012*0.3
+  - markov_train_1020013*0.3
+  - markov_train_1020014*0.3
+  - markov_train_1020015*0.3
+  - markov_train_1020016*0.3
+  - markov_train_1020017*0.3
+  - markov_train_1020018*0.3
+  - markov_train_1020019*0.3
+  - markov_train_1020020*0.3
+  - markov_train_1020021*0.3
+  - markov_train_1020022*0.3
+  - markov_train_1020023*0.3
+  - markov_train_1020024*0.3
+  - markov_train_1020025*0.3
+  - markov_train_1020026*0.3
+  - markov_train_1020027*0.3
+  - markov_train_1020028*0.3
+  - markov_train_1020029*0.3
+  - markov_train_1020030*0.3
+  - markov_train_1020031*0.3
+  - markov_train_1020032*0.3
+  - markov_train_1020033*0.3
+  - markov_train_1020034*0.3
+  - markov_train_1020035*0.3
+  - markov_train_1020036*0.3
+  - markov_train_1020037*0.3
+  - markov_train_1020038*0.3
+  - markov_train_1020039*0.3
+  - markov_train_1020040*0.3
+  - markov_train_1020041*0.3
+  - markov_train_1020042*0.3
+  - markov_train_1020043*0.3
+  - markov_train_1020044*0.3
+  - markov_train_1020045*0.3
+  - markov_train_1020046*0.3
+  - markov_train_1020047*0.3
+  - markov_train_1020048*0.3
+  - markov_train_1020049*0.3
+  - markov_train_1020050*0.3
+  - markov_train_1020051*0.3
+  - markov_train_1020052*0.3
+  - markov_train_1020053*0.3
+  - markov_train_1020054*0.3
+  - markov_train_1020055*0.3
+  - markov_train_1020056*0.3
+  - markov_train_1020057*0.3
+  - markov_train_1020058*0.3
+  - markov_train_1020059*0.3
+  - markov_train_1020060*0.3
+  - markov_train_1020061*0.3
+  - markov_train_1020062*0.3
+  - markov_train_1020063*0.3
+  - markov_train_1020064*0.3
+  - markov_train_1020065*0.3
+  - markov_train_1020066*0.3
+  - markov_train_1020067*0.3
+  - markov_train_1020068*0.3
+  - markov_train_1020069*0.3
+  - markov_train_1020070*0.3
+  - markov_train_1020071*0.3
+  - markov_train_1020072*0.3
+  - markov_train_1020073*0.3
+  - markov_train_1020074*0.3
+  - markov_train_1020075*0.3
+  - markov_train_1020076*0.3
+  - markov_train_1020077*0.3
+  - markov_train_1020078*0.3
+  - markov_train_1020079*0.3
+  - markov_train_1020080*0.3
+  - markov_train_1020081*0.3
+  - markov_train_1020082*0.3
+  - markov_train_1020083*0.3
+  - markov_train_1020084*0.3
+  - markov_train_1020085*0.3
+  - markov_train_1020086*0.3
+  - markov_train_1020087*0.3
+  - markov_train_1020088*0.3
+  - markov_train_1020089*0.3
+  - markov_train_1020090*0.3
+  - markov_train_1020091*0.3
+  - markov_train_1020092*0.3
+  - markov_train_1020093*0.3
+  - markov_train_1020094*0.3
+  - markov_train_1020095*0.3
+  - markov_train_1020096*0.3
+  - markov_train_1020097*0.3
+  - markov_train_1020098*0.3
+  - markov_train_1020099*0.3
+  params:
+    drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1500.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  episode_params:
+    fuel_weight_per_g: 1.0
+    band_weight_per_kmh_s: 5.0
+    outside_weight_per_s: 1.0
+    stall_penalty: 200.0
+    oil_weight_per_k_s: 10.0
+    overspeed_weight_per_s: 10.0
+    band_speed_kmh: 2.0
+    band_time_s: 1.0
+    full_throttle: 0.98
+    excuse_full_throttle: true
+    brake_time_constant_s: 0.5
+    hold_brake_n: 3000.0
+    hold_yields_to_throttle: true
+    terminate_on_stall: true
+    terminate_on_overheat: true
+  designs:
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1500.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1500.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1537.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1575.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1612.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1650.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1687.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1725.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1762.5
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+  - drivetrain: variator
+    engine:
+      inertia_kg_m2: 0.16
+      idle_speed_rad_s: 83.7758040957278
+      stall_speed_rad_s: 36.65191429188092
+      rated_speed_rad_s: 628.3185307179587
+      max_speed_rad_s: 680.6784082777884
+      torque_lag_s: 0.08
+      governor_gain_per_rad_s: 0.04
+      cutoff_throttle: 0.02
+      cutoff_margin_rad_s: 26.17993877991494
+      friction_smoothing_rad_s: 2.0
+      accessory_power_w: 0.0
+      fuel_map_csv: null
+      curves_csv: null
+    variator:
+      i14: 1.6
+      v_gh_m3: 0.0001
+      v_gm_m3: 0.0001
+      i78: 1.25
+      carrier_inertia_kg_m2: 0.06
+      output_inertia_kg_m2: 0.02
+      pump_torque_loss: 0.1
+      motor_torque_loss: 0.1
+      pump_viscous_nm_s: 0.0033
+      motor_viscous_nm_s: 0.0033
+      carrier_drag_nm_s: 0.01
+      carrier_drag_nm: 0.5
+      loss_smoothing_rad_s: 1.0
+    hydraulics:
+      bulk_modulus_pa: 1400000000.0
+      node1_volume_m3: 0.00015
+      node2_volume_m3: 0.00015
+      channel_laminar_pa_s_m3: 15000000.0
+      channel_turbulent_pa_s2_m6: 4500000000.0
+      relief_pressure_pa: 21000000.0
+      relief_gain_m3_s_pa: 3.0e-09
+      valve17_discharge_coeff: 0.7
+      valve17_area_m2: 0.0002
+      valve17_lag_s: 0.03
+      valve17_laminar_pa: 20000.0
+      valve17_in_series: false
+      pump_leak_m3_s_pa: 6.6e-12
+      motor_leak_m3_s_pa: 6.6e-12
+      makeup_pressure_pa: -50000.0
+      oil_density_kg_m3: 870.0
+    thermal:
+      heat_capacity_j_k: 20000.0
+      exchanger_ua_w_k: 105.0
+      case_ua_w_k: 10.0
+      ambient_temp_k: 298.15
+      initial_temp_k: 333.15
+      max_temp_k: 393.15
+      viscosity_ref_temp_k: 333.15
+      viscosity_temp_coeff_per_k: 0.03
+    vehicle:
+      mass_kg: 1800.0
+      wheel_radius_m: 0.31
+      final_drive_ratio: 2.4
+      final_drive_efficiency: 0.97
+      wheel_inertia_kg_m2: 3.0
+      coast_a_n: 130.0
+      coast_b_n_s_m: 1.0
+      coast_c_n_s2_m2: 0.42
+      rolling_smoothing_m_s: 0.1
+      brake_smoothing_m_s: 0.05
+      max_brake_force_n: 15000.0
+      torque_smoothing_rad_s: 1.0
+    solver:
+      substep_s: 0.025
+      max_active_set_passes: 6
+    converter:
+      speed_ratio:
+      - 0.0
+      - 0.01
+      - 0.02
+      - 0.03
+      - 0.04
+      - 0.05
+      - 0.06
+      - 0.07
+      - 0.08
+      - 0.09
+      - 0.1
+      - 0.15
+      - 0.2
+      - 0.25
+      - 0.3
+      - 0.35
+      - 0.4
+      - 0.45
+      - 0.5
+      - 0.55
+      - 0.6
+      - 0.65
+      - 0.7
+      - 0.75
+      - 0.8
+      - 0.85
+      - 0.9
+      - 0.95
+      - 1.0
+      torque_ratio:
+      - 2.0
+      - 1.99
+      - 1.98
+      - 1.96
+      - 1.95
+      - 1.94
+      - 1.93
+      - 1.92
+      - 1.91
+      - 1.89
+      - 1.88
+      - 1.83
+      - 1.77
+      - 1.72
+      - 1.66
+      - 1.6
+      - 1.55
+      - 1.49
+      - 1.43
+      - 1.38
+      - 1.32
+      - 1.26
+      - 1.21
+      - 1.15
+      - 1.1
+      - 1.04
+      - 1.0
+      - 1.0
+      - 1.0
+      k_factor_rpm_sqrt_nm:
+      - 144.4
+      - 144.3
+      - 144.6
+      - 144.8
+      - 145.0
+      - 145.3
+      - 145.6
+      - 145.9
+      - 146.1
+      - 146.4
+      - 146.6
+      - 148.0
+      - 149.4
+      - 150.9
+      - 152.5
+      - 154.9
+      - 157.4
+      - 160.4
+      - 163.7
+      - 167.8
+      - 172.2
+      - 177.5
+      - 183.3
+      - 189.9
+      - 197.3
+      - 210.7
+      - 227.2
+      - 304.4
+      - 304.5
+      impeller_inertia_kg_m2: 0.109
+      turbine_inertia_kg_m2: 0.056
+      lockup_capacity_nm: 450.0
+      lockup_smoothing_rad_s: 0.5
+      lockup_time_s: 0.5
+      lockup_on_rpm: 1300.0
+      lockup_off_rpm: 1100.0
+      lockup_max_throttle: 0.9
+    automatic:
+      gear_ratios:
+      - 5.9895
+      - 3.4485
+      - 2.5773
+      - 1.815
+      - 1.2941
+      - 1.1035
+      gear_efficiency:
+      - 0.97
+      - 0.97
+      - 0.97
+      - 0.99
+      - 0.97
+      - 0.97
+      spin_loss_nm: 1.0
+      spin_loss_nm_s: 0.002
+      pump_loss_nm: 1.5
+      pump_loss_nm_s: 0.0025
+      upshift_min_rpm: 1250.0
+      upshift_max_load: 0.7
+      upshift_max_rpm: 5800.0
+      downshift_min_rpm: 900.0
+      downshift_load: 0.95
+      hysteresis_rpm: 200.0
+      min_gear_time_s: 1.0
+      pedal_filter_s: 1.0
+      lockup_min_gear: 2
+    cvt:
+      ratio_min: 0.8556
+      ratio_max: 5.9895
+      ratio_rate_per_s: 1.5
+      efficiency_ratio:
+      - 0.8556
+      - 2.0
+      - 4.0
+      - 5.9895
+      efficiency:
+      - 0.95
+      - 0.94
+      - 0.92
+      - 0.9
+      pump_loss_nm: 2.5
+      pump_loss_nm_s: 0.004
+      coast_rpm: 1200.0
+wall_time_s: 968.3163793087006
+env_time_s: 104.34483345071567
+env_share_of_wall_time: 0.10775902967293544
+selection:
+  rule: least worst-cycle fuel change against passive on the validation cycles, among
+    checkpoints valid on all of them
+  cycles:
+  - markov_500
+  - markov_501
+  - markov_502
+  - markov_503
+  - markov_504
+  - markov_507/2
+  - markov_508/2
+  - markov_509*0.3
+  - markov_510*0.3
+  from_step: 10000000
+  passive_l_per_100km:
+    markov_500: 11.973534363833759
+    markov_501: 11.375455824514896
+    markov_502: 11.23679299928437
+    markov_503: 11.072617747846452
+    markov_504: 10.65517124077094
+    markov_507/2: 16.041004742131058
+    markov_508/2: 13.46159033374919
+    markov_509*0.3: 11.928972510565387
+    markov_510*0.3: 9.183583717538239
+  chosen: 13000000
+  candidates:
+  - step: 10000000
+    valid: true
+    worst_change: 0.015902236732771025
+    mean_change: -0.017178781120582576
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.858694936574226
+        valid: true
+        reason: ''
+        change: -0.009591105163267999
+      markov_501:
+        fuel_l_per_100km: 11.212929003152762
+        valid: true
+        reason: ''
+        change: -0.014287499672046233
+      markov_502:
+        fuel_l_per_100km: 11.149951815376676
+        valid: true
+        reason: ''
+        change: -0.0077282890156671336
+      markov_503:
+        fuel_l_per_100km: 10.9154393385284
+        valid: true
+        reason: ''
+        change: -0.014195234848473293
+      markov_504:
+        fuel_l_per_100km: 10.541989179412134
+        valid: true
+        reason: ''
+        change: -0.010622265827669342
+      markov_507/2:
+        fuel_l_per_100km: 14.769086208268131
+        valid: true
+        reason: ''
+        change: -0.07929169988475115
+      markov_508/2:
+        fuel_l_per_100km: 12.873236884101857
+        valid: true
+        reason: ''
+        change: -0.04370608784404073
+      markov_509*0.3:
+        fuel_l_per_100km: 12.118669855407115
+        valid: true
+        reason: ''
+        change: 0.015902236732771025
+      markov_510*0.3:
+        fuel_l_per_100km: 9.265417855462113
+        valid: true
+        reason: ''
+        change: 0.008910915437901679
+  - step: 11000000
+    valid: true
+    worst_change: 0.015806641079520345
+    mean_change: -0.01517491124084596
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.870707466570899
+        valid: true
+        reason: ''
+        change: -0.008587848344382754
+      markov_501:
+        fuel_l_per_100km: 11.223077514795166
+        valid: true
+        reason: ''
+        change: -0.013395358574673
+      markov_502:
+        fuel_l_per_100km: 11.177652289043353
+        valid: true
+        reason: ''
+        change: -0.005263130703287322
+      markov_503:
+        fuel_l_per_100km: 10.90914161957501
+        valid: true
+        reason: ''
+        change: -0.014763999985752063
+      markov_504:
+        fuel_l_per_100km: 10.544425281889108
+        valid: true
+        reason: ''
+        change: -0.010393634825696108
+      markov_507/2:
+        fuel_l_per_100km: 14.930779629434726
+        valid: true
+        reason: ''
+        change: -0.06921169406429828
+      markov_508/2:
+        fuel_l_per_100km: 12.895262354063847
+        valid: true
+        reason: ''
+        change: -0.04206991638020041
+      markov_509*0.3:
+        fuel_l_per_100km: 12.117529497487359
+        valid: true
+        reason: ''
+        change: 0.015806641079520345
+      markov_510*0.3:
+        fuel_l_per_100km: 9.287401749529517
+        valid: true
+        reason: ''
+        change: 0.01130474063115594
+  - step: 12000000
+    valid: true
+    worst_change: 0.014347269457571032
+    mean_change: -0.01594820085251018
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.862207431847104
+        valid: true
+        reason: ''
+        change: -0.009297750238469238
+      markov_501:
+        fuel_l_per_100km: 11.210643682237922
+        valid: true
+        reason: ''
+        change: -0.014488398954685566
+      markov_502:
+        fuel_l_per_100km: 11.15170299202675
+        valid: true
+        reason: ''
+        change: -0.007572445916111392
+      markov_503:
+        fuel_l_per_100km: 10.913238985333807
+        valid: true
+        reason: ''
+        change: -0.014393955082901977
+      markov_504:
+        fuel_l_per_100km: 10.545887867050437
+        valid: true
+        reason: ''
+        change: -0.010256369536544074
+      markov_507/2:
+        fuel_l_per_100km: 14.897301875332381
+        valid: true
+        reason: ''
+        change: -0.07129870511133174
+      markov_508/2:
+        fuel_l_per_100km: 12.886847809102871
+        valid: true
+        reason: ''
+        change: -0.0426949944543622
+      markov_509*0.3:
+        fuel_l_per_100km: 12.100120693526426
+        valid: true
+        reason: ''
+        change: 0.014347269457571032
+      markov_510*0.3:
+        fuel_l_per_100km: 9.294902914789239
+        valid: true
+        reason: ''
+        change: 0.012121542164243548
+  - step: 13000000
+    valid: true
+    worst_change: 0.013354369063890648
+    mean_change: -0.01644724617065723
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.865828781055814
+        valid: true
+        reason: ''
+        change: -0.008995304101959256
+      markov_501:
+        fuel_l_per_100km: 11.214707184716595
+        valid: true
+        reason: ''
+        change: -0.0141311822821093
+      markov_502:
+        fuel_l_per_100km: 11.157208209911257
+        valid: true
+        reason: ''
+        change: -0.007082518061708676
+      markov_503:
+        fuel_l_per_100km: 10.90678740478502
+        valid: true
+        reason: ''
+        change: -0.014976615904011115
+      markov_504:
+        fuel_l_per_100km: 10.537374434802437
+        valid: true
+        reason: ''
+        change: -0.011055364884026031
+      markov_507/2:
+        fuel_l_per_100km: 14.92121231652688
+        valid: true
+        reason: ''
+        change: -0.06980812259615432
+      markov_508/2:
+        fuel_l_per_100km: 12.877483867230685
+        valid: true
+        reason: ''
+        change: -0.04339059888445029
+      markov_509*0.3:
+        fuel_l_per_100km: 12.088276412024483
+        valid: true
+        reason: ''
+        change: 0.013354369063890648
+      markov_510*0.3:
+        fuel_l_per_100km: 9.257604523751372
+        valid: true
+        reason: ''
+        change: 0.008060122114613266
+  - step: 14000000
+    valid: true
+    worst_change: 0.01566540092672053
+    mean_change: -0.016417909462505074
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.872575342540728
+        valid: true
+        reason: ''
+        change: -0.008431847959444516
+      markov_501:
+        fuel_l_per_100km: 11.20733194464297
+        valid: true
+        reason: ''
+        change: -0.014779529054968266
+      markov_502:
+        fuel_l_per_100km: 11.171252353307176
+        valid: true
+        reason: ''
+        change: -0.005832682508378317
+      markov_503:
+        fuel_l_per_100km: 10.894732747141317
+        valid: true
+        reason: ''
+        change: -0.016065306755462805
+      markov_504:
+        fuel_l_per_100km: 10.537832759023068
+        valid: true
+        reason: ''
+        change: -0.011012350632046863
+      markov_507/2:
+        fuel_l_per_100km: 14.865857892013027
+        valid: true
+        reason: ''
+        change: -0.07325893041048448
+      markov_508/2:
+        fuel_l_per_100km: 12.870203698514127
+        valid: true
+        reason: ''
+        change: -0.043931409333740734
+      markov_509*0.3:
+        fuel_l_per_100km: 12.115844647587222
+        valid: true
+        reason: ''
+        change: 0.01566540092672053
+      markov_510*0.3:
+        fuel_l_per_100km: 9.274367764061562
+        valid: true
+        reason: ''
+        change: 0.00988547056525979
+  - step: 15000000
+    valid: true
+    worst_change: 0.016204861000982396
+    mean_change: -0.017771783847012872
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.852472052251303
+        valid: true
+        reason: ''
+        change: -0.010110825083371133
+      markov_501:
+        fuel_l_per_100km: 11.188716473879097
+        valid: true
+        reason: ''
+        change: -0.016415988380295232
+      markov_502:
+        fuel_l_per_100km: 11.16100812400728
+        valid: true
+        reason: ''
+        change: -0.006744350926631504
+      markov_503:
+        fuel_l_per_100km: 10.879597898162759
+        valid: true
+        reason: ''
+        change: -0.01743217855788748
+      markov_504:
+        fuel_l_per_100km: 10.519776351014176
+        valid: true
+        reason: ''
+        change: -0.012706965162482708
+      markov_507/2:
+        fuel_l_per_100km: 14.8123892142615
+        valid: true
+        reason: ''
+        change: -0.07659218032911919
+      markov_508/2:
+        fuel_l_per_100km: 12.850622787640972
+        valid: true
+        reason: ''
+        change: -0.04538598567930541
+      markov_509*0.3:
+        fuel_l_per_100km: 12.12227985198364
+        valid: true
+        reason: ''
+        change: 0.016204861000982396
+      markov_510*0.3:
+        fuel_l_per_100km: 9.268417609322677
+        valid: true
+        reason: ''
+        change: 0.009237558494994413
+  - step: 16000000
+    valid: true
+    worst_change: 0.018316466543142562
+    mean_change: -0.016993624444035196
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.848593873126855
+        valid: true
+        reason: ''
+        change: -0.010434721019742299
+      markov_501:
+        fuel_l_per_100km: 11.195948265128223
+        valid: true
+        reason: ''
+        change: -0.015780251987777216
+      markov_502:
+        fuel_l_per_100km: 11.176826233189342
+        valid: true
+        reason: ''
+        change: -0.005336644191883511
+      markov_503:
+        fuel_l_per_100km: 10.870324009276583
+        valid: true
+        reason: ''
+        change: -0.01826973017371747
+      markov_504:
+        fuel_l_per_100km: 10.518023387207602
+        valid: true
+        reason: ''
+        change: -0.012871482819399094
+      markov_507/2:
+        fuel_l_per_100km: 14.855135260682625
+        valid: true
+        reason: ''
+        change: -0.07392738176392366
+      markov_508/2:
+        fuel_l_per_100km: 12.839735333861968
+        valid: true
+        reason: ''
+        change: -0.046194764843510705
+      markov_509*0.3:
+        fuel_l_per_100km: 12.147469136449224
+        valid: true
+        reason: ''
+        change: 0.018316466543142562
+      markov_510*0.3:
+        fuel_l_per_100km: 9.289708203176176
+        valid: true
+        reason: ''
+        change: 0.011555890260494639
+  - step: 17000000
+    valid: true
+    worst_change: 0.018346818184600266
+    mean_change: -0.015975238724910714
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.856524583260184
+        valid: true
+        reason: ''
+        change: -0.009772367708485885
+      markov_501:
+        fuel_l_per_100km: 11.201016124078388
+        valid: true
+        reason: ''
+        change: -0.01533474377884525
+      markov_502:
+        fuel_l_per_100km: 11.176406403030384
+        valid: true
+        reason: ''
+        change: -0.005374006289679989
+      markov_503:
+        fuel_l_per_100km: 10.86488237790636
+        valid: true
+        reason: ''
+        change: -0.018761179575669473
+      markov_504:
+        fuel_l_per_100km: 10.518096667184405
+        valid: true
+        reason: ''
+        change: -0.01286460540981571
+      markov_507/2:
+        fuel_l_per_100km: 14.945573090802338
+        valid: true
+        reason: ''
+        change: -0.06828946621102938
+      markov_508/2:
+        fuel_l_per_100km: 12.848535303052074
+        valid: true
+        reason: ''
+        change: -0.04554105536551212
+      markov_509*0.3:
+        fuel_l_per_100km: 12.147831200345825
+        valid: true
+        reason: ''
+        change: 0.018346818184600266
+      markov_510*0.3:
+        fuel_l_per_100km: 9.310440762114226
+        valid: true
+        reason: ''
+        change: 0.01381345763024111
+  - step: 18000000
+    valid: true
+    worst_change: 0.017746536514091416
+    mean_change: -0.016351694780561175
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.844971293651579
+        valid: true
+        reason: ''
+        change: -0.010737269905075508
+      markov_501:
+        fuel_l_per_100km: 11.200319787104164
+        valid: true
+        reason: ''
+        change: -0.015395957763143175
+      markov_502:
+        fuel_l_per_100km: 11.185028020416791
+        valid: true
+        reason: ''
+        change: -0.004606739562691642
+      markov_503:
+        fuel_l_per_100km: 10.860511671700177
+        valid: true
+        reason: ''
+        change: -0.019155910641594054
+      markov_504:
+        fuel_l_per_100km: 10.506917405816296
+        valid: true
+        reason: ''
+        change: -0.01391379186731101
+      markov_507/2:
+        fuel_l_per_100km: 14.955091662460742
+        valid: true
+        reason: ''
+        change: -0.06769607622010165
+      markov_508/2:
+        fuel_l_per_100km: 12.847265992573535
+        valid: true
+        reason: ''
+        change: -0.045635346637722174
+      markov_509*0.3:
+        fuel_l_per_100km: 12.140670456799729
+        valid: true
+        reason: ''
+        change: 0.017746536514091416
+      markov_510*0.3:
+        fuel_l_per_100km: 9.295892545983095
+        valid: true
+        reason: ''
+        change: 0.012229303058497232
+  - step: 19000000
+    valid: true
+    worst_change: 0.017139656686075977
+    mean_change: -0.016665607936161935
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.835762278150888
+        valid: true
+        reason: ''
+        change: -0.011506384121551694
+      markov_501:
+        fuel_l_per_100km: 11.190084811142631
+        valid: true
+        reason: ''
+        change: -0.016295699814751874
+      markov_502:
+        fuel_l_per_100km: 11.179471997965955
+        valid: true
+        reason: ''
+        change: -0.005101188686315261
+      markov_503:
+        fuel_l_per_100km: 10.856619345645193
+        valid: true
+        reason: ''
+        change: -0.01950743781824038
+      markov_504:
+        fuel_l_per_100km: 10.499756427746961
+        valid: true
+        reason: ''
+        change: -0.014585857844245598
+      markov_507/2:
+        fuel_l_per_100km: 14.972651422975273
+        valid: true
+        reason: ''
+        change: -0.06660139662884068
+      markov_508/2:
+        fuel_l_per_100km: 12.84809812074165
+        valid: true
+        reason: ''
+        change: -0.04557353164057221
+      markov_509*0.3:
+        fuel_l_per_100km: 12.133431004014117
+        valid: true
+        reason: ''
+        change: 0.017139656686075977
+      markov_510*0.3:
+        fuel_l_per_100km: 9.294166632708109
+        valid: true
+        reason: ''
+        change: 0.012041368442984313
+  - step: 20000000
+    valid: true
+    worst_change: 0.019248247204284086
+    mean_change: -0.01603819346213056
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.837366477148386
+        valid: true
+        reason: ''
+        change: -0.011372405385720485
+      markov_501:
+        fuel_l_per_100km: 11.192375907975546
+        valid: true
+        reason: ''
+        change: -0.016094292779441854
+      markov_502:
+        fuel_l_per_100km: 11.177774722502097
+        valid: true
+        reason: ''
+        change: -0.005252234938031841
+      markov_503:
+        fuel_l_per_100km: 10.857469951467685
+        valid: true
+        reason: ''
+        change: -0.019430617156508623
+      markov_504:
+        fuel_l_per_100km: 10.50377815935823
+        valid: true
+        reason: ''
+        change: -0.014208413735615988
+      markov_507/2:
+        fuel_l_per_100km: 14.97157860901431
+        valid: true
+        reason: ''
+        change: -0.06666827610292658
+      markov_508/2:
+        fuel_l_per_100km: 12.849443790552478
+        valid: true
+        reason: ''
+        change: -0.04547356798267854
+      markov_509*0.3:
+        fuel_l_per_100km: 12.15858432234186
+        valid: true
+        reason: ''
+        change: 0.019248247204284086
+      markov_510*0.3:
+        fuel_l_per_100km: 9.320490927959543
+        valid: true
+        reason: ''
+        change: 0.014907819717464799
+  - step: final
+    valid: true
+    worst_change: 0.019247789112227576
+    mean_change: -0.016037535400750234
+    cycles:
+      markov_500:
+        fuel_l_per_100km: 11.837291241005989
+        valid: true
+        reason: ''
+        change: -0.011378688922403235
+      markov_501:
+        fuel_l_per_100km: 11.192384221935965
+        valid: true
+        reason: ''
+        change: -0.016093561911110332
+      markov_502:
+        fuel_l_per_100km: 11.177789305513832
+        valid: true
+        reason: ''
+        change: -0.005250937146772716
+      markov_503:
+        fuel_l_per_100km: 10.857491240021742
+        valid: true
+        reason: ''
+        change: -0.0194286945258767
+      markov_504:
+        fuel_l_per_100km: 10.503090566551187
+        valid: true
+        reason: ''
+        change: -0.014272945106488022
+      markov_507/2:
+        fuel_l_per_100km: 14.971619269390734
+        valid: true
+        reason: ''
+        change: -0.06666574132551839
+      markov_508/2:
+        fuel_l_per_100km: 12.850386414295444
+        valid: true
+        reason: ''
+        change: -0.04540354477445452
+      markov_509*0.3:
+        fuel_l_per_100km: 12.15857885777431
+        valid: true
+        reason: ''
+        change: 0.019247789112227576
+      markov_510*0.3:
+        fuel_l_per_100km: 9.320497230434292
+        valid: true
+        reason: ''
+        change: 0.014908505993644239
