@@ -165,12 +165,12 @@ def main(argv: list[str] | None = None) -> int:
         p = _episode(passive, str(csv), 0)
         a = _episode(agent, str(csv), 0)
         change = 100.0 * (a["fuel_l_per_100km"] - p["fuel_l_per_100km"]) / p["fuel_l_per_100km"]
-        ok_p, ok_a = feasible(p)[0], feasible(a)[0]
+        (ok_p, why_p), (ok_a, why_a) = feasible(p), feasible(a)
         cells = (
             f"{p['fuel_l_per_100km']:.2f} | {a['fuel_l_per_100km']:.2f} | "
             f"{change:+.2f} % | {p['j2951']['EER']:+.2f} / {a['j2951']['EER']:+.2f} | "
             f"{p['time_outside_band_s']:.1f} / {a['time_outside_band_s']:.1f} | "
-            f"{'yes' if ok_p else 'no: ' + feasible(p)[1]} / {'yes' if ok_a else 'no: ' + feasible(a)[1]} |"
+            f"{'yes' if ok_p else 'no: ' + why_p} / {'yes' if ok_a else 'no: ' + why_a} |"
         )
         # against an invalid baseline drive no fuel change means anything
         counts = {"worse": ok_p and change > 0.0, "outside": a["time_outside_band_s"] > p["time_outside_band_s"],

@@ -165,14 +165,14 @@ class HMVariatorSB3VecEnv(VecEnv):
         self.clipped_actions += clipped
         if self.residual is not None:
             throttle, valve = self.residual.combine(b.obs, np.clip(action, spec.ACTION_LOW, spec.ACTION_HIGH))
+        ep = b.episodes
         if self.shortfall_price is not None:
-            ep = b.episodes
             car0, ref0 = ep["distance_m"].copy(), ep["ref_mps"].copy()
         b.step(throttle, valve, self._active)
         obs = b.obs.copy()
         reward = b.reward
         if self.shortfall_price is not None:
-            behind_m = 0.5 * (ref0 + ep["ref_mps"]) * b.dt - (ep["distance_m"] - car0)
+            behind_m = 0.5 * (ref0 + ep["ref_mps"]) * b.dt - (ep["distance_m"] - car0)  # trace's step minus the car's
             cost_g = self.shortfall_price[b.env_cycle] * behind_m
             reward = reward - b.episode_params.fuel_weight_per_g * cost_g
         if self.residual is not None and self.residual.departure_cost_g_per_s > 0.0:
