@@ -561,3 +561,53 @@ def test_the_policy_calls_the_modules_predict_calls_and_gets_the_same_actions(sm
         obs = (3.0 * rng.normal(size=(n, policy.model.observation_space.shape[0]))).astype(np.float32)
         want, _ = policy.model.predict(obs, deterministic=True)
         np.testing.assert_array_equal(np.clip(policy.mean_action(obs), -1.0, 1.0), want)
+
+
+def test_make_up_drives_the_residual_back_to_the_trace_distance_after_the_agent_lags() -> None:
+    import gymnasium as gym
+
+    from hmv_gym.envs import spec
+    from hmv_gym.envs.batch import DriveBatch
+    from hmv_gym.evaluation import run_episode
+    from hmv_gym.rl.residual import Residual
+
+    # the bookkeeping: (ref - speed) dt a step, per env; reset(mask) forgets it; a standing trace is not raised
+    obs = np.zeros((2, spec.OBS_DIM), dtype=np.float32)
+    obs[:, spec.Obs.speed] = 4.0 / spec.SPEED_SCALE_M_S
+    obs[:, spec.Obs.ref_speed_now : spec.Obs.ref_speed_plus_10s + 1] = 5.0 / spec.SPEED_SCALE_M_S
+    obs[1, spec.Obs.ref_speed_plus_10s] = 0.0  # env 1: the trace stops within 10 s
+    obs[:, spec.Obs.engine_speed] = 1500.0 * np.pi / 30.0 / DriveBatch(1).params.engine.max_speed_rad_s
+    r = Residual(0.3, 0.5, make_up_kmh=1.0, make_up_s=10.0).bind(DriveBatch(2))
+    plain = Residual(0.3, 0.5).bind(DriveBatch(2))
+    r.reset()
+    plain.reset()
+    for _ in range(30):
+        (u, _), (u_plain, _) = r.combine(obs, np.zeros((2, 2))), plain.combine(obs, np.zeros((2, 2)))
+    assert np.allclose(r.behind_m, 30 * 1.0 * 0.1, rtol=1e-6)  # 1 m/s behind for 3 s
+    assert np.all(u > u_plain)  # the driver aims above the trace
+    seen = r._driver_obs(obs)
+    assert np.allclose(seen[:, spec.Obs.ref_speed_now] * spec.SPEED_SCALE_M_S, 5.0 + 1.0 / 3.6, rtol=1e-5)
+    assert seen[1, spec.Obs.ref_speed_plus_10s] == 0.0  # where the trace stands it stays standing
+    r.reset(np.array([True, False]))
+    assert r.behind_m[0] == 0.0 and r.behind_m[1] > 3.0
+    with pytest.raises(ValueError, match=r"residual.make_up_kmh = 5.0: expected null or a number in \[0.1, 2\]"):
+        Residual(0.3, 0.5, make_up_kmh=5.0)
+    with pytest.raises(ValueError, match=r"residual.make_up_s = 0.0: expected seconds in \[1, 600\]"):
+        Residual(0.3, 0.5, make_up_kmh=1.0, make_up_s=0.0)
+
+    # on a drive: an agent that lifts the throttle for the first 200 s, then leaves the car to the residual
+    def shortfall_m(make_up_kmh: float | None) -> float:
+        env = gym.make("HMVariator-v0", cycle="wltc_low_3").unwrapped
+        res = Residual(0.7, 0.5, hold_at_rest=True, make_up_kmh=make_up_kmh).bind(env.batch)
+        res.reset()
+
+        def policy(o: np.ndarray) -> np.ndarray:
+            lift = -0.15 if env.batch.episodes["t_s"][0] < 200.0 else 0.0
+            controls = res.combine(o.reshape(1, -1), np.array([[lift, 0.0]]))
+            return spec.controls_to_actions(*controls)[0].astype(np.float32)
+
+        s = run_episode(env, policy, seed=0).summary
+        return 1e3 * (s["target_distance_km"] - s["distance_km"])
+
+    lagging, made_up = shortfall_m(None), shortfall_m(1.0)
+    assert lagging > 5.0 and made_up < 0.1 * lagging, (lagging, made_up)

@@ -34,6 +34,15 @@ a mistake would end or spoil the episode, from the observation alone:
   11.22 with it at 1000 rpm, 10.92 at 400 rpm and 10.83 at 1000 rpm while braking only;
 * ``catch_up_kmh``: this far behind the trace's speed now, the throttle goes to its stop, the
   one case the regulations (and the leaderboard's gate) do not count as outside the band;
+* ``make_up_kmh`` (with ``make_up_s``): the residual's passive driver aims this much above the trace
+  (wherever the trace moves) while the car is behind the trace's distance, in proportion to the distance
+  behind over ``make_up_s``, up to ``make_up_kmh``; the residual adds up the distance behind from the
+  observations, ``(ref_speed_now - speed) dt`` a step, from each episode's start. The passive driver's
+  integral term forgets at every stop (``fresh_integral_at_rest``) and so never makes up distance lost
+  before it. Item 21's seed-1 agent (docs/agents.md) drove 0.68 km/h below the smoothed jam's trace on
+  average while it moved, inside the band, and ended the 30 min trip 204 m short of its 3.29 km: it burnt
+  5 % less fuel than passive and 1.5 % more per km. With ``make_up_kmh`` the agent's zero action drives back
+  to the trace's distance, so lagging is a departure the agent has to choose (item 22);
 * ``hold_at_rest``: while the car and the trace stand still, the passive driver's controls pass
   unchanged. Standing, the car is held by the brakes, so throttle with valve 17 open can only race
   the idling engine, and shutting valve 17 can only pull the engine down against the brakes; some
@@ -135,6 +144,8 @@ class Residual:
     departure_cost_g_per_s: float = 0.0
     hold_at_rest: bool = False
     fresh_integral_at_rest: bool = True
+    make_up_kmh: float | None = None
+    make_up_s: float = 10.0
 
     def __post_init__(self) -> None:
         """Validate the scales and the guards."""
@@ -143,7 +154,8 @@ class Residual:
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 < value <= 1.0:
                 raise ValueError(f"residual.{name} = {value!r}: expected a number in (0, 1]")
         for name, lo, hi in (("stall_guard_rpm", 100.0, 2000.0), ("lug_guard_rpm", 100.0, 3000.0),
-                             ("lug_guard_held_rpm", 100.0, 3000.0), ("catch_up_kmh", 0.5, 20.0)):  # fmt: skip
+                             ("lug_guard_held_rpm", 100.0, 3000.0), ("catch_up_kmh", 0.5, 20.0),
+                             ("make_up_kmh", 0.1, 2.0)):  # fmt: skip
             value = getattr(self, name)
             if value is not None and (
                 isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi
@@ -154,6 +166,9 @@ class Residual:
                 raise ValueError(f"residual.{name} = {getattr(self, name)!r}: expected true or false")
         if self.held_guard_braking and self.lug_guard_held_rpm is None:
             raise ValueError("residual.held_guard_braking = true: expected a lug_guard_held_rpm for it to act on")
+        t = self.make_up_s
+        if isinstance(t, bool) or not isinstance(t, (int, float)) or not 1.0 <= t <= 600.0:
+            raise ValueError(f"residual.make_up_s = {t!r}: expected seconds in [1, 600]")
         c = self.departure_cost_g_per_s
         if isinstance(c, bool) or not isinstance(c, (int, float)) or not 0.0 <= c <= 10.0:
             raise ValueError(f"residual.departure_cost_g_per_s = {c!r}: expected grams per second in [0, 10]")
@@ -161,6 +176,7 @@ class Residual:
         self.departure = np.zeros(0)  # the last combine()'s departure per env (see the module docstring)
         self._w_max = 0.0
         self._dt = 0.1
+        self.behind_m = np.zeros(0)  # per env, the distance behind the trace so far (``make_up_kmh``)
 
     def bind(self, batch: Any) -> Residual:
         """Attach a passive driver matched to ``batch`` (a DriveBatch); returns self."""
@@ -173,6 +189,25 @@ class Residual:
         """Reset the passive driver's integral term for the envs in ``mask``."""
         assert self._driver is not None, "Residual.bind() first"
         self._driver.reset(mask)
+        if mask is None:
+            self.behind_m = np.zeros(0)
+        elif self.behind_m.size:
+            self.behind_m[np.asarray(mask, dtype=bool)] = 0.0
+
+    def _driver_obs(self, o: np.ndarray) -> np.ndarray:
+        """What the residual's passive driver sees: ``o``, or with ``make_up_kmh`` the moving trace raised."""
+        if self.make_up_kmh is None:
+            return o
+        if self.behind_m.shape != (o.shape[0],):
+            self.behind_m = np.zeros(o.shape[0])
+        self.behind_m += (o[:, Obs.ref_speed_now] - o[:, Obs.speed]) * SPEED_SCALE_M_S * self._dt
+        raise_m_s = np.clip(self.behind_m / self.make_up_s, 0.0, self.make_up_kmh * KMH_TO_M_S)
+        refs = o[:, Obs.ref_speed_now : Obs.ref_speed_plus_10s + 1]
+        seen = o.copy()
+        seen[:, Obs.ref_speed_now : Obs.ref_speed_plus_10s + 1] = np.where(
+            refs > 0.0, refs + (raise_m_s / SPEED_SCALE_M_S)[:, None], refs
+        )
+        return seen
 
     def combine(self, obs: np.ndarray, agent_action: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The controls ``(throttle, valve)`` (each shape (n,), in [0, 1]) from the observations and the agent's action.
@@ -184,7 +219,7 @@ class Residual:
         rest = at_rest(o)
         if self.fresh_integral_at_rest:
             self._driver.reset(rest)
-        passive = np.ascontiguousarray(self._driver(obs), dtype=np.float64).reshape(-1, 2)
+        passive = np.ascontiguousarray(self._driver(self._driver_obs(o)), dtype=np.float64).reshape(-1, 2)
         a = np.ascontiguousarray(agent_action, dtype=np.float64).reshape(-1, 2)
         throttle = np.empty(passive.shape[0])
         valve = np.empty(passive.shape[0])
