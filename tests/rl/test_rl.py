@@ -419,6 +419,12 @@ def test_the_shortfall_cost_adds_up_to_the_price_of_the_final_shortfall() -> Non
     with pytest.raises(ValueError, match=r"shortfall_price_g_per_m: 2 value\(s\) .*expected one finite price >= 0"):
         HMVariatorSB3VecEnv(1, trip, shortfall_price_g_per_m=[0.1, 0.2])
     assert ppo_config({"shortfall_cost": True}).shortfall_cost is True
+    assert shortfall_prices([trip], {"dt": 0.1}, 3.0) == pytest.approx([3.0 * price[0]], rel=1e-12)
+    assert ppo_config({"shortfall_cost": True, "shortfall_price_factor": 3}).shortfall_price_factor == 3.0
+    with pytest.raises(ValueError, match=r"shortfall_price_factor = 0.0, expected a number in \(0, 20\]"):
+        ppo_config({"shortfall_cost": True, "shortfall_price_factor": 0.0})
+    with pytest.raises(ValueError, match=r"shortfall_price_factor = 2.0 without shortfall_cost: true prices nothing"):
+        ppo_config({"shortfall_price_factor": 2.0})
     with pytest.raises(ValueError, match=r"ppo config.shortfall_cost = 1: expected bool"):
         ppo_config({"shortfall_cost": 1})
 

@@ -61,6 +61,7 @@ class PPOConfig:
     selection: dict[str, Any] | None = None  # {from_step, cycles}: choose the model on validation cycles (rl.select)
     oil_cost: list[float] | None = None  # [from_c, g_per_k_s]: training reward charged for oil above from_c
     shortfall_cost: bool = False  # training reward charged for distance behind the trace (HMVariatorSB3VecEnv)
+    shortfall_price_factor: float = 1.0  # shortfall_cost's price: this times the passive car's fuel per metre
     torch_threads: int = 1
 
     def __post_init__(self) -> None:
@@ -114,6 +115,11 @@ class PPOConfig:
                     f"ppo config: selection = {self.selection!r}; expected {{from_step: steps >= 0, cycles: [names]}} "
                     "(cycles empty or left out: hmv_gym.rl.select.VALIDATION_CYCLES)"
                 )
+        f = self.shortfall_price_factor
+        if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 < f <= 20.0:
+            raise ValueError(f"ppo config: shortfall_price_factor = {f!r}, expected a number in (0, 20]")
+        if f != 1.0 and not self.shortfall_cost:
+            raise ValueError(f"ppo config: shortfall_price_factor = {f!r} without shortfall_cost: true prices nothing")
         if not self.train_cycles:
             raise ValueError("ppo config: train_cycles is empty")
         if not self.time_scales or not all(cycles.is_time_scale(f) for f in self.time_scales):
@@ -164,6 +170,7 @@ _FIELD_TYPES: dict[str, tuple[type, ...]] = {
     "train_cycles": (list,),
     "micro_trips": (bool,),
     "shortfall_cost": (bool,),
+    "shortfall_price_factor": (int, float),
     "time_scales": (list,),
     "speed_scales": (list,),
     "eval_cycle": (str,),
@@ -176,7 +183,7 @@ _FIELD_TYPES: dict[str, tuple[type, ...]] = {
 _INT_FIELDS = {"n_envs", "n_timesteps", "n_steps", "batch_size", "n_epochs", "eval_freq", "checkpoint_freq",
                "torch_threads"}  # fmt: skip
 _BOOL_FIELDS = {"micro_trips", "shortfall_cost"}
-_FLOAT_FIELDS = {"gamma", "gae_lambda", "clip_range", "ent_coef", "vf_coef", "max_grad_norm"}
+_FLOAT_FIELDS = {"gamma", "gae_lambda", "clip_range", "ent_coef", "vf_coef", "max_grad_norm", "shortfall_price_factor"}
 
 
 def ppo_config(data: Mapping[str, Any], where: str = "ppo config") -> PPOConfig:

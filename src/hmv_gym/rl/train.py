@@ -86,20 +86,23 @@ def training_cycles(cfg: PPOConfig, seed: int = 0) -> list[Any]:
     return [cycles_mod.speed_scaled(c, float(f)) for f in cfg.speed_scales for c in out]
 
 
-def shortfall_prices(cycles: list[Any], env_kwargs: dict[str, Any]) -> list[float]:
-    """Each cycle's price of a metre behind the trace (``shortfall_cost``): the passive car's fuel per metre on it."""
+def shortfall_prices(cycles: list[Any], env_kwargs: dict[str, Any], factor: float = 1.0) -> list[float]:
+    """Each cycle's price of a metre behind the trace (``shortfall_cost``), in grams of fuel per metre.
+
+    ``factor`` (``shortfall_price_factor``) times the passive car's fuel per metre on the cycle.
+    """
     from hmv_gym.evaluation import passive_drives
 
     drives = passive_drives([(env_kwargs.get("config"), c) for c in cycles], dt=env_kwargs.get("dt", 0.1),
                             episode=env_kwargs.get("episode_params"))  # fmt: skip
-    return [d["fuel_g"] / (1.0e3 * d["distance_km"]) if d["distance_km"] > 0.0 else 0.0 for d in drives]
+    return [factor * d["fuel_g"] / (1.0e3 * d["distance_km"]) if d["distance_km"] > 0.0 else 0.0 for d in drives]
 
 
 def make_envs(cfg: PPOConfig, seed: int) -> tuple[VecNormalize, VecNormalize, TimedVecEnv]:
     """The training env (normalised) and the evaluation env on the held-out cycle."""
     residual = Residual(**cfg.residual) if cfg.residual is not None else None
     cycles = training_cycles(cfg, seed)
-    price = shortfall_prices(cycles, cfg.env_kwargs) if cfg.shortfall_cost else None
+    price = shortfall_prices(cycles, cfg.env_kwargs, cfg.shortfall_price_factor) if cfg.shortfall_cost else None
     raw = TimedVecEnv(cfg.n_envs, cycles, residual=residual, shuffle=True, payload_kg=cfg.payload_kg,
                       oil_cost=cfg.oil_cost, shortfall_price_g_per_m=price, **cfg.env_kwargs)  # fmt: skip
     raw.seed(seed)
