@@ -42,7 +42,9 @@ a mistake would end or spoil the episode, from the observation alone:
   before it. Item 21's seed-1 agent (docs/agents.md) drove 0.68 km/h below the smoothed jam's trace on
   average while it moved, inside the band, and ended the 30 min trip 204 m short of its 3.29 km: it burnt
   5 % less fuel than passive and 1.5 % more per km. With ``make_up_kmh`` the agent's zero action drives back
-  to the trace's distance, so lagging is a departure the agent has to choose (item 22);
+  to the trace's distance, so lagging is a departure the agent has to choose. Tried and rejected (item 22):
+  the env's automatic brake closes any lead over the trace, so the raised target drives against the brakes,
+  and agents trained with it lagged as before and let the base push back (up to 13.6 % dearer than passive);
 * ``hold_at_rest``: while the car and the trace stand still, the passive driver's controls pass
   unchanged. Standing, the car is held by the brakes, so throttle with valve 17 open can only race
   the idling engine, and shutting valve 17 can only pull the engine down against the brakes; some
