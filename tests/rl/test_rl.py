@@ -617,3 +617,30 @@ def test_make_up_drives_the_residual_back_to_the_trace_distance_after_the_agent_
 
     lagging, made_up = shortfall_m(None), shortfall_m(1.0)
     assert lagging > 5.0 and made_up < 0.1 * lagging, (lagging, made_up)
+
+
+def test_the_crawl_guard_keeps_the_passive_throttle_behind_a_slow_trace() -> None:
+    from hmv_gym.envs import spec
+    from hmv_gym.envs.batch import DriveBatch
+    from hmv_gym.rl.residual import Residual
+
+    w_max = DriveBatch(1).params.engine.max_speed_rad_s
+    obs = np.zeros((4, spec.OBS_DIM), dtype=np.float32)
+    ref = np.array([5.0, 5.0, 20.0, 5.0])  # m/s; env 2 above the guard's 50 km/h
+    car = np.array([4.5, 5.02, 19.5, 4.5])  # env 1 just ahead of the trace
+    obs[:, spec.Obs.speed] = car / spec.SPEED_SCALE_M_S
+    obs[:, spec.Obs.ref_speed_now : spec.Obs.ref_speed_plus_10s + 1] = (ref / spec.SPEED_SCALE_M_S)[:, None]
+    obs[:, spec.Obs.engine_speed] = 1500.0 * np.pi / 30.0 / w_max
+    agent = np.array([[-1.0, 0.0], [-1.0, 0.0], [-1.0, 0.0], [1.0, 0.0]])  # lift, lift, lift, press
+    guarded = Residual(0.7, 0.5, crawl_guard_kmh=50.0).bind(DriveBatch(4))
+    free = Residual(0.7, 0.5).bind(DriveBatch(4))
+    for r in (guarded, free):
+        r.reset()
+    (u_pass, _) = Residual(0.7, 0.5).bind(DriveBatch(4)).combine(obs, np.zeros((4, 2)))
+    (u_g, _), (u_f, _) = guarded.combine(obs, agent), free.combine(obs, agent)
+    assert u_f[0] < u_pass[0] and u_g[0] == u_pass[0]  # behind a slow trace: no lift below passive
+    assert u_g[1] == u_f[1] < u_pass[1]  # ahead of the trace: the agent may lift
+    assert u_g[2] == u_f[2] < u_pass[2]  # a fast trace: the agent may lift
+    assert u_g[3] == u_f[3] > u_pass[3]  # pressing harder is always allowed
+    with pytest.raises(ValueError, match=r"residual.crawl_guard_kmh = 1.0: expected null or a number in \[5, 200\]"):
+        Residual(0.7, 0.5, crawl_guard_kmh=1.0)

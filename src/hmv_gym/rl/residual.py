@@ -45,6 +45,12 @@ a mistake would end or spoil the episode, from the observation alone:
   to the trace's distance, so lagging is a departure the agent has to choose. Tried and rejected (item 22):
   the env's automatic brake closes any lead over the trace, so the raised target drives against the brakes,
   and agents trained with it lagged as before and let the base push back (up to 13.6 % dearer than passive);
+* ``crawl_guard_kmh``: while the trace is slower than this and the car is slower than the trace, the
+  throttle is at least the passive driver's: the agent may press harder, never lift below it. Item 21's
+  agents lifted in slow traffic and lagged inside the band, and so drove fewer km for almost the fuel
+  passive burns; on the slow validation cycles they were up to 1.34 % dearer per km than passive, and
+  with this guard at 50 km/h (added to them after training, chosen on the validation cycles) every seed
+  is below passive on every validation cycle (docs/agents.md, item 24);
 * ``hold_at_rest``: while the car and the trace stand still, the passive driver's controls pass
   unchanged. Standing, the car is held by the brakes, so throttle with valve 17 open can only race
   the idling engine, and shutting valve 17 can only pull the engine down against the brakes; some
@@ -100,14 +106,14 @@ def _combine(
     passive: np.ndarray, agent: np.ndarray, obs: np.ndarray, throttle_scale: float, valve_scale: float,
     w_max: float, guard_rpm: float, lug_rpm: float, lug_held_rpm: float, held_braking: bool, dt: float,
     catch_up_m_s: float, hold_at_rest: bool, rest: np.ndarray, throttle: np.ndarray, valve: np.ndarray,
-    departure: np.ndarray,
+    departure: np.ndarray, crawl_m_s: float,
 ) -> None:  # fmt: skip
     """:meth:`Residual.combine` for a batch, in one compiled call: writes ``throttle``, ``valve`` and ``departure``.
 
     ``passive``: the passive driver's actions (n, 2); ``agent``: the agent's, clipped to the box;
     ``guard_rpm`` = ``lug_rpm`` = ``lug_held_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the guards off;
     ``held_braking``: the held-carrier guard only while the car is faster than the trace ``dt`` ahead;
-    ``rest``: :func:`at_rest` of ``obs``.
+    ``rest``: :func:`at_rest` of ``obs``; ``crawl_m_s`` = -inf switches the crawl guard off.
     """
     for i in range(passive.shape[0]):
         u = action_to_control(passive[i, 0])[0]
@@ -128,6 +134,8 @@ def _combine(
             valve[i] = max(valve[i], v)
         if rpm < guard_rpm:
             valve[i] = 1.0
+        if obs[i, Obs.ref_speed_now] * SPEED_SCALE_M_S < crawl_m_s and obs[i, Obs.speed] < obs[i, Obs.ref_speed_now]:
+            throttle[i] = max(throttle[i], u)
         if obs[i, Obs.ref_speed_now] * SPEED_SCALE_M_S - obs[i, Obs.speed] * SPEED_SCALE_M_S > catch_up_m_s:
             throttle[i] = 1.0
 
@@ -147,6 +155,7 @@ class Residual:
     hold_at_rest: bool = False
     fresh_integral_at_rest: bool = True
     make_up_kmh: float | None = None
+    crawl_guard_kmh: float | None = None
     make_up_s: float = 10.0
 
     def __post_init__(self) -> None:
@@ -157,7 +166,7 @@ class Residual:
                 raise ValueError(f"residual.{name} = {value!r}: expected a number in (0, 1]")
         for name, lo, hi in (("stall_guard_rpm", 100.0, 2000.0), ("lug_guard_rpm", 100.0, 3000.0),
                              ("lug_guard_held_rpm", 100.0, 3000.0), ("catch_up_kmh", 0.5, 20.0),
-                             ("make_up_kmh", 0.1, 2.0)):  # fmt: skip
+                             ("make_up_kmh", 0.1, 2.0), ("crawl_guard_kmh", 5.0, 200.0)):  # fmt: skip
             value = getattr(self, name)
             if value is not None and (
                 isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi
@@ -230,7 +239,8 @@ class Residual:
         lug = -math.inf if self.lug_guard_rpm is None else float(self.lug_guard_rpm)
         lug_held = -math.inf if self.lug_guard_held_rpm is None else float(self.lug_guard_held_rpm)
         catch_up = math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S
+        crawl = -math.inf if self.crawl_guard_kmh is None else self.crawl_guard_kmh * KMH_TO_M_S
         _combine(passive, a, o, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard, lug,
                  lug_held, self.held_guard_braking, self._dt, catch_up, self.hold_at_rest, rest, throttle, valve,
-                 self.departure)  # fmt: skip
+                 self.departure, crawl)  # fmt: skip
         return throttle, valve
