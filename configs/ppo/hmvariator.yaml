@@ -2,7 +2,9 @@
 # Train: python agents/train_ppo.py --config configs/ppo/hmvariator.yaml --run runs/ppo --seed 0
 # Numbers: 2e6, 2.0e6 and 2000000 all read as numbers. Unknown keys are an error.
 # The committed agents (agents/pretrained/ppo_hmvariator_seed0-2) were trained with this file when it was
-# configs/ppo/experiments/crawl_third.yaml (their run.yaml holds the command and the resolved config).
+# configs/ppo/experiments/shortfall_cost.yaml (their run.yaml holds the command and the resolved config), and
+# are evaluated with the crawl guard at 50 km/h added after training (their evaluation.yaml; docs/agents.md,
+# item 24; trained with the guard, experiments/crawl_guard.yaml, item 25, came within 0.04 % of it).
 # Over the previous default (now experiments/guarded.yaml) it adds, each for a reason in docs/agents.md:
 # a training cost on departures from the passive driver (residual.departure_cost_g_per_s; the env's reward
 # and every evaluation unchanged); a payload of 0 to 300 kg drawn for every training episode (payload_kg),
@@ -14,7 +16,8 @@
 # (experiments/mid_lug.yaml, the previous default); and, over that, a throttle residual of +-0.7, the lug guard
 # also on the held carrier's speed K w8 (experiments/wide_held.yaml) and the catch-up guard at 1.5 km/h behind
 # the trace, inside the 2 km/h band (experiments/wide_catch.yaml; docs/agents.md items 10 to 12); and, under
-# 0.3.0's rules, a third of the training in slow traffic (speed_scales; experiments/crawl_third.yaml, item 20).
+# 0.3.0's rules, a third of the training in slow traffic (speed_scales; experiments/crawl_third.yaml, item 20);
+# and the distance the car ends behind the trace charged in training (shortfall_cost; item 21).
 HMVariator-v0:
   policy: MlpPolicy
   n_envs: 64
@@ -89,4 +92,8 @@ HMVariator-v0:
   selection:
     from_step: 1.0e7
   oil_cost: [105.0, 0.1]  # without it one seed of three ran its oil to 120.2 C on US06 (invalid)
+  # The training reward pays for each metre the car falls behind the trace at the training piece's passive fuel per
+  # metre (the env's reward unchanged): without it every seed ended slow trips short inside the band, burning less
+  # than passive and more per km (item 20); with it the worst seed's worst validation change +1.84 -> +1.34 %
+  shortfall_cost: true
   torch_threads: 1

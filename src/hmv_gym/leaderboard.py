@@ -61,13 +61,14 @@ PROTOCOL = {
 """The parts of the evaluation protocol that shape each episode's numbers (hashed into every row)."""
 ROOT = Path(__file__).resolve().parents[2]
 PPO_RUNS = tuple(f"agents/pretrained/ppo_hmvariator_seed{s}" for s in (0, 1, 2))
-"""configs/ppo/hmvariator.yaml trained with seeds 0, 1, 2 (as experiments/crawl_third.yaml): the ``ppo`` row."""
-PPO_AGENT = PPO_RUNS[2]
+"""configs/ppo/hmvariator.yaml trained with seeds 0, 1, 2 (as experiments/shortfall_cost.yaml), each evaluated with
+the crawl guard its ``evaluation.yaml`` adds (docs/agents.md, items 21 and 24): the ``ppo`` row."""
+PPO_AGENT = PPO_RUNS[1]
 """The committed ``ppo`` agent (``hmv-gym evaluate --agent ppo``): of the three seeds, the one with the least worst
 fuel change against passive on the validation cycles (``hmv_gym.rl.select.VALIDATION_CYCLES``, which neither
-training nor the protocol uses) among those valid on all of them: seed 2, +1.35 % (seed 0 +1.84 %, seed 1
-+1.69 %; every seed's worst is a slow-traffic cycle, ``markov_509*0.3``); no protocol cycle took part in the
-choice (docs/agents.md, item 20)."""
+training nor the protocol uses) among those valid on all of them: seed 1, -0.49 % (seed 0 -0.17 %, seed 2
+-0.37 %; every seed's worst is the slow-traffic cycle ``markov_509*0.3``); no protocol cycle took part in the
+choice (docs/agents.md, item 24)."""
 DEFAULT_AGENTS: dict[str, str | tuple[str, ...]] = {
     "passive": "passive",
     "random": "random",

@@ -26,6 +26,16 @@ def test_the_pretrained_agents_are_committed_with_their_config(run: str) -> None
     assert [yaml.safe_load((ROOT / r / "run.yaml").read_text())["seed"] for r in PPO_RUNS] == [0, 1, 2]
 
 
+@pytest.mark.parametrize("run", PPO_RUNS)
+def test_the_pretrained_agents_are_evaluated_with_the_crawl_guard_their_evaluation_yaml_adds(run: str) -> None:
+    from hmv_gym.rl.policy import PPOPolicy
+
+    policy = PPOPolicy(ROOT / run)
+    assert policy.record["config"]["residual"].get("crawl_guard_kmh") is None  # not trained with it
+    assert policy.residual is not None and policy.residual.crawl_guard_kmh == 50.0
+    assert policy.label == "PPO, residual over the passive driver (+ crawl_guard_kmh after training)"
+
+
 @pytest.mark.parametrize("cycle", ["hwfet", "nedc"])
 def test_the_leaderboard_rows_of_the_pretrained_agent_reproduce(cycle: str) -> None:
     board = json.loads((ROOT / "leaderboard.json").read_text())

@@ -473,7 +473,7 @@ def test_a_row_over_training_seeds_reports_mean_std_worst_and_each_seed(
     for run in (smoke_run, second_run):
         (sweep / run.name).symlink_to(run)
     assert _agent(f"tiny={sweep}", whole_row=True).source == (str(sweep / "ppo"), str(sweep / "ppo4"))
-    assert _agent("ppo").source == "agents/pretrained/ppo_hmvariator_seed2"  # evaluate: the committed agent
+    assert _agent("ppo").source == "agents/pretrained/ppo_hmvariator_seed1"  # evaluate: the committed agent
 
 
 def _sweep_module():
@@ -644,3 +644,26 @@ def test_the_crawl_guard_keeps_the_passive_throttle_behind_a_slow_trace() -> Non
     assert u_g[3] == u_f[3] > u_pass[3]  # pressing harder is always allowed
     with pytest.raises(ValueError, match=r"residual.crawl_guard_kmh = 1.0: expected null or a number in \[5, 200\]"):
         Residual(0.7, 0.5, crawl_guard_kmh=1.0)
+
+
+def test_evaluation_yaml_adds_residual_guards_to_a_trained_run_and_rejects_what_it_cannot(tmp_path: Path) -> None:
+    import shutil
+
+    from hmv_gym.rl.policy import PPOPolicy
+
+    run = tmp_path / "run"
+    shutil.copytree(Path(__file__).resolve().parents[2] / "agents/pretrained/ppo_hmvariator_seed0", run)
+    (run / "evaluation.yaml").unlink()
+    plain = PPOPolicy(run)
+    assert plain.residual is not None and plain.residual.crawl_guard_kmh is None
+    assert plain.label == "PPO, residual over the passive driver"
+    (run / "evaluation.yaml").write_text("residual: {crawl_guard_kmh: 30.0}\nnote: a test\n")
+    assert PPOPolicy(run).residual.crawl_guard_kmh == 30.0  # type: ignore[union-attr]
+    for text, message in (
+        ("residual: {crawl: 30}\n", r"residual has unknown key\(s\) \['crawl'\]"),
+        ("guards: {crawl_guard_kmh: 30}\n", r"expected \{residual: \{guard: value, \.\.\.\}, note: text\}"),
+        ("residual: {crawl_guard_kmh: 500.0}\n", r"residual.crawl_guard_kmh = 500.0: expected null or a number"),
+    ):
+        (run / "evaluation.yaml").write_text(text)
+        with pytest.raises(ValueError, match=message):
+            PPOPolicy(run)

@@ -3,9 +3,9 @@ package_version: 0.3.0
 results_hash: 5469e4df663eebe8
 algorithm: PPO (stable-baselines3)
 seed: 0
-command: python agents/train_ppo.py --config configs/ppo/experiments/crawl_third.yaml
-  --run /work/runs/crawl_third_seed0 --seed 0
-commit: 6fddedaabd4231b1b58cf80bda8d3cb672867cf5
+command: python agents/train_ppo.py --config configs/ppo/experiments/shortfall_cost.yaml
+  --run /work/runs/shortfall_seed0 --seed 0
+commit: 8144632b04bf7fb4d2f25a4784bf5ac40e88e8c3
 status: complete
 timesteps_done: 20004864
 config:
@@ -69,6 +69,7 @@ config:
   oil_cost:
   - 105.0
   - 0.1
+  shortfall_cost: true
   torch_threads: 1
 environment:
   dt: 0.1
@@ -2895,9 +2896,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1300.688019990921
-env_time_s: 137.51164165542832
-env_share_of_wall_time: 0.10572223280444158
+wall_time_s: 995.7186062335968
+env_time_s: 104.65726695587
+env_share_of_wall_time: 0.1051072725774869
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2926,601 +2927,601 @@ selection:
   candidates:
   - step: 10000000
     valid: true
-    worst_change: 0.030767384840973966
-    mean_change: -0.01969241001324171
+    worst_change: 0.02401060671526345
+    mean_change: -0.024001338888434625
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.774311667041355
+        fuel_l_per_100km: 11.727565529926816
         valid: true
         reason: ''
-        change: -0.016638587299181995
+        change: -0.020542709147759686
       markov_501:
-        fuel_l_per_100km: 11.171086661149717
+        fuel_l_per_100km: 11.140224817950946
         valid: true
         reason: ''
-        change: -0.01796579992203473
+        change: -0.020678820276987087
       markov_502:
-        fuel_l_per_100km: 11.077018001744403
+        fuel_l_per_100km: 11.067166625118528
         valid: true
         reason: ''
-        change: -0.01421891437798517
+        change: -0.015095621515555657
       markov_503:
-        fuel_l_per_100km: 10.916045296506423
+        fuel_l_per_100km: 10.849168615648315
         valid: true
         reason: ''
-        change: -0.014140509038206517
+        change: -0.020180334703742142
       markov_504:
-        fuel_l_per_100km: 10.493465710395443
+        fuel_l_per_100km: 10.467879472453252
         valid: true
         reason: ''
-        change: -0.015176248858089436
+        change: -0.01757754653449728
       markov_507/2:
-        fuel_l_per_100km: 14.446675711076967
+        fuel_l_per_100km: 14.403690622283131
         valid: true
         reason: ''
-        change: -0.09939084594038239
+        change: -0.10207054646318925
       markov_508/2:
-        fuel_l_per_100km: 12.854438856172589
+        fuel_l_per_100km: 12.76451184415486
         valid: true
         reason: ''
-        change: -0.04510250739501609
+        change: -0.051782773974832885
       markov_509*0.3:
-        fuel_l_per_100km: 12.295995798555353
+        fuel_l_per_100km: 12.21539437803376
         valid: true
         reason: ''
-        change: 0.030767384840973966
+        change: 0.02401060671526345
       markov_510*0.3:
-        fuel_l_per_100km: 9.317979384524984
+        fuel_l_per_100km: 9.256186337730778
         valid: true
         reason: ''
-        change: 0.014634337870746972
+        change: 0.00790569590538892
   - step: 11000000
     valid: true
-    worst_change: 0.02929628055269995
-    mean_change: -0.022252385548510428
+    worst_change: 0.022978142857974282
+    mean_change: -0.02614407937960385
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.75370310433367
+        fuel_l_per_100km: 11.702449326272188
         valid: true
         reason: ''
-        change: -0.018359763526807238
+        change: -0.02264035240758877
       markov_501:
-        fuel_l_per_100km: 11.157340730051525
+        fuel_l_per_100km: 11.123716799413339
         valid: true
         reason: ''
-        change: -0.01917418500217971
+        change: -0.022130016500880978
       markov_502:
-        fuel_l_per_100km: 11.061055603693514
+        fuel_l_per_100km: 11.03619712491363
         valid: true
         reason: ''
-        change: -0.015639461864434767
+        change: -0.017851701493790673
       markov_503:
-        fuel_l_per_100km: 10.871886666853001
+        fuel_l_per_100km: 10.80982485849179
         valid: true
         reason: ''
-        change: -0.018128602067247535
+        change: -0.023733582729862923
       markov_504:
-        fuel_l_per_100km: 10.472867441817025
+        fuel_l_per_100km: 10.44674134572312
         valid: true
         reason: ''
-        change: -0.017109419908367896
+        change: -0.019561383889381667
       markov_507/2:
-        fuel_l_per_100km: 14.413864592928352
+        fuel_l_per_100km: 14.39009497998965
         valid: true
         reason: ''
-        change: -0.10143629874561955
+        change: -0.1029181019942822
       markov_508/2:
-        fuel_l_per_100km: 12.77878657642428
+        fuel_l_per_100km: 12.7303741772547
         valid: true
         reason: ''
-        change: -0.05072236937808683
+        change: -0.05431870517269255
       markov_509*0.3:
-        fuel_l_per_100km: 12.278447035940356
+        fuel_l_per_100km: 12.203078145062006
         valid: true
         reason: ''
-        change: 0.02929628055269995
+        change: 0.022978142857974282
       markov_510*0.3:
-        fuel_l_per_100km: 9.284624719884578
+        fuel_l_per_100km: 9.228390302320383
         valid: true
         reason: ''
-        change: 0.011002350003449735
+        change: 0.004878986914070849
   - step: 12000000
     valid: true
-    worst_change: 0.02735272613466
-    mean_change: -0.023209165796559787
+    worst_change: 0.020698918947246847
+    mean_change: -0.028069878051647797
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.753243761212923
+        fuel_l_per_100km: 11.67729456921403
         valid: true
         reason: ''
-        change: -0.018398126729082254
+        change: -0.02474121555240405
       markov_501:
-        fuel_l_per_100km: 11.150172306686821
+        fuel_l_per_100km: 11.10920602955343
         valid: true
         reason: ''
-        change: -0.01980435081489862
+        change: -0.023405637459175788
       markov_502:
-        fuel_l_per_100km: 11.072312925126232
+        fuel_l_per_100km: 11.031963685044442
         valid: true
         reason: ''
-        change: -0.014637634970103397
+        change: -0.0182284495454329
       markov_503:
-        fuel_l_per_100km: 10.816908021447816
+        fuel_l_per_100km: 10.776921099120138
         valid: true
         reason: ''
-        change: -0.023093881882481737
+        change: -0.026705216007644195
       markov_504:
-        fuel_l_per_100km: 10.458161236056835
+        fuel_l_per_100km: 10.411146960579158
         valid: true
         reason: ''
-        change: -0.018489614128421206
+        change: -0.022901957620169222
       markov_507/2:
-        fuel_l_per_100km: 14.438180675846867
+        fuel_l_per_100km: 14.374870892443756
         valid: true
         reason: ''
-        change: -0.09992042843017412
+        change: -0.10386717518456112
       markov_508/2:
-        fuel_l_per_100km: 12.74280580780027
+        fuel_l_per_100km: 12.705850262127386
         valid: true
         reason: ''
-        change: -0.05339521617641818
+        change: -0.05614047470506567
       markov_509*0.3:
-        fuel_l_per_100km: 12.25526242871477
+        fuel_l_per_100km: 12.175889345685516
         valid: true
         reason: ''
-        change: 0.02735272613466
+        change: 0.020698918947246847
       markov_510*0.3:
-        fuel_l_per_100km: 9.289231984469563
+        fuel_l_per_100km: 9.208033215286761
         valid: true
         reason: ''
-        change: 0.011504034827881426
+        change: 0.002662304662375936
   - step: 13000000
     valid: true
-    worst_change: 0.02519388056673111
-    mean_change: -0.02474732293962741
+    worst_change: 0.01821836699482149
+    mean_change: -0.030716694239698732
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.715987180036148
+        fuel_l_per_100km: 11.642144388642096
         valid: true
         reason: ''
-        change: -0.021509704317176026
+        change: -0.027676871767506772
       markov_501:
-        fuel_l_per_100km: 11.125657147173213
+        fuel_l_per_100km: 11.069228751671883
         valid: true
         reason: ''
-        change: -0.021959443313326443
+        change: -0.02691998259824213
       markov_502:
-        fuel_l_per_100km: 11.051387810934045
+        fuel_l_per_100km: 10.992859223027555
         valid: true
         reason: ''
-        change: -0.016499831256314157
+        change: -0.021708487134394217
       markov_503:
-        fuel_l_per_100km: 10.799871378417315
+        fuel_l_per_100km: 10.738550969711909
         valid: true
         reason: ''
-        change: -0.02463251018325674
+        change: -0.030170532907587866
       markov_504:
-        fuel_l_per_100km: 10.434629795812587
+        fuel_l_per_100km: 10.37615484305117
         valid: true
         reason: ''
-        change: -0.020698066692206085
+        change: -0.026186007846794812
       markov_507/2:
-        fuel_l_per_100km: 14.454065114120937
+        fuel_l_per_100km: 14.352730529418675
         valid: true
         reason: ''
-        change: -0.09893018882053495
+        change: -0.10524741061126908
       markov_508/2:
-        fuel_l_per_100km: 12.738604916625771
+        fuel_l_per_100km: 12.681526811659907
         valid: true
         reason: ''
-        change: -0.053707281175452315
+        change: -0.05794735263437678
       markov_509*0.3:
-        fuel_l_per_100km: 12.22950961928039
+        fuel_l_per_100km: 12.146298909634003
         valid: true
         reason: ''
-        change: 0.02519388056673111
+        change: 0.01821836699482149
       markov_510*0.3:
-        fuel_l_per_100km: 9.275577868078658
+        fuel_l_per_100km: 9.194494093698639
         valid: true
         reason: ''
-        change: 0.010017238734888911
+        change: 0.0011880303480615861
   - step: 14000000
     valid: true
-    worst_change: 0.023588821117636716
-    mean_change: -0.02611837656768354
+    worst_change: 0.016670097225329306
+    mean_change: -0.032915522478795624
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.687825715448906
+        fuel_l_per_100km: 11.602754637590976
         valid: true
         reason: ''
-        change: -0.023861680244376293
+        change: -0.030966606431825805
       markov_501:
-        fuel_l_per_100km: 11.09978469434134
+        fuel_l_per_100km: 11.035076944972495
         valid: true
         reason: ''
-        change: -0.024233853519914916
+        change: -0.029922218924085753
       markov_502:
-        fuel_l_per_100km: 11.037460020682612
+        fuel_l_per_100km: 10.960247686505438
         valid: true
         reason: ''
-        change: -0.017739312152003972
+        change: -0.024610697446908913
       markov_503:
-        fuel_l_per_100km: 10.776783281072502
+        fuel_l_per_100km: 10.710450827225722
         valid: true
         reason: ''
-        change: -0.026717662752467786
+        change: -0.032708337709135615
       markov_504:
-        fuel_l_per_100km: 10.424021694627182
+        fuel_l_per_100km: 10.344250622019699
         valid: true
         reason: ''
-        change: -0.02169364911370808
+        change: -0.029180255457700643
       markov_507/2:
-        fuel_l_per_100km: 14.447276185534768
+        fuel_l_per_100km: 14.354781442190733
         valid: true
         reason: ''
-        change: -0.09935341222176841
+        change: -0.10511955622776714
       markov_508/2:
-        fuel_l_per_100km: 12.74675932921411
+        fuel_l_per_100km: 12.675137952622288
         valid: true
         reason: ''
-        change: -0.05310152714593808
+        change: -0.058421951762653745
       markov_509*0.3:
-        fuel_l_per_100km: 12.21036290923432
+        fuel_l_per_100km: 12.127829642114794
         valid: true
         reason: ''
-        change: 0.023588821117636716
+        change: 0.016670097225329306
       markov_510*0.3:
-        fuel_l_per_100km: 9.257482977264745
+        fuel_l_per_100km: 9.165398609375199
         valid: true
         reason: ''
-        change: 0.008046886923388952
+        change: -0.001980175574412324
   - step: 15000000
     valid: true
-    worst_change: 0.019470894072376455
-    mean_change: -0.02836300986192222
+    worst_change: 0.013578579792531631
+    mean_change: -0.034982457046821236
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.650728391145272
+        fuel_l_per_100km: 11.556843403351852
         valid: true
         reason: ''
-        change: -0.026959957091995057
+        change: -0.03480099925553537
       markov_501:
-        fuel_l_per_100km: 11.071288801916147
+        fuel_l_per_100km: 11.004820936180238
         valid: true
         reason: ''
-        change: -0.026738886537034268
+        change: -0.03258198124561429
       markov_502:
-        fuel_l_per_100km: 11.007304488550806
+        fuel_l_per_100km: 10.93325895302735
         valid: true
         reason: ''
-        change: -0.02042295437391961
+        change: -0.027012515606218868
       markov_503:
-        fuel_l_per_100km: 10.765804868112689
+        fuel_l_per_100km: 10.692777103491016
         valid: true
         reason: ''
-        change: -0.027709154846733197
+        change: -0.034304502603217935
       markov_504:
-        fuel_l_per_100km: 10.408976179798305
+        fuel_l_per_100km: 10.32177584655861
         valid: true
         reason: ''
-        change: -0.02310568787769407
+        change: -0.031289538823799035
       markov_507/2:
-        fuel_l_per_100km: 14.416327714333278
+        fuel_l_per_100km: 14.345615170102908
         valid: true
         reason: ''
-        change: -0.10128274717921071
+        change: -0.10569098378079
       markov_508/2:
-        fuel_l_per_100km: 12.730935961707532
+        fuel_l_per_100km: 12.679675029278709
         valid: true
         reason: ''
-        change: -0.054276972774149446
+        change: -0.058084913081195344
       markov_509*0.3:
-        fuel_l_per_100km: 12.161240270710897
+        fuel_l_per_100km: 12.090951015643014
         valid: true
         reason: ''
-        change: 0.019470894072376455
+        change: 0.013578579792531631
       markov_510*0.3:
-        fuel_l_per_100km: 9.236466262610666
+        fuel_l_per_100km: 9.140831758460443
         valid: true
         reason: ''
-        change: 0.005758377851059926
+        change: -0.0046552588175519105
   - step: 16000000
     valid: true
-    worst_change: 0.020182232180588233
-    mean_change: -0.029281632824061005
+    worst_change: 0.013651508318760497
+    mean_change: -0.03844763617503084
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.644344316741813
+        fuel_l_per_100km: 11.533569129280352
         valid: true
         reason: ''
-        change: -0.027493139209277095
+        change: -0.036744809108522625
       markov_501:
-        fuel_l_per_100km: 11.060168401866562
+        fuel_l_per_100km: 10.929517239989913
         valid: true
         reason: ''
-        change: -0.027716464949814834
+        change: -0.039201821131769954
       markov_502:
-        fuel_l_per_100km: 10.967657412528668
+        fuel_l_per_100km: 10.846220923796535
         valid: true
         reason: ''
-        change: -0.02395128100809918
+        change: -0.03475832254921041
       markov_503:
-        fuel_l_per_100km: 10.737925790785681
+        fuel_l_per_100km: 10.639357111904083
         valid: true
         reason: ''
-        change: -0.03022699461704681
+        change: -0.039129015902913844
       markov_504:
-        fuel_l_per_100km: 10.381319364561218
+        fuel_l_per_100km: 10.27001821862726
         valid: true
         reason: ''
-        change: -0.02570131159993516
+        change: -0.03614705136506213
       markov_507/2:
-        fuel_l_per_100km: 14.437719103664465
+        fuel_l_per_100km: 14.32433125133541
         valid: true
         reason: ''
-        change: -0.0999492029483432
+        change: -0.10701782827149686
       markov_508/2:
-        fuel_l_per_100km: 12.728903733470554
+        fuel_l_per_100km: 12.631756274106115
         valid: true
         reason: ''
-        change: -0.05442793771860199
+        change: -0.06164457832018699
       markov_509*0.3:
-        fuel_l_per_100km: 12.169725803449472
+        fuel_l_per_100km: 12.091820978027636
         valid: true
         reason: ''
-        change: 0.020182232180588233
+        change: 0.013651508318760497
       markov_510*0.3:
-        fuel_l_per_100km: 9.236383854667361
+        fuel_l_per_100km: 9.137327776535825
         valid: true
         reason: ''
-        change: 0.0057494044539809774
+        change: -0.005036807244875208
   - step: 17000000
     valid: true
-    worst_change: 0.019126536519374904
-    mean_change: -0.03024454532421393
+    worst_change: 0.013300864784636657
+    mean_change: -0.04016843210744235
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.631396900494055
+        fuel_l_per_100km: 11.4996197370486
         valid: true
         reason: ''
-        change: -0.028574475417478706
+        change: -0.039580178448948566
       markov_501:
-        fuel_l_per_100km: 11.03922734484547
+        fuel_l_per_100km: 10.90573272195312
         valid: true
         reason: ''
-        change: -0.029557363226256905
+        change: -0.04129268398629704
       markov_502:
-        fuel_l_per_100km: 10.95415272496214
+        fuel_l_per_100km: 10.828181746706019
         valid: true
         reason: ''
-        change: -0.025153108572902427
+        change: -0.03636368958691105
       markov_503:
-        fuel_l_per_100km: 10.724590253603479
+        fuel_l_per_100km: 10.61510346982777
         valid: true
         reason: ''
-        change: -0.03143136538879099
+        change: -0.0413194321738114
       markov_504:
-        fuel_l_per_100km: 10.375608521105978
+        fuel_l_per_100km: 10.242167556332356
         valid: true
         reason: ''
-        change: -0.026237280785807005
+        change: -0.038760867855250125
       markov_507/2:
-        fuel_l_per_100km: 14.425454362953875
+        fuel_l_per_100km: 14.304038070667907
         valid: true
         reason: ''
-        change: -0.10071378976243328
+        change: -0.10828290991655132
       markov_508/2:
-        fuel_l_per_100km: 12.716056022039874
+        fuel_l_per_100km: 12.595008809657484
         valid: true
         reason: ''
-        change: -0.05538233546152471
+        change: -0.06437437944602442
       markov_509*0.3:
-        fuel_l_per_100km: 12.157132438927336
+        fuel_l_per_100km: 12.087638160948064
         valid: true
         reason: ''
-        change: 0.019126536519374904
+        change: 0.013300864784636657
       markov_510*0.3:
-        fuel_l_per_100km: 9.236134701505634
+        fuel_l_per_100km: 9.13911118172225
         valid: true
         reason: ''
-        change: 0.005722274177893727
+        change: -0.004842612337823904
   - step: 18000000
     valid: true
-    worst_change: 0.018424714455933966
-    mean_change: -0.031170218610408067
+    worst_change: 0.012437858404853896
+    mean_change: -0.03996633255505022
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.612673896751001
+        fuel_l_per_100km: 11.500952702992864
         valid: true
         reason: ''
-        change: -0.030138174420139552
+        change: -0.03946885242742815
       markov_501:
-        fuel_l_per_100km: 11.01723058495011
+        fuel_l_per_100km: 10.916174237759895
         valid: true
         reason: ''
-        change: -0.03149106682765068
+        change: -0.040374785313237016
       markov_502:
-        fuel_l_per_100km: 10.943184192924631
+        fuel_l_per_100km: 10.82316849372503
         valid: true
         reason: ''
-        change: -0.026129235127712813
+        change: -0.03680983582999908
       markov_503:
-        fuel_l_per_100km: 10.719774087769295
+        fuel_l_per_100km: 10.613245418930536
         valid: true
         reason: ''
-        change: -0.03186632719672666
+        change: -0.041487238101871715
       markov_504:
-        fuel_l_per_100km: 10.361972751214346
+        fuel_l_per_100km: 10.24279228709703
         valid: true
         reason: ''
-        change: -0.02751701337606849
+        change: -0.03870223615890689
       markov_507/2:
-        fuel_l_per_100km: 14.411893256199285
+        fuel_l_per_100km: 14.326248917609288
         valid: true
         reason: ''
-        change: -0.10155919233992727
+        change: -0.10689828050596062
       markov_508/2:
-        fuel_l_per_100km: 12.714998057432314
+        fuel_l_per_100km: 12.608282451423888
         valid: true
         reason: ''
-        change: -0.05546092681524517
+        change: -0.06338834128579862
       markov_509*0.3:
-        fuel_l_per_100km: 12.148760422825239
+        fuel_l_per_100km: 12.077343381567193
         valid: true
         reason: ''
-        change: 0.018424714455933966
+        change: 0.012437858404853896
       markov_510*0.3:
-        fuel_l_per_100km: 9.231386604831314
+        fuel_l_per_100km: 9.137617293308338
         valid: true
         reason: ''
-        change: 0.005205254153864081
+        change: -0.005005281777103798
   - step: 19000000
     valid: true
-    worst_change: 0.018447352815130325
-    mean_change: -0.030810531511349937
+    worst_change: 0.014312095473067332
+    mean_change: -0.04091957769813573
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.628486032971477
+        fuel_l_per_100km: 11.497977927368055
         valid: true
         reason: ''
-        change: -0.028817583879368613
+        change: -0.039717298336081064
       markov_501:
-        fuel_l_per_100km: 11.020032396410281
+        fuel_l_per_100km: 10.88961393636769
         valid: true
         reason: ''
-        change: -0.031244763602233272
+        change: -0.0427096632998375
       markov_502:
-        fuel_l_per_100km: 10.948228791480929
+        fuel_l_per_100km: 10.77642791883525
         valid: true
         reason: ''
-        change: -0.025680299336458212
+        change: -0.040969436784894064
       markov_503:
-        fuel_l_per_100km: 10.72023046739442
+        fuel_l_per_100km: 10.603820458716104
         valid: true
         reason: ''
-        change: -0.03182511023832357
+        change: -0.042338433404469855
       markov_504:
-        fuel_l_per_100km: 10.368948698599231
+        fuel_l_per_100km: 10.242068701075944
         valid: true
         reason: ''
-        change: -0.02686231274036288
+        change: -0.038770145534057776
       markov_507/2:
-        fuel_l_per_100km: 14.428154810818544
+        fuel_l_per_100km: 14.307182195282065
         valid: true
         reason: ''
-        change: -0.10054544320883019
+        change: -0.10808690445026659
       markov_508/2:
-        fuel_l_per_100km: 12.71853411923621
+        fuel_l_per_100km: 12.596774802089195
         valid: true
         reason: ''
-        change: -0.05519824895057779
+        change: -0.06424319194232486
       markov_509*0.3:
-        fuel_l_per_100km: 12.149030475189777
+        fuel_l_per_100km: 12.099701104032196
         valid: true
         reason: ''
-        change: 0.018447352815130325
+        change: 0.014312095473067332
       markov_510*0.3:
-        fuel_l_per_100km: 9.224281921679276
+        fuel_l_per_100km: 9.130748530799226
         valid: true
         reason: ''
-        change: 0.004431625538874773
+        change: -0.005753221004357156
   - step: 20000000
     valid: true
-    worst_change: 0.021090853434807322
-    mean_change: -0.029765586404268504
+    worst_change: 0.013900265384808153
+    mean_change: -0.040135650778112666
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.646864573048061
+        fuel_l_per_100km: 11.49813568858558
         valid: true
         reason: ''
-        change: -0.027282653630861797
+        change: -0.039704122509066964
       markov_501:
-        fuel_l_per_100km: 11.029235347027708
+        fuel_l_per_100km: 10.909778470450364
         valid: true
         reason: ''
-        change: -0.030435745417872306
+        change: -0.04093702804075461
       markov_502:
-        fuel_l_per_100km: 10.957661102382708
+        fuel_l_per_100km: 10.800368759266052
         valid: true
         reason: ''
-        change: -0.02484088626705494
+        change: -0.03883886087837629
       markov_503:
-        fuel_l_per_100km: 10.732383306595699
+        fuel_l_per_100km: 10.61121534236081
         valid: true
         reason: ''
-        change: -0.03072755232762614
+        change: -0.04167058016388059
       markov_504:
-        fuel_l_per_100km: 10.375831990082169
+        fuel_l_per_100km: 10.247223105696545
         valid: true
         reason: ''
-        change: -0.026216307966962393
+        change: -0.03828639876883655
       markov_507/2:
-        fuel_l_per_100km: 14.432925962030115
+        fuel_l_per_100km: 14.31668268975664
         valid: true
         reason: ''
-        change: -0.10024800852264493
+        change: -0.10749464139522102
       markov_508/2:
-        fuel_l_per_100km: 12.716649649011387
+        fuel_l_per_100km: 12.614650337641258
         valid: true
         reason: ''
-        change: -0.055338237627851505
+        change: -0.06291530013245095
       markov_509*0.3:
-        fuel_l_per_100km: 12.180564721413567
+        fuel_l_per_100km: 12.094788394230328
         valid: true
         reason: ''
-        change: 0.021090853434807322
+        change: 0.013900265384808153
       markov_510*0.3:
-        fuel_l_per_100km: 9.239679440931821
+        fuel_l_per_100km: 9.135147747546268
         valid: true
         reason: ''
-        change: 0.0061082606876501355
+        change: -0.005274190499235165
   - step: final
     valid: true
-    worst_change: 0.020982705334570806
-    mean_change: -0.029783394185411784
+    worst_change: 0.013901336114803708
+    mean_change: -0.04033607208959406
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.646946537943522
+        fuel_l_per_100km: 11.492887208454947
         valid: true
         reason: ''
-        change: -0.027275808125351797
+        change: -0.04014246259906462
       markov_501:
-        fuel_l_per_100km: 11.029457074338351
+        fuel_l_per_100km: 10.903401301932684
         valid: true
         reason: ''
-        change: -0.030416253688128503
+        change: -0.041497635775166186
       markov_502:
-        fuel_l_per_100km: 10.958693550062414
+        fuel_l_per_100km: 10.80132978467005
         valid: true
         reason: ''
-        change: -0.024749005275763958
+        change: -0.038753335995604155
       markov_503:
-        fuel_l_per_100km: 10.731007758381722
+        fuel_l_per_100km: 10.611491895907639
         valid: true
         reason: ''
-        change: -0.030851782048664234
+        change: -0.04164560381654103
       markov_504:
-        fuel_l_per_100km: 10.375049401884105
+        fuel_l_per_100km: 10.240481823512335
         valid: true
         reason: ''
-        change: -0.026289754763863082
+        change: -0.038919075807232306
       markov_507/2:
-        fuel_l_per_100km: 14.430201091786136
+        fuel_l_per_100km: 14.318450402282568
         valid: true
         reason: ''
-        change: -0.1004178775731055
+        change: -0.10738444178152196
       markov_508/2:
-        fuel_l_per_100km: 12.71785762306445
+        fuel_l_per_100km: 12.609295072721865
         valid: true
         reason: ''
-        change: -0.05524850275826232
+        change: -0.06331311827923913
       markov_509*0.3:
-        fuel_l_per_100km: 12.179274625698776
+        fuel_l_per_100km: 12.09480116693901
         valid: true
         reason: ''
-        change: 0.020982705334570806
+        change: 0.013901336114803708
       markov_510*0.3:
-        fuel_l_per_100km: 9.240666405653398
+        fuel_l_per_100km: 9.135183376475705
         valid: true
         reason: ''
-        change: 0.00621573122986252
+        change: -0.00527031086678087

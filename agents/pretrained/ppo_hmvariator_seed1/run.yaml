@@ -3,9 +3,9 @@ package_version: 0.3.0
 results_hash: 5469e4df663eebe8
 algorithm: PPO (stable-baselines3)
 seed: 1
-command: python agents/train_ppo.py --config configs/ppo/experiments/crawl_third.yaml
-  --run /work/runs/crawl_third_seed1 --seed 1
-commit: 6fddedaabd4231b1b58cf80bda8d3cb672867cf5
+command: python agents/train_ppo.py --config configs/ppo/experiments/shortfall_cost.yaml
+  --run /work/runs/shortfall_seed1 --seed 1
+commit: 8144632b04bf7fb4d2f25a4784bf5ac40e88e8c3
 status: complete
 timesteps_done: 20004864
 config:
@@ -69,6 +69,7 @@ config:
   oil_cost:
   - 105.0
   - 0.1
+  shortfall_cost: true
   torch_threads: 1
 environment:
   dt: 0.1
@@ -2895,9 +2896,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1316.50199842453
-env_time_s: 137.1029875983495
-env_share_of_wall_time: 0.10414187579086237
+wall_time_s: 1027.8489916324615
+env_time_s: 104.68457959599982
+env_share_of_wall_time: 0.10184820965746781
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2922,605 +2923,605 @@ selection:
     markov_508/2: 13.46159033374919
     markov_509*0.3: 11.928972510565387
     markov_510*0.3: 9.183583717538239
-  chosen: 20000000
+  chosen: 15000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: 0.021712597843718706
-    mean_change: -0.024748872562576702
+    worst_change: 0.0097969353493641
+    mean_change: -0.026248413868994062
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.708967120710906
+        fuel_l_per_100km: 11.692444415801662
         valid: true
         reason: ''
-        change: -0.022096002323422792
+        change: -0.023475937805058966
       markov_501:
-        fuel_l_per_100km: 11.12602722215335
+        fuel_l_per_100km: 11.116420483289808
         valid: true
         reason: ''
-        change: -0.021926910552807044
+        change: -0.022771425182527505
       markov_502:
-        fuel_l_per_100km: 11.024965619142119
+        fuel_l_per_100km: 11.075728657379747
         valid: true
         reason: ''
-        change: -0.018851230965609256
+        change: -0.014333657469251304
       markov_503:
-        fuel_l_per_100km: 10.798251780166119
+        fuel_l_per_100km: 10.80298199693161
         valid: true
         reason: ''
-        change: -0.024778780766065545
+        change: -0.02435158126607273
       markov_504:
-        fuel_l_per_100km: 10.426751758756218
+        fuel_l_per_100km: 10.473889451895106
         valid: true
         reason: ''
-        change: -0.0214374294746853
+        change: -0.017013503094364002
       markov_507/2:
-        fuel_l_per_100km: 14.581426072139552
+        fuel_l_per_100km: 14.553937670640932
         valid: true
         reason: ''
-        change: -0.09099047680959671
+        change: -0.09270411020978031
       markov_508/2:
-        fuel_l_per_100km: 12.737163138100781
+        fuel_l_per_100km: 12.789214343978577
         valid: true
         reason: ''
-        change: -0.0538143843103156
+        change: -0.0499477382018465
       markov_509*0.3:
-        fuel_l_per_100km: 12.187981493376068
+        fuel_l_per_100km: 12.045839883035738
         valid: true
         reason: ''
-        change: 0.021712597843718706
+        change: 0.0097969353493641
       markov_510*0.3:
-        fuel_l_per_100km: 9.2703021339718
+        fuel_l_per_100km: 9.170407966231673
         valid: true
         reason: ''
-        change: 0.009442764295593209
+        change: -0.0014347069414093472
   - step: 11000000
     valid: true
-    worst_change: 0.021795161996615908
-    mean_change: -0.02558887347139829
+    worst_change: 0.008607710704836125
+    mean_change: -0.02734619148431884
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.69491060050393
+        fuel_l_per_100km: 11.683111761017726
         valid: true
         reason: ''
-        change: -0.023269968153381337
+        change: -0.024255378068923306
       markov_501:
-        fuel_l_per_100km: 11.111580091220048
+        fuel_l_per_100km: 11.095753153852954
         valid: true
         reason: ''
-        change: -0.023196937104373205
+        change: -0.02458826045978424
       markov_502:
-        fuel_l_per_100km: 11.025261856671085
+        fuel_l_per_100km: 11.05703603269632
         valid: true
         reason: ''
-        change: -0.018824867791616073
+        change: -0.015997177005885765
       markov_503:
-        fuel_l_per_100km: 10.778118004465561
+        fuel_l_per_100km: 10.78129989735478
         valid: true
         reason: ''
-        change: -0.026597120038589717
+        change: -0.02630975412732295
       markov_504:
-        fuel_l_per_100km: 10.429297149202775
+        fuel_l_per_100km: 10.455299240596835
         valid: true
         reason: ''
-        change: -0.021198541671848647
+        change: -0.018758215673654766
       markov_507/2:
-        fuel_l_per_100km: 14.533330950906507
+        fuel_l_per_100km: 14.560268985011964
         valid: true
         reason: ''
-        change: -0.09398873795384566
+        change: -0.09230941458610764
       markov_508/2:
-        fuel_l_per_100km: 12.736900955532285
+        fuel_l_per_100km: 12.787816952309543
         valid: true
         reason: ''
-        change: -0.05383386065464013
+        change: -0.050051544040115914
       markov_509*0.3:
-        fuel_l_per_100km: 12.188966398886338
+        fuel_l_per_100km: 12.031653654942277
         valid: true
         reason: ''
-        change: 0.021795161996615908
+        change: 0.008607710704836125
       markov_510*0.3:
-        fuel_l_per_100km: 9.264537101029724
+        fuel_l_per_100km: 9.161050049070443
         valid: true
         reason: ''
-        change: 0.008815010129094247
+        change: -0.002453690101911099
   - step: 12000000
     valid: true
-    worst_change: 0.02001461804900484
-    mean_change: -0.02520874938549606
+    worst_change: 0.00989804141874484
+    mean_change: -0.024049556229049387
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.711269396798633
+        fuel_l_per_100km: 11.725194838565033
         valid: true
         reason: ''
-        change: -0.021903721914166008
+        change: -0.02074070343163159
       markov_501:
-        fuel_l_per_100km: 11.112434045055902
+        fuel_l_per_100km: 11.129221441541596
         valid: true
         reason: ''
-        change: -0.023121867247918426
+        change: -0.02164611130946048
       markov_502:
-        fuel_l_per_100km: 11.031402473085373
+        fuel_l_per_100km: 11.109704739063837
         valid: true
         reason: ''
-        change: -0.018278393685109084
+        change: -0.011310011693605793
       markov_503:
-        fuel_l_per_100km: 10.796548744327488
+        fuel_l_per_100km: 10.79719290572691
         valid: true
         reason: ''
-        change: -0.024932586837711268
+        change: -0.02487441076642527
       markov_504:
-        fuel_l_per_100km: 10.441609077460203
+        fuel_l_per_100km: 10.48842482575413
         valid: true
         reason: ''
-        change: -0.02004305313213206
+        change: -0.01564934164349907
       markov_507/2:
-        fuel_l_per_100km: 14.538330477493922
+        fuel_l_per_100km: 14.674902876510789
         valid: true
         reason: ''
-        change: -0.09367706629313699
+        change: -0.08516311088869999
       markov_508/2:
-        fuel_l_per_100km: 12.755866602494825
+        fuel_l_per_100km: 12.853814220783436
         valid: true
         reason: ''
-        change: -0.05242498945203111
+        change: -0.0451489087022664
       markov_509*0.3:
-        fuel_l_per_100km: 12.167726339081431
+        fuel_l_per_100km: 12.047045974558031
         valid: true
         reason: ''
-        change: 0.02001461804900484
+        change: 0.00989804141874484
       markov_510*0.3:
-        fuel_l_per_100km: 9.25235329482927
+        fuel_l_per_100km: 9.166948123587094
         valid: true
         reason: ''
-        change: 0.007488316043735566
+        change: -0.0018114490446007325
   - step: 13000000
     valid: true
-    worst_change: 0.021455305519117118
-    mean_change: -0.02555213313566149
+    worst_change: 0.009190411606642135
+    mean_change: -0.023158864708628553
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.707026042962717
+        fuel_l_per_100km: 11.75187248097854
         valid: true
         reason: ''
-        change: -0.022258116339986755
+        change: -0.018512652665427898
       markov_501:
-        fuel_l_per_100km: 11.106398820459944
+        fuel_l_per_100km: 11.16338665343093
         valid: true
         reason: ''
-        change: -0.023652415182793374
+        change: -0.018642696552602533
       markov_502:
-        fuel_l_per_100km: 11.034411599938789
+        fuel_l_per_100km: 11.138293801128981
         valid: true
         reason: ''
-        change: -0.01801060136628574
+        change: -0.008765774911192348
       markov_503:
-        fuel_l_per_100km: 10.795670743834487
+        fuel_l_per_100km: 10.801033449972687
         valid: true
         reason: ''
-        change: -0.0250118815910384
+        change: -0.024527560154109618
       markov_504:
-        fuel_l_per_100km: 10.43480172283942
+        fuel_l_per_100km: 10.502079721506453
         valid: true
         reason: ''
-        change: -0.02068193114422201
+        change: -0.014367814069350504
       markov_507/2:
-        fuel_l_per_100km: 14.507910214539091
+        fuel_l_per_100km: 14.640554598096168
         valid: true
         reason: ''
-        change: -0.09557347262452676
+        change: -0.08730439062564854
       markov_508/2:
-        fuel_l_per_100km: 12.724057053229595
+        fuel_l_per_100km: 12.857981066115478
         valid: true
         reason: ''
-        change: -0.05478797543485958
+        change: -0.04483937281321204
       markov_509*0.3:
-        fuel_l_per_100km: 12.184912260308717
+        fuel_l_per_100km: 12.038604677981803
         valid: true
         reason: ''
-        change: 0.021455305519117118
+        change: 0.009190411606642135
       markov_510*0.3:
-        fuel_l_per_100km: 9.262120714778849
+        fuel_l_per_100km: 9.17752317499817
         valid: true
         reason: ''
-        change: 0.008551889943642088
+        change: -0.000659932192755619
   - step: 14000000
     valid: true
-    worst_change: 0.0207789056081491
-    mean_change: -0.025181064171685245
+    worst_change: 0.010344801305911089
+    mean_change: -0.022934809334225276
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.718713184782517
+        fuel_l_per_100km: 11.745003107162344
         valid: true
         reason: ''
-        change: -0.021282035137505595
+        change: -0.019086365790346504
       markov_501:
-        fuel_l_per_100km: 11.11638467367948
+        fuel_l_per_100km: 11.154650620778819
         valid: true
         reason: ''
-        change: -0.022774573153991673
+        change: -0.019410668648567664
       markov_502:
-        fuel_l_per_100km: 11.04164047817595
+        fuel_l_per_100km: 11.133617039556981
         valid: true
         reason: ''
-        change: -0.01736727918017611
+        change: -0.009181975652124308
       markov_503:
-        fuel_l_per_100km: 10.7988839195307
+        fuel_l_per_100km: 10.80050380406825
         valid: true
         reason: ''
-        change: -0.024721690439371558
+        change: -0.024575394001217776
       markov_504:
-        fuel_l_per_100km: 10.418191446481133
+        fuel_l_per_100km: 10.503113846338922
         valid: true
         reason: ''
-        change: -0.02224082456629395
+        change: -0.014270760271799854
       markov_507/2:
-        fuel_l_per_100km: 14.522986801104182
+        fuel_l_per_100km: 14.692177441668234
         valid: true
         reason: ''
-        change: -0.09463359468000543
+        change: -0.08408621044292719
       markov_508/2:
-        fuel_l_per_100km: 12.726326596052516
+        fuel_l_per_100km: 12.87777463159451
         valid: true
         reason: ''
-        change: -0.054619381474810824
+        change: -0.043368999329225666
       markov_509*0.3:
-        fuel_l_per_100km: 12.176843504364632
+        fuel_l_per_100km: 12.052375360970862
         valid: true
         reason: ''
-        change: 0.0207789056081491
+        change: 0.010344801305911089
       markov_510*0.3:
-        fuel_l_per_100km: 9.27754000267354
+        fuel_l_per_100km: 9.158074374394417
         valid: true
         reason: ''
-        change: 0.01023089547883882
+        change: -0.002777711177729625
   - step: 15000000
     valid: true
-    worst_change: 0.0173232845936655
-    mean_change: -0.024849362854814476
+    worst_change: 0.007801710652925342
+    mean_change: -0.02337025412047801
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.737424181499277
+        fuel_l_per_100km: 11.727382831958996
         valid: true
         reason: ''
-        change: -0.019719338932007946
+        change: -0.020557967630532414
       markov_501:
-        fuel_l_per_100km: 11.139843202949491
+        fuel_l_per_100km: 11.138074620665947
         valid: true
         reason: ''
-        change: -0.020712367504222895
+        change: -0.020867841035202894
       markov_502:
-        fuel_l_per_100km: 11.049766113698366
+        fuel_l_per_100km: 11.129116255009777
         valid: true
         reason: ''
-        change: -0.01664415154732446
+        change: -0.009582515605782826
       markov_503:
-        fuel_l_per_100km: 10.807964276177005
+        fuel_l_per_100km: 10.796047712848996
         valid: true
         reason: ''
-        change: -0.02390161727753315
+        change: -0.02497783643359741
       markov_504:
-        fuel_l_per_100km: 10.437881333914223
+        fuel_l_per_100km: 10.508855297606065
         valid: true
         reason: ''
-        change: -0.020392906124800603
+        change: -0.01373191850779576
       markov_507/2:
-        fuel_l_per_100km: 14.531530689354353
+        fuel_l_per_100km: 14.690752482089168
         valid: true
         reason: ''
-        change: -0.09410096668147794
+        change: -0.08417504275748422
       markov_508/2:
-        fuel_l_per_100km: 12.729568458682802
+        fuel_l_per_100km: 12.886965312093125
         valid: true
         reason: ''
-        change: -0.054378558321683146
+        change: -0.04268626569443568
       markov_509*0.3:
-        fuel_l_per_100km: 12.135621496275924
+        fuel_l_per_100km: 12.022038902479519
         valid: true
         reason: ''
-        change: 0.0173232845936655
+        change: 0.007801710652925342
       markov_510*0.3:
-        fuel_l_per_100km: 9.265155578410441
+        fuel_l_per_100km: 9.16930682579026
         valid: true
         reason: ''
-        change: 0.008882356102054345
+        change: -0.001554610072396212
   - step: 16000000
     valid: true
-    worst_change: 0.019053929282341953
-    mean_change: -0.023983668640403046
+    worst_change: 0.008650790050785506
+    mean_change: -0.022386225981267507
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.768672512192548
+        fuel_l_per_100km: 11.758609073613878
         valid: true
         reason: ''
-        change: -0.01710955557617122
+        change: -0.01795002909659371
       markov_501:
-        fuel_l_per_100km: 11.129132847502653
+        fuel_l_per_100km: 11.166176484485844
         valid: true
         reason: ''
-        change: -0.02165389948430896
+        change: -0.01839744650742181
       markov_502:
-        fuel_l_per_100km: 11.05496293693176
+        fuel_l_per_100km: 11.140293836552363
         valid: true
         reason: ''
-        change: -0.016181668770101076
+        change: -0.008587785032451278
       markov_503:
-        fuel_l_per_100km: 10.800607103719509
+        fuel_l_per_100km: 10.795311557498424
         valid: true
         reason: ''
-        change: -0.02456606471219036
+        change: -0.025044320743571435
       markov_504:
-        fuel_l_per_100km: 10.422496117326393
+        fuel_l_per_100km: 10.529452804001052
         valid: true
         reason: ''
-        change: -0.02183682628714967
+        change: -0.011798818989303461
       markov_507/2:
-        fuel_l_per_100km: 14.578200874413541
+        fuel_l_per_100km: 14.697667277280456
         valid: true
         reason: ''
-        change: -0.09119153639269995
+        change: -0.08374397280255019
       markov_508/2:
-        fuel_l_per_100km: 12.753277062472902
+        fuel_l_per_100km: 12.878848148892766
         valid: true
         reason: ''
-        change: -0.05261735454097827
+        change: -0.04328925263721972
       markov_509*0.3:
-        fuel_l_per_100km: 12.1562663091927
+        fuel_l_per_100km: 12.03216754727588
         valid: true
         reason: ''
-        change: 0.019053929282341953
+        change: 0.008650790050785506
       markov_510*0.3:
-        fuel_l_per_100km: 9.277715071522906
+        fuel_l_per_100km: 9.17150548592895
         valid: true
         reason: ''
-        change: 0.010249958717630125
+        change: -0.0013151980730814472
   - step: 17000000
     valid: true
-    worst_change: 0.018695648411632737
-    mean_change: -0.023490684879731147
+    worst_change: 0.011558331800620492
+    mean_change: -0.02132091081427148
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.770706840431856
+        fuel_l_per_100km: 11.747258572144231
         valid: true
         reason: ''
-        change: -0.016939653509037922
+        change: -0.01889799492896571
       markov_501:
-        fuel_l_per_100km: 11.14037740987769
+        fuel_l_per_100km: 11.158026096620791
         valid: true
         reason: ''
-        change: -0.020665406139646403
+        change: -0.019113935410441263
       markov_502:
-        fuel_l_per_100km: 11.066505808806308
+        fuel_l_per_100km: 11.130756396531824
         valid: true
         reason: ''
-        change: -0.015154429781602863
+        change: -0.009436553895697752
       markov_503:
-        fuel_l_per_100km: 10.81043799522613
+        fuel_l_per_100km: 10.796576531402158
         valid: true
         reason: ''
-        change: -0.023678208585437233
+        change: -0.024930077306965948
       markov_504:
-        fuel_l_per_100km: 10.444124313243687
+        fuel_l_per_100km: 10.521460776793063
         valid: true
         reason: ''
-        change: -0.019806995378891967
+        change: -0.012548879877805064
       markov_507/2:
-        fuel_l_per_100km: 14.565657524623774
+        fuel_l_per_100km: 14.87348337965028
         valid: true
         reason: ''
-        change: -0.09197349176216774
+        change: -0.07278355572168937
       markov_508/2:
-        fuel_l_per_100km: 12.75066837062379
+        fuel_l_per_100km: 12.89735953975237
         valid: true
         reason: ''
-        change: -0.05281114233160589
+        change: -0.04191412604365552
       markov_509*0.3:
-        fuel_l_per_100km: 12.15199238653495
+        fuel_l_per_100km: 12.066851532882984
         valid: true
         reason: ''
-        change: 0.018695648411632737
+        change: 0.011558331800620492
       markov_510*0.3:
-        fuel_l_per_100km: 9.283845631990033
+        fuel_l_per_100km: 9.148489516134257
         valid: true
         reason: ''
-        change: 0.010917515159176938
+        change: -0.0038214059438431702
   - step: 18000000
     valid: true
-    worst_change: 0.01720947316397803
-    mean_change: -0.024045725058340645
+    worst_change: 0.010560389036764262
+    mean_change: -0.0193039720034637
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.773616890295491
+        fuel_l_per_100km: 11.759380020452816
         valid: true
         reason: ''
-        change: -0.016696613336002253
+        change: -0.017885641521838247
       markov_501:
-        fuel_l_per_100km: 11.15044903326669
+        fuel_l_per_100km: 11.159749854779905
         valid: true
         reason: ''
-        change: -0.019780024178310263
+        change: -0.018962402303926096
       markov_502:
-        fuel_l_per_100km: 11.054065123631485
+        fuel_l_per_100km: 11.149929591531725
         valid: true
         reason: ''
-        change: -0.016261568195171217
+        change: -0.007730266790371365
       markov_503:
-        fuel_l_per_100km: 10.809642512089438
+        fuel_l_per_100km: 10.815005485231747
         valid: true
         reason: ''
-        change: -0.023750050958650792
+        change: -0.02326570540781192
       markov_504:
-        fuel_l_per_100km: 10.425073815309581
+        fuel_l_per_100km: 10.55764298971489
         valid: true
         reason: ''
-        change: -0.021594906385071888
+        change: -0.00915313783816718
       markov_507/2:
-        fuel_l_per_100km: 14.563343772470596
+        fuel_l_per_100km: 14.96714745674432
         valid: true
         reason: ''
-        change: -0.09211773161436987
+        change: -0.06694451517530542
       markov_508/2:
-        fuel_l_per_100km: 12.75614658204684
+        fuel_l_per_100km: 12.973799602268647
         valid: true
         reason: ''
-        change: -0.052404191051168
+        change: -0.036235743280466304
       markov_509*0.3:
-        fuel_l_per_100km: 12.134263842859793
+        fuel_l_per_100km: 12.054947101085824
         valid: true
         reason: ''
-        change: 0.01720947316397803
+        change: 0.010560389036764262
       markov_510*0.3:
-        fuel_l_per_100km: 9.266089832901143
+        fuel_l_per_100km: 9.145759063986649
         valid: true
         reason: ''
-        change: 0.008984087029700438
+        change: -0.004118724750051039
   - step: 19000000
     valid: true
-    worst_change: 0.018064329631497733
-    mean_change: -0.02382444049412301
+    worst_change: 0.012282666926150432
+    mean_change: -0.021588804771683148
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.775075908824054
+        fuel_l_per_100km: 11.747511654774144
         valid: true
         reason: ''
-        change: -0.016574759714153564
+        change: -0.01887685809315587
       markov_501:
-        fuel_l_per_100km: 11.14938867294159
+        fuel_l_per_100km: 11.1509128200224
         valid: true
         reason: ''
-        change: -0.019873238933082127
+        change: -0.019739253350058328
       markov_502:
-        fuel_l_per_100km: 11.056094247077844
+        fuel_l_per_100km: 11.126274058517891
         valid: true
         reason: ''
-        change: -0.01608098967543803
+        change: -0.009835452230322117
       markov_503:
-        fuel_l_per_100km: 10.800453286465656
+        fuel_l_per_100km: 10.78343121295757
         valid: true
         reason: ''
-        change: -0.024579956391408087
+        change: -0.02611726887665089
       markov_504:
-        fuel_l_per_100km: 10.427123014457868
+        fuel_l_per_100km: 10.52546324511175
         valid: true
         reason: ''
-        change: -0.02140258670273354
+        change: -0.012173243651202537
       markov_507/2:
-        fuel_l_per_100km: 14.550660002575736
+        fuel_l_per_100km: 14.879027508958588
         valid: true
         reason: ''
-        change: -0.09290844080614169
+        change: -0.07243793339955718
       markov_508/2:
-        fuel_l_per_100km: 12.755536560288952
+        fuel_l_per_100km: 12.900421847629406
         valid: true
         reason: ''
-        change: -0.052449506778564525
+        change: -0.0416866411922292
       markov_509*0.3:
-        fuel_l_per_100km: 12.144461402161316
+        fuel_l_per_100km: 12.075492106683868
         valid: true
         reason: ''
-        change: 0.018064329631497733
+        change: 0.012282666926150432
       markov_510*0.3:
-        fuel_l_per_100km: 9.2881405164175
+        fuel_l_per_100km: 9.131097157326879
         valid: true
         reason: ''
-        change: 0.011385184922916736
+        change: -0.0057152590781226476
   - step: 20000000
     valid: true
-    worst_change: 0.016892977601233206
-    mean_change: -0.025350845039104588
+    worst_change: 0.01176912866609503
+    mean_change: -0.023488887937358396
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.754518550421677
+        fuel_l_per_100km: 11.739600611895472
         valid: true
         reason: ''
-        change: -0.018291659484740097
+        change: -0.019537568843906783
       markov_501:
-        fuel_l_per_100km: 11.121239051951537
+        fuel_l_per_100km: 11.142132075295475
         valid: true
         reason: ''
-        change: -0.02234783172516952
+        change: -0.02051115602036735
       markov_502:
-        fuel_l_per_100km: 11.042319205918911
+        fuel_l_per_100km: 11.093493394974601
         valid: true
         reason: ''
-        change: -0.017306876915668457
+        change: -0.01275271372525022
       markov_503:
-        fuel_l_per_100km: 10.780558622902003
+        fuel_l_per_100km: 10.76919576699126
         valid: true
         reason: ''
-        change: -0.02637670075816112
+        change: -0.02740291300259201
       markov_504:
-        fuel_l_per_100km: 10.416432631268085
+        fuel_l_per_100km: 10.500768127865975
         valid: true
         reason: ''
-        change: -0.02240589138439608
+        change: -0.014490908631684674
       markov_507/2:
-        fuel_l_per_100km: 14.520089568863446
+        fuel_l_per_100km: 14.792313578291264
         valid: true
         reason: ''
-        change: -0.09481420881779246
+        change: -0.07784370018669451
       markov_508/2:
-        fuel_l_per_100km: 12.725330837925975
+        fuel_l_per_100km: 12.863609935589091
         valid: true
         reason: ''
-        change: -0.05469335179346213
+        change: -0.04442122983500085
       markov_509*0.3:
-        fuel_l_per_100km: 12.130488375992094
+        fuel_l_per_100km: 12.069366122896543
         valid: true
         reason: ''
-        change: 0.016892977601233206
+        change: 0.01176912866609503
       markov_510*0.3:
-        fuel_l_per_100km: 9.286310714942823
+        fuel_l_per_100km: 9.126563490401772
         valid: true
         reason: ''
-        change: 0.011185937926215361
+        change: -0.006208929856824197
   - step: final
     valid: true
-    worst_change: 0.01689606790560183
-    mean_change: -0.025416175420510174
+    worst_change: 0.011768798688392312
+    mean_change: -0.023484982756143524
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.75448785191027
+        fuel_l_per_100km: 11.73937405403241
         valid: true
         reason: ''
-        change: -0.018294223348548022
+        change: -0.01955649039673979
       markov_501:
-        fuel_l_per_100km: 11.121135323342616
+        fuel_l_per_100km: 11.142116109782954
         valid: true
         reason: ''
-        change: -0.022356950358349836
+        change: -0.020512559525665663
       markov_502:
-        fuel_l_per_100km: 11.04199706425572
+        fuel_l_per_100km: 11.094943265088531
         valid: true
         reason: ''
-        change: -0.017335545385685824
+        change: -0.012623684907684285
       markov_503:
-        fuel_l_per_100km: 10.7747284324319
+        fuel_l_per_100km: 10.769256762075512
         valid: true
         reason: ''
-        change: -0.026903242051545595
+        change: -0.027397404360856026
       markov_504:
-        fuel_l_per_100km: 10.416401440356461
+        fuel_l_per_100km: 10.498521367853359
         valid: true
         reason: ''
-        change: -0.02240881868710387
+        change: -0.014701769626956018
       markov_507/2:
-        fuel_l_per_100km: 14.520041472067126
+        fuel_l_per_100km: 14.793396295780946
         valid: true
         reason: ''
-        change: -0.09481720718336195
+        change: -0.07777620332430413
       markov_508/2:
-        fuel_l_per_100km: 12.725001022649373
+        fuel_l_per_100km: 12.86448480130621
         valid: true
         reason: ''
-        change: -0.054717852262457733
+        change: -0.0443562400607298
       markov_509*0.3:
-        fuel_l_per_100km: 12.130525240147957
+        fuel_l_per_100km: 12.069362186601596
         valid: true
         reason: ''
-        change: 0.01689606790560183
+        change: 0.011768798688392312
       markov_510*0.3:
-        fuel_l_per_100km: 9.286368155142474
+        fuel_l_per_100km: 9.12656017114307
         valid: true
         reason: ''
-        change: 0.01119219258685944
+        change: -0.00620929129074832

@@ -3,9 +3,9 @@ package_version: 0.3.0
 results_hash: 5469e4df663eebe8
 algorithm: PPO (stable-baselines3)
 seed: 2
-command: python agents/train_ppo.py --config configs/ppo/experiments/crawl_third.yaml
-  --run /work/runs/crawl_third_seed2 --seed 2
-commit: 6fddedaabd4231b1b58cf80bda8d3cb672867cf5
+command: python agents/train_ppo.py --config configs/ppo/experiments/shortfall_cost.yaml
+  --run /work/runs/shortfall_seed2 --seed 2
+commit: 8144632b04bf7fb4d2f25a4784bf5ac40e88e8c3
 status: complete
 timesteps_done: 20004864
 config:
@@ -69,6 +69,7 @@ config:
   oil_cost:
   - 105.0
   - 0.1
+  shortfall_cost: true
   torch_threads: 1
 environment:
   dt: 0.1
@@ -2895,9 +2896,9 @@ environment:
       pump_loss_nm: 2.5
       pump_loss_nm_s: 0.004
       coast_rpm: 1200.0
-wall_time_s: 1298.0773782730103
-env_time_s: 137.1660415965216
-env_share_of_wall_time: 0.10566861721218054
+wall_time_s: 968.3163793087006
+env_time_s: 104.34483345071567
+env_share_of_wall_time: 0.10775902967293544
 selection:
   rule: least worst-cycle fuel change against passive on the validation cycles, among
     checkpoints valid on all of them
@@ -2922,605 +2923,605 @@ selection:
     markov_508/2: 13.46159033374919
     markov_509*0.3: 11.928972510565387
     markov_510*0.3: 9.183583717538239
-  chosen: 10000000
+  chosen: 13000000
   candidates:
   - step: 10000000
     valid: true
-    worst_change: 0.013454918606303767
-    mean_change: -0.019559156466724213
+    worst_change: 0.015902236732771025
+    mean_change: -0.017178781120582576
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.816565349327409
+        fuel_l_per_100km: 11.858694936574226
         valid: true
         reason: ''
-        change: -0.0131096641757239
+        change: -0.009591105163267999
       markov_501:
-        fuel_l_per_100km: 11.179067252961783
+        fuel_l_per_100km: 11.212929003152762
         valid: true
         reason: ''
-        change: -0.01726423754640949
+        change: -0.014287499672046233
       markov_502:
-        fuel_l_per_100km: 11.13169424995866
+        fuel_l_per_100km: 11.149951815376676
         valid: true
         reason: ''
-        change: -0.009353091165104188
+        change: -0.0077282890156671336
       markov_503:
-        fuel_l_per_100km: 10.913271049575064
+        fuel_l_per_100km: 10.9154393385284
         valid: true
         reason: ''
-        change: -0.014391059268923145
+        change: -0.014195234848473293
       markov_504:
-        fuel_l_per_100km: 10.524006129605048
+        fuel_l_per_100km: 10.541989179412134
         valid: true
         reason: ''
-        change: -0.012309995607015844
+        change: -0.010622265827669342
       markov_507/2:
-        fuel_l_per_100km: 14.665740847029936
+        fuel_l_per_100km: 14.769086208268131
         valid: true
         reason: ''
-        change: -0.0857342739566086
+        change: -0.07929169988475115
       markov_508/2:
-        fuel_l_per_100km: 12.867827170225173
+        fuel_l_per_100km: 12.873236884101857
         valid: true
         reason: ''
-        change: -0.04410795075492746
+        change: -0.04370608784404073
       markov_509*0.3:
-        fuel_l_per_100km: 12.08947586475188
+        fuel_l_per_100km: 12.118669855407115
         valid: true
         reason: ''
-        change: 0.013454918606303767
+        change: 0.015902236732771025
       markov_510*0.3:
-        fuel_l_per_100km: 9.24587546693083
+        fuel_l_per_100km: 9.265417855462113
         valid: true
         reason: ''
-        change: 0.0067829456678909494
+        change: 0.008910915437901679
   - step: 11000000
     valid: true
-    worst_change: 0.014220013419166788
-    mean_change: -0.01783687267953815
+    worst_change: 0.015806641079520345
+    mean_change: -0.01517491124084596
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.833137484961782
+        fuel_l_per_100km: 11.870707466570899
         valid: true
         reason: ''
-        change: -0.011725600362082589
+        change: -0.008587848344382754
       markov_501:
-        fuel_l_per_100km: 11.185514859769956
+        fuel_l_per_100km: 11.223077514795166
         valid: true
         reason: ''
-        change: -0.016697437682945737
+        change: -0.013395358574673
       markov_502:
-        fuel_l_per_100km: 11.150004126101317
+        fuel_l_per_100km: 11.177652289043353
         valid: true
         reason: ''
-        change: -0.007723633708352606
+        change: -0.005263130703287322
       markov_503:
-        fuel_l_per_100km: 10.91934033768435
+        fuel_l_per_100km: 10.90914161957501
         valid: true
         reason: ''
-        change: -0.013842924379098509
+        change: -0.014763999985752063
       markov_504:
-        fuel_l_per_100km: 10.525366170611203
+        fuel_l_per_100km: 10.544425281889108
         valid: true
         reason: ''
-        change: -0.012182354204036683
+        change: -0.010393634825696108
       markov_507/2:
-        fuel_l_per_100km: 14.790963600278799
+        fuel_l_per_100km: 14.930779629434726
         valid: true
         reason: ''
-        change: -0.07792785813279368
+        change: -0.06921169406429828
       markov_508/2:
-        fuel_l_per_100km: 12.889046484742927
+        fuel_l_per_100km: 12.895262354063847
         valid: true
         reason: ''
-        change: -0.04253166489332638
+        change: -0.04206991638020041
       markov_509*0.3:
-        fuel_l_per_100km: 12.098602659742498
+        fuel_l_per_100km: 12.117529497487359
         valid: true
         reason: ''
-        change: 0.014220013419166788
+        change: 0.015806641079520345
       markov_510*0.3:
-        fuel_l_per_100km: 9.255946737317444
+        fuel_l_per_100km: 9.287401749529517
         valid: true
         reason: ''
-        change: 0.007879605827626035
+        change: 0.01130474063115594
   - step: 12000000
     valid: true
-    worst_change: 0.014512327602535624
-    mean_change: -0.018003968685216254
+    worst_change: 0.014347269457571032
+    mean_change: -0.01594820085251018
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.837967244380765
+        fuel_l_per_100km: 11.862207431847104
         valid: true
         reason: ''
-        change: -0.011322230791141807
+        change: -0.009297750238469238
       markov_501:
-        fuel_l_per_100km: 11.178599956250668
+        fuel_l_per_100km: 11.210643682237922
         valid: true
         reason: ''
-        change: -0.01730531692980508
+        change: -0.014488398954685566
       markov_502:
-        fuel_l_per_100km: 11.14420008272434
+        fuel_l_per_100km: 11.15170299202675
         valid: true
         reason: ''
-        change: -0.008240155048324427
+        change: -0.007572445916111392
       markov_503:
-        fuel_l_per_100km: 10.918526076908098
+        fuel_l_per_100km: 10.913238985333807
         valid: true
         reason: ''
-        change: -0.013916462615023883
+        change: -0.014393955082901977
       markov_504:
-        fuel_l_per_100km: 10.527386766908872
+        fuel_l_per_100km: 10.545887867050437
         valid: true
         reason: ''
-        change: -0.01199271893192233
+        change: -0.010256369536544074
       markov_507/2:
-        fuel_l_per_100km: 14.745262438641854
+        fuel_l_per_100km: 14.897301875332381
         valid: true
         reason: ''
-        change: -0.08077687927402633
+        change: -0.07129870511133174
       markov_508/2:
-        fuel_l_per_100km: 12.887337143780112
+        fuel_l_per_100km: 12.886847809102871
         valid: true
         reason: ''
-        change: -0.04265864401841013
+        change: -0.0426949944543622
       markov_509*0.3:
-        fuel_l_per_100km: 12.102089667600353
+        fuel_l_per_100km: 12.100120693526426
         valid: true
         reason: ''
-        change: 0.014512327602535624
+        change: 0.014347269457571032
       markov_510*0.3:
-        fuel_l_per_100km: 9.272337193564859
+        fuel_l_per_100km: 9.294902914789239
         valid: true
         reason: ''
-        change: 0.009664361839172075
+        change: 0.012121542164243548
   - step: 13000000
     valid: true
-    worst_change: 0.014571937447509953
-    mean_change: -0.018178762303928675
+    worst_change: 0.013354369063890648
+    mean_change: -0.01644724617065723
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.832395601002762
+        fuel_l_per_100km: 11.865828781055814
         valid: true
         reason: ''
-        change: -0.011787560676929987
+        change: -0.008995304101959256
       markov_501:
-        fuel_l_per_100km: 11.181855069839346
+        fuel_l_per_100km: 11.214707184716595
         valid: true
         reason: ''
-        change: -0.017019164564669786
+        change: -0.0141311822821093
       markov_502:
-        fuel_l_per_100km: 11.15280199801166
+        fuel_l_per_100km: 11.157208209911257
         valid: true
         reason: ''
-        change: -0.0074746416773949775
+        change: -0.007082518061708676
       markov_503:
-        fuel_l_per_100km: 10.921960796735588
+        fuel_l_per_100km: 10.90678740478502
         valid: true
         reason: ''
-        change: -0.013606263174773314
+        change: -0.014976615904011115
       markov_504:
-        fuel_l_per_100km: 10.524268125028316
+        fuel_l_per_100km: 10.537374434802437
         valid: true
         reason: ''
-        change: -0.012285407037076701
+        change: -0.011055364884026031
       markov_507/2:
-        fuel_l_per_100km: 14.749979036013999
+        fuel_l_per_100km: 14.92121231652688
         valid: true
         reason: ''
-        change: -0.08048284548699325
+        change: -0.06980812259615432
       markov_508/2:
-        fuel_l_per_100km: 12.887463516318597
+        fuel_l_per_100km: 12.877483867230685
         valid: true
         reason: ''
-        change: -0.042649256380296596
+        change: -0.04339059888445029
       markov_509*0.3:
-        fuel_l_per_100km: 12.102800751802413
+        fuel_l_per_100km: 12.088276412024483
         valid: true
         reason: ''
-        change: 0.014571937447509953
+        change: 0.013354369063890648
       markov_510*0.3:
-        fuel_l_per_100km: 9.249010697847515
+        fuel_l_per_100km: 9.257604523751372
         valid: true
         reason: ''
-        change: 0.007124340815266583
+        change: 0.008060122114613266
   - step: 14000000
     valid: true
-    worst_change: 0.015282554739126208
-    mean_change: -0.018113680492243725
+    worst_change: 0.01566540092672053
+    mean_change: -0.016417909462505074
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.846586317571598
+        fuel_l_per_100km: 11.872575342540728
         valid: true
         reason: ''
-        change: -0.010602387098466837
+        change: -0.008431847959444516
       markov_501:
-        fuel_l_per_100km: 11.1941504871797
+        fuel_l_per_100km: 11.20733194464297
         valid: true
         reason: ''
-        change: -0.015938292067775528
+        change: -0.014779529054968266
       markov_502:
-        fuel_l_per_100km: 11.167066728233436
+        fuel_l_per_100km: 11.171252353307176
         valid: true
         reason: ''
-        change: -0.006205175360565418
+        change: -0.005832682508378317
       markov_503:
-        fuel_l_per_100km: 10.908165587284403
+        fuel_l_per_100km: 10.894732747141317
         valid: true
         reason: ''
-        change: -0.014852148273070687
+        change: -0.016065306755462805
       markov_504:
-        fuel_l_per_100km: 10.528850505796417
+        fuel_l_per_100km: 10.537832759023068
         valid: true
         reason: ''
-        change: -0.011855345364246261
+        change: -0.011012350632046863
       markov_507/2:
-        fuel_l_per_100km: 14.717462273062932
+        fuel_l_per_100km: 14.865857892013027
         valid: true
         reason: ''
-        change: -0.08250994812013834
+        change: -0.07325893041048448
       markov_508/2:
-        fuel_l_per_100km: 12.871484908020411
+        fuel_l_per_100km: 12.870203698514127
         valid: true
         reason: ''
-        change: -0.04383623413716142
+        change: -0.043931409333740734
       markov_509*0.3:
-        fuel_l_per_100km: 12.111277685939633
+        fuel_l_per_100km: 12.115844647587222
         valid: true
         reason: ''
-        change: 0.015282554739126208
+        change: 0.01566540092672053
       markov_510*0.3:
-        fuel_l_per_100km: 9.252404127878723
+        fuel_l_per_100km: 9.274367764061562
         valid: true
         reason: ''
-        change: 0.007493851252104777
+        change: 0.00988547056525979
   - step: 15000000
     valid: true
-    worst_change: 0.01610128153342294
-    mean_change: -0.019277411425777657
+    worst_change: 0.016204861000982396
+    mean_change: -0.017771783847012872
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.826035291559181
+        fuel_l_per_100km: 11.852472052251303
         valid: true
         reason: ''
-        change: -0.012318758003493135
+        change: -0.010110825083371133
       markov_501:
-        fuel_l_per_100km: 11.187518955190535
+        fuel_l_per_100km: 11.188716473879097
         valid: true
         reason: ''
-        change: -0.01652126053000391
+        change: -0.016415988380295232
       markov_502:
-        fuel_l_per_100km: 11.1606276073911
+        fuel_l_per_100km: 11.16100812400728
         valid: true
         reason: ''
-        change: -0.006778214380038894
+        change: -0.006744350926631504
       markov_503:
-        fuel_l_per_100km: 10.891121892201811
+        fuel_l_per_100km: 10.879597898162759
         valid: true
         reason: ''
-        change: -0.016391413464981297
+        change: -0.01743217855788748
       markov_504:
-        fuel_l_per_100km: 10.509161805109498
+        fuel_l_per_100km: 10.519776351014176
         valid: true
         reason: ''
-        change: -0.013703152428254928
+        change: -0.012706965162482708
       markov_507/2:
-        fuel_l_per_100km: 14.648863727427688
+        fuel_l_per_100km: 14.8123892142615
         valid: true
         reason: ''
-        change: -0.08678639755320106
+        change: -0.07659218032911919
       markov_508/2:
-        fuel_l_per_100km: 12.84809543549667
+        fuel_l_per_100km: 12.850622787640972
         valid: true
         reason: ''
-        change: -0.045573731115144844
+        change: -0.04538598567930541
       markov_509*0.3:
-        fuel_l_per_100km: 12.121044255362463
+        fuel_l_per_100km: 12.12227985198364
         valid: true
         reason: ''
-        change: 0.01610128153342294
+        change: 0.016204861000982396
       markov_510*0.3:
-        fuel_l_per_100km: 9.261414067087507
+        fuel_l_per_100km: 9.268417609322677
         valid: true
         reason: ''
-        change: 0.008474943109696209
+        change: 0.009237558494994413
   - step: 16000000
     valid: true
-    worst_change: 0.015516298140615614
-    mean_change: -0.01922742469440169
+    worst_change: 0.018316466543142562
+    mean_change: -0.016993624444035196
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.824343467654527
+        fuel_l_per_100km: 11.848593873126855
         valid: true
         reason: ''
-        change: -0.012460054955023558
+        change: -0.010434721019742299
       markov_501:
-        fuel_l_per_100km: 11.188008822048221
+        fuel_l_per_100km: 11.195948265128223
         valid: true
         reason: ''
-        change: -0.01647819703740694
+        change: -0.015780251987777216
       markov_502:
-        fuel_l_per_100km: 11.170850680119614
+        fuel_l_per_100km: 11.176826233189342
         valid: true
         reason: ''
-        change: -0.00586842875622573
+        change: -0.005336644191883511
       markov_503:
-        fuel_l_per_100km: 10.873235832413208
+        fuel_l_per_100km: 10.870324009276583
         valid: true
         reason: ''
-        change: -0.018006755039658318
+        change: -0.01826973017371747
       markov_504:
-        fuel_l_per_100km: 10.509012287981045
+        fuel_l_per_100km: 10.518023387207602
         valid: true
         reason: ''
-        change: -0.013717184781660952
+        change: -0.012871482819399094
       markov_507/2:
-        fuel_l_per_100km: 14.68675346871113
+        fuel_l_per_100km: 14.855135260682625
         valid: true
         reason: ''
-        change: -0.08442434218992789
+        change: -0.07392738176392366
       markov_508/2:
-        fuel_l_per_100km: 12.83452284736453
+        fuel_l_per_100km: 12.839735333861968
         valid: true
         reason: ''
-        change: -0.04658197663410946
+        change: -0.046194764843510705
       markov_509*0.3:
-        fuel_l_per_100km: 12.114066004550526
+        fuel_l_per_100km: 12.147469136449224
         valid: true
         reason: ''
-        change: 0.015516298140615614
+        change: 0.018316466543142562
       markov_510*0.3:
-        fuel_l_per_100km: 9.265995535625507
+        fuel_l_per_100km: 9.289708203176176
         valid: true
         reason: ''
-        change: 0.008973819003782024
+        change: 0.011555890260494639
   - step: 17000000
     valid: true
-    worst_change: 0.015436703685220321
-    mean_change: -0.018925155172413333
+    worst_change: 0.018346818184600266
+    mean_change: -0.015975238724910714
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.827262640705113
+        fuel_l_per_100km: 11.856524583260184
         valid: true
         reason: ''
-        change: -0.012216252835959729
+        change: -0.009772367708485885
       markov_501:
-        fuel_l_per_100km: 11.186900406757864
+        fuel_l_per_100km: 11.201016124078388
         valid: true
         reason: ''
-        change: -0.016575636235225066
+        change: -0.01533474377884525
       markov_502:
-        fuel_l_per_100km: 11.169978537259942
+        fuel_l_per_100km: 11.176406403030384
         valid: true
         reason: ''
-        change: -0.005946043682453106
+        change: -0.005374006289679989
       markov_503:
-        fuel_l_per_100km: 10.869153465883308
+        fuel_l_per_100km: 10.86488237790636
         valid: true
         reason: ''
-        change: -0.018375445318946082
+        change: -0.018761179575669473
       markov_504:
-        fuel_l_per_100km: 10.513003046497237
+        fuel_l_per_100km: 10.518096667184405
         valid: true
         reason: ''
-        change: -0.013342647533407082
+        change: -0.01286460540981571
       markov_507/2:
-        fuel_l_per_100km: 14.717454135926728
+        fuel_l_per_100km: 14.945573090802338
         valid: true
         reason: ''
-        change: -0.08251045539111879
+        change: -0.06828946621102938
       markov_508/2:
-        fuel_l_per_100km: 12.827641182855897
+        fuel_l_per_100km: 12.848535303052074
         valid: true
         reason: ''
-        change: -0.047093184027739654
+        change: -0.04554105536551212
       markov_509*0.3:
-        fuel_l_per_100km: 12.113116524480123
+        fuel_l_per_100km: 12.147831200345825
         valid: true
         reason: ''
-        change: 0.015436703685220321
+        change: 0.018346818184600266
       markov_510*0.3:
-        fuel_l_per_100km: 9.27814308227106
+        fuel_l_per_100km: 9.310440762114226
         valid: true
         reason: ''
-        change: 0.01029656478790919
+        change: 0.01381345763024111
   - step: 18000000
     valid: true
-    worst_change: 0.015206008078323618
-    mean_change: -0.019315485764991844
+    worst_change: 0.017746536514091416
+    mean_change: -0.016351694780561175
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.825274508492576
+        fuel_l_per_100km: 11.844971293651579
         valid: true
         reason: ''
-        change: -0.012382296725100939
+        change: -0.010737269905075508
       markov_501:
-        fuel_l_per_100km: 11.183941271281569
+        fuel_l_per_100km: 11.200319787104164
         valid: true
         reason: ''
-        change: -0.0168357695891711
+        change: -0.015395957763143175
       markov_502:
-        fuel_l_per_100km: 11.165727351140411
+        fuel_l_per_100km: 11.185028020416791
         valid: true
         reason: ''
-        change: -0.006324371032596643
+        change: -0.004606739562691642
       markov_503:
-        fuel_l_per_100km: 10.87442732247577
+        fuel_l_per_100km: 10.860511671700177
         valid: true
         reason: ''
-        change: -0.01789914814039617
+        change: -0.019155910641594054
       markov_504:
-        fuel_l_per_100km: 10.507994648996164
+        fuel_l_per_100km: 10.506917405816296
         valid: true
         reason: ''
-        change: -0.013812691363571883
+        change: -0.01391379186731101
       markov_507/2:
-        fuel_l_per_100km: 14.68847244679685
+        fuel_l_per_100km: 14.955091662460742
         valid: true
         reason: ''
-        change: -0.08431718069266803
+        change: -0.06769607622010165
       markov_508/2:
-        fuel_l_per_100km: 12.829463541679255
+        fuel_l_per_100km: 12.847265992573535
         valid: true
         reason: ''
-        change: -0.0469578093225097
+        change: -0.045635346637722174
       markov_509*0.3:
-        fuel_l_per_100km: 12.110364562927144
+        fuel_l_per_100km: 12.140670456799729
         valid: true
         reason: ''
-        change: 0.015206008078323618
+        change: 0.017746536514091416
       markov_510*0.3:
-        fuel_l_per_100km: 9.270679786877439
+        fuel_l_per_100km: 9.295892545983095
         valid: true
         reason: ''
-        change: 0.00948388690276425
+        change: 0.012229303058497232
   - step: 19000000
     valid: true
-    worst_change: 0.014259055596212988
-    mean_change: -0.01962791700950685
+    worst_change: 0.017139656686075977
+    mean_change: -0.016665607936161935
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.814789887658408
+        fuel_l_per_100km: 11.835762278150888
         valid: true
         reason: ''
-        change: -0.013257946346639349
+        change: -0.011506384121551694
       markov_501:
-        fuel_l_per_100km: 11.183491684348109
+        fuel_l_per_100km: 11.190084811142631
         valid: true
         reason: ''
-        change: -0.016875292131423136
+        change: -0.016295699814751874
       markov_502:
-        fuel_l_per_100km: 11.161189757258095
+        fuel_l_per_100km: 11.179471997965955
         valid: true
         reason: ''
-        change: -0.0067281867727820854
+        change: -0.005101188686315261
       markov_503:
-        fuel_l_per_100km: 10.87370286771515
+        fuel_l_per_100km: 10.856619345645193
         valid: true
         reason: ''
-        change: -0.017964575736391764
+        change: -0.01950743781824038
       markov_504:
-        fuel_l_per_100km: 10.501953128097037
+        fuel_l_per_100km: 10.499756427746961
         valid: true
         reason: ''
-        change: -0.014379695005522719
+        change: -0.014585857844245598
       markov_507/2:
-        fuel_l_per_100km: 14.698182479134987
+        fuel_l_per_100km: 14.972651422975273
         valid: true
         reason: ''
-        change: -0.08371185499803524
+        change: -0.06660139662884068
       markov_508/2:
-        fuel_l_per_100km: 12.828808709424832
+        fuel_l_per_100km: 12.84809812074165
         valid: true
         reason: ''
-        change: -0.04700645381682189
+        change: -0.04557353164057221
       markov_509*0.3:
-        fuel_l_per_100km: 12.099068392799236
+        fuel_l_per_100km: 12.133431004014117
         valid: true
         reason: ''
-        change: 0.014259055596212988
+        change: 0.017139656686075977
       markov_510*0.3:
-        fuel_l_per_100km: 9.266361750514355
+        fuel_l_per_100km: 9.294166632708109
         valid: true
         reason: ''
-        change: 0.009013696125841575
+        change: 0.012041368442984313
   - step: 20000000
     valid: true
-    worst_change: 0.014765352220132755
-    mean_change: -0.01982699587794174
+    worst_change: 0.019248247204284086
+    mean_change: -0.01603819346213056
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.811273828550918
+        fuel_l_per_100km: 11.837366477148386
         valid: true
         reason: ''
-        change: -0.013551598914097629
+        change: -0.011372405385720485
       markov_501:
-        fuel_l_per_100km: 11.178997173654432
+        fuel_l_per_100km: 11.192375907975546
         valid: true
         reason: ''
-        change: -0.01727039811776876
+        change: -0.016094292779441854
       markov_502:
-        fuel_l_per_100km: 11.15871691985577
+        fuel_l_per_100km: 11.177774722502097
         valid: true
         reason: ''
-        change: -0.0069482528897322204
+        change: -0.005252234938031841
       markov_503:
-        fuel_l_per_100km: 10.868619178246064
+        fuel_l_per_100km: 10.857469951467685
         valid: true
         reason: ''
-        change: -0.018423698374313013
+        change: -0.019430617156508623
       markov_504:
-        fuel_l_per_100km: 10.498015590144842
+        fuel_l_per_100km: 10.50377815935823
         valid: true
         reason: ''
-        change: -0.014749237443013374
+        change: -0.014208413735615988
       markov_507/2:
-        fuel_l_per_100km: 14.68576377811303
+        fuel_l_per_100km: 14.97157860901431
         valid: true
         reason: ''
-        change: -0.08448603973406621
+        change: -0.06666827610292658
       markov_508/2:
-        fuel_l_per_100km: 12.82239694145295
+        fuel_l_per_100km: 12.849443790552478
         valid: true
         reason: ''
-        change: -0.04748275474508645
+        change: -0.04547356798267854
       markov_509*0.3:
-        fuel_l_per_100km: 12.105107991308167
+        fuel_l_per_100km: 12.15858432234186
         valid: true
         reason: ''
-        change: 0.014765352220132755
+        change: 0.019248247204284086
       markov_510*0.3:
-        fuel_l_per_100km: 9.272698138318619
+        fuel_l_per_100km: 9.320490927959543
         valid: true
         reason: ''
-        change: 0.00970366509646925
+        change: 0.014907819717464799
   - step: final
     valid: true
-    worst_change: 0.0147654392980483
-    mean_change: -0.019828268432525126
+    worst_change: 0.019247789112227576
+    mean_change: -0.016037535400750234
     cycles:
       markov_500:
-        fuel_l_per_100km: 11.811272346274746
+        fuel_l_per_100km: 11.837291241005989
         valid: true
         reason: ''
-        change: -0.01355172271014038
+        change: -0.011378688922403235
       markov_501:
-        fuel_l_per_100km: 11.179372895957918
+        fuel_l_per_100km: 11.192384221935965
         valid: true
         reason: ''
-        change: -0.017237368909156614
+        change: -0.016093561911110332
       markov_502:
-        fuel_l_per_100km: 11.158726419866234
+        fuel_l_per_100km: 11.177789305513832
         valid: true
         reason: ''
-        change: -0.006947407451851073
+        change: -0.005250937146772716
       markov_503:
-        fuel_l_per_100km: 10.868644488866527
+        fuel_l_per_100km: 10.857491240021742
         valid: true
         reason: ''
-        change: -0.018421412499279755
+        change: -0.0194286945258767
       markov_504:
-        fuel_l_per_100km: 10.498568674985373
+        fuel_l_per_100km: 10.503090566551187
         valid: true
         reason: ''
-        change: -0.014697329798543546
+        change: -0.014272945106488022
       markov_507/2:
-        fuel_l_per_100km: 14.685819484429912
+        fuel_l_per_100km: 14.971619269390734
         valid: true
         reason: ''
-        change: -0.08448256698919898
+        change: -0.06666574132551839
       markov_508/2:
-        fuel_l_per_100km: 12.821004289681985
+        fuel_l_per_100km: 12.850386414295444
         valid: true
         reason: ''
-        change: -0.04758620847799888
+        change: -0.04540354477445452
       markov_509*0.3:
-        fuel_l_per_100km: 12.105109030058227
+        fuel_l_per_100km: 12.15857885777431
         valid: true
         reason: ''
-        change: 0.0147654392980483
+        change: 0.019247789112227576
       markov_510*0.3:
-        fuel_l_per_100km: 9.272702698417245
+        fuel_l_per_100km: 9.320497230434292
         valid: true
         reason: ''
-        change: 0.009704161645394782
+        change: 0.014908505993644239

@@ -4,6 +4,11 @@ The run folder's ``model.zip``, ``vecnormalize.pkl`` (observation statistics)
 and ``run.yaml`` (the config: env arguments, residual scales) are all it
 needs; :func:`load_policy` returns a callable that the evaluation protocol
 drives like any other policy.
+
+An optional ``evaluation.yaml`` beside them adds residual guards the agent was not trained with,
+``{residual: {NAME: VALUE, ...}, note: why}``: the training record in ``run.yaml`` stays as training
+wrote it, and what the agent is evaluated with is written next to it (the committed agents' crawl guard,
+docs/agents.md item 24).
 """
 
 from __future__ import annotations
@@ -56,13 +61,18 @@ class PPOPolicy:
         self.obs_rms = norm.obs_rms if norm.norm_obs else None
         self.clip_obs = float(norm.clip_obs)
         self.epsilon = float(norm.epsilon)
-        self.residual = Residual(**cfg["residual"]) if cfg.get("residual") else None
+        self.evaluation = _evaluation_record(run, cfg)
+        added = self.evaluation.get("residual") or {}
+        self.residual = Residual(**{**cfg["residual"], **added}) if cfg.get("residual") else None
         self._bound = False
 
     @property
     def label(self) -> str:
         """How the leaderboard names this agent's kind."""
-        return "PPO, residual over the passive driver" if self.residual is not None else "PPO, direct control"
+        if self.residual is None:
+            return "PPO, direct control"
+        added = sorted(self.evaluation.get("residual") or {})
+        return "PPO, residual over the passive driver" + (f" (+ {', '.join(added)} after training)" if added else "")
 
     def bind(self, env: Any) -> PPOPolicy:
         """Match the residual's passive driver to ``env``'s parameters (done on first use otherwise)."""
@@ -110,6 +120,25 @@ class PPOPolicy:
         if self.residual is not None:
             action = spec.controls_to_actions(*self.residual.combine(batch, action))
         return action.astype(np.float32).reshape(o.shape[:-1] + (2,))
+
+
+def _evaluation_record(run: Path, cfg: dict[str, Any]) -> dict[str, Any]:
+    """The run's ``evaluation.yaml`` (see the module docstring), checked; ``{}`` without one."""
+    import dataclasses
+
+    path = run / "evaluation.yaml"
+    if not path.is_file():
+        return {}
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    where = str(path)
+    if not (isinstance(data, dict) and set(data) <= {"residual", "note"} and isinstance(data.get("residual"), dict)):
+        raise ValueError(f"{where}: {data!r}; expected {{residual: {{guard: value, ...}}, note: text}}")
+    unknown = set(data["residual"]) - {f.name for f in dataclasses.fields(Residual)}
+    if unknown:
+        raise ValueError(f"{where}: residual has unknown key(s) {sorted(unknown)}")
+    if not cfg.get("residual"):
+        raise ValueError(f"{where}: adds residual guards to a run trained with direct control (no residual)")
+    return data
 
 
 def load_policy(run_dir: str | Path) -> PPOPolicy:
