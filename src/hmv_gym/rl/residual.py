@@ -155,8 +155,8 @@ class Residual:
     hold_at_rest: bool = False
     fresh_integral_at_rest: bool = True
     make_up_kmh: float | None = None
-    crawl_guard_kmh: float | None = None
     make_up_s: float = 10.0
+    crawl_guard_kmh: float | None = None
 
     def __post_init__(self) -> None:
         """Validate the scales and the guards."""
@@ -197,7 +197,7 @@ class Residual:
         return self
 
     def reset(self, mask: np.ndarray | None = None) -> None:
-        """Reset the passive driver's integral term for the envs in ``mask``."""
+        """Reset the passive driver's integral term, and the distance behind, for the envs in ``mask``."""
         assert self._driver is not None, "Residual.bind() first"
         self._driver.reset(mask)
         if mask is None:
