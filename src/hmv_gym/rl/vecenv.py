@@ -43,6 +43,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
 from hmv_gym.envs.spec import EpisodeParams
+from hmv_gym.physics.numerics import jit
 from hmv_gym.physics.params import load_params
 from hmv_gym.rl.residual import Residual
 from hmv_gym.units import ZERO_CELSIUS_K
@@ -73,6 +74,36 @@ def check_payload(value: Any, who: str) -> tuple[float, float]:
     if not (_finite_pair(value) and 0.0 <= value[0] <= value[1] <= PAYLOAD_LIMIT_KG):
         raise ValueError(f"{who} = {value!r}, expected [low, high] in kg with 0 <= low <= high <= {PAYLOAD_LIMIT_KG:g}")
     return float(value[0]), float(value[1])
+
+
+_NONE = np.zeros(0)
+"""An empty array: a training cost the adapter does not charge."""
+
+
+@jit
+def training_rewards(
+    reward: np.ndarray, fuel_weight_per_g: float, dt: float, price_g_per_m: np.ndarray, env_cycle: np.ndarray,
+    ref0: np.ndarray, ref1: np.ndarray, car0: np.ndarray, car1: np.ndarray, departure_g_per_s: float,
+    departure: np.ndarray, oil_from_k: float, oil_g_per_k_s: float, oil_k: np.ndarray, out: np.ndarray,
+) -> None:  # fmt: skip
+    """The env's ``reward`` less the training costs, per env, into ``out``, in one compiled call.
+
+    The shortfall cost (``price_g_per_m`` empty: none) charges the step's growth of the distance behind the
+    trace, the trace's step (trapezoidal, from ``ref0`` to ``ref1``) minus the car's (``car1 - car0``), at
+    the cycle's price; the departure cost (``departure_g_per_s`` = 0: none) ``departure_g_per_s dt`` per unit
+    of departure; the oil cost (``oil_g_per_k_s`` = 0: none) each kelvin of ``oil_k`` above ``oil_from_k``.
+    Each is converted to reward at ``fuel_weight_per_g``, as the env's fuel term is.
+    """
+    for i in range(reward.shape[0]):
+        r = reward[i]
+        if price_g_per_m.size:
+            behind_m = 0.5 * (ref0[i] + ref1[i]) * dt - (car1[i] - car0[i])
+            r = r - fuel_weight_per_g * (price_g_per_m[env_cycle[i]] * behind_m)
+        if departure_g_per_s > 0.0:
+            r = r - fuel_weight_per_g * (departure_g_per_s * dt * departure[i])
+        if oil_g_per_k_s > 0.0:
+            r = r - fuel_weight_per_g * oil_g_per_k_s * dt * max(oil_k[i] - oil_from_k, 0.0)
+        out[i] = r
 
 
 class HMVariatorSB3VecEnv(VecEnv):
@@ -166,22 +197,19 @@ class HMVariatorSB3VecEnv(VecEnv):
         if self.residual is not None:
             throttle, valve = self.residual.combine(b.obs, np.clip(action, spec.ACTION_LOW, spec.ACTION_HIGH))
         ep = b.episodes
-        if self.shortfall_price is not None:
-            car0, ref0 = ep["distance_m"].copy(), ep["ref_mps"].copy()
+        price = self.shortfall_price if self.shortfall_price is not None else _NONE
+        priced = price.size > 0
+        car0, ref0 = (ep["distance_m"].copy(), ep["ref_mps"].copy()) if priced else (_NONE, _NONE)
         b.step(throttle, valve, self._active)
         obs = b.obs.copy()
-        reward = b.reward
-        if self.shortfall_price is not None:
-            behind_m = 0.5 * (ref0 + ep["ref_mps"]) * b.dt - (ep["distance_m"] - car0)  # trace's step minus the car's
-            cost_g = self.shortfall_price[b.env_cycle] * behind_m
-            reward = reward - b.episode_params.fuel_weight_per_g * cost_g
-        if self.residual is not None and self.residual.departure_cost_g_per_s > 0.0:
-            cost_g = self.residual.departure_cost_g_per_s * b.dt * self.residual.departure
-            reward = reward - b.episode_params.fuel_weight_per_g * cost_g
-        if self.oil_cost is not None:
-            from_k, g_per_k_s = self.oil_cost
-            excess_k = np.maximum(b.pt.state["oil_temp_k"] - from_k, 0.0)
-            reward = reward - b.episode_params.fuel_weight_per_g * g_per_k_s * b.dt * excess_k
+        reward = np.empty(self.num_envs)
+        departure_g_per_s = self.residual.departure_cost_g_per_s if self.residual is not None else 0.0
+        from_k, g_per_k_s = self.oil_cost if self.oil_cost is not None else (0.0, 0.0)
+        training_rewards(
+            b.reward, b.episode_params.fuel_weight_per_g, b.dt, price, b.env_cycle, ref0, ep["ref_mps"], car0,
+            ep["distance_m"], departure_g_per_s, self.residual.departure if self.residual is not None else _NONE,
+            from_k, g_per_k_s, b.pt.state["oil_temp_k"], reward,
+        )  # fmt: skip
         rewards = reward.astype(np.float32)
         dones = b.terminated.copy()
         self._returns += reward
