@@ -84,11 +84,9 @@ class PPOConfig:
         if unknown:
             raise ValueError(f"ppo config: normalize has unknown key(s) {sorted(unknown)}")
         if self.residual is not None:
-            from hmv_gym.rl.residual import Residual
+            from hmv_gym.rl.residual import Residual, check_residual_keys
 
-            unknown = set(self.residual) - {f.name for f in dataclasses.fields(Residual)}
-            if unknown:
-                raise ValueError(f"ppo config: residual has unknown key(s) {sorted(unknown)}")
+            check_residual_keys(self.residual, "ppo config")
             Residual(**self.residual)  # validates the scales and guards here, not deep inside a run
         if self.synthetic is not None:
             unknown = set(self.synthetic) - set(SYNTHETIC_KEYS)

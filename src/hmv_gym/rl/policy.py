@@ -21,7 +21,7 @@ import numpy as np
 import yaml
 
 from hmv_gym.envs import spec
-from hmv_gym.rl.residual import Residual
+from hmv_gym.rl.residual import Residual, check_residual_keys
 
 
 class PPOPolicy:
@@ -124,8 +124,6 @@ class PPOPolicy:
 
 def _evaluation_record(run: Path, cfg: dict[str, Any]) -> dict[str, Any]:
     """The run's ``evaluation.yaml`` (see the module docstring), checked; ``{}`` without one."""
-    import dataclasses
-
     path = run / "evaluation.yaml"
     if not path.is_file():
         return {}
@@ -133,9 +131,7 @@ def _evaluation_record(run: Path, cfg: dict[str, Any]) -> dict[str, Any]:
     where = str(path)
     if not (isinstance(data, dict) and set(data) <= {"residual", "note"} and isinstance(data.get("residual"), dict)):
         raise ValueError(f"{where}: {data!r}; expected {{residual: {{guard: value, ...}}, note: text}}")
-    unknown = set(data["residual"]) - {f.name for f in dataclasses.fields(Residual)}
-    if unknown:
-        raise ValueError(f"{where}: residual has unknown key(s) {sorted(unknown)}")
+    check_residual_keys(data["residual"], where)
     if not cfg.get("residual"):
         raise ValueError(f"{where}: adds residual guards to a run trained with direct control (no residual)")
     return data

@@ -80,6 +80,7 @@ on the leaderboard.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -244,3 +245,10 @@ class Residual:
                  lug_held, self.held_guard_braking, self._dt, catch_up, self.hold_at_rest, rest, throttle, valve,
                  self.departure, crawl)  # fmt: skip
         return throttle, valve
+
+
+def check_residual_keys(keys: Any, where: str) -> None:
+    """A one-line error (``where``: who is asking) if ``keys`` holds a name that is not a :class:`Residual` field."""
+    unknown = set(keys) - {f.name for f in dataclasses.fields(Residual)}
+    if unknown:
+        raise ValueError(f"{where}: residual has unknown key(s) {sorted(unknown)}")

@@ -130,7 +130,7 @@ class HMVariatorSB3VecEnv(VecEnv):
         self.batch = DriveBatch(num_envs, cycles, dt=dt, config=config, episode=episode_params)
         require_variator(self.batch, "HMVariator-v0 (SB3 vector env)")
         self.oil_cost = None if oil_cost is None else check_oil_cost(list(oil_cost), "oil_cost")
-        self.shortfall_price = None
+        self.shortfall_price = _NONE  # empty: no shortfall cost
         if shortfall_price_g_per_m is not None:
             price = np.asarray(shortfall_price_g_per_m, dtype=float)
             if price.shape != (len(self.batch.cycles),) or not np.all(np.isfinite(price) & (price >= 0.0)):
@@ -197,8 +197,7 @@ class HMVariatorSB3VecEnv(VecEnv):
         if self.residual is not None:
             throttle, valve = self.residual.combine(b.obs, np.clip(action, spec.ACTION_LOW, spec.ACTION_HIGH))
         ep = b.episodes
-        price = self.shortfall_price if self.shortfall_price is not None else _NONE
-        priced = price.size > 0
+        priced = self.shortfall_price.size > 0
         car0, ref0 = (ep["distance_m"].copy(), ep["ref_mps"].copy()) if priced else (_NONE, _NONE)
         b.step(throttle, valve, self._active)
         obs = b.obs.copy()
@@ -206,9 +205,10 @@ class HMVariatorSB3VecEnv(VecEnv):
         departure_g_per_s = self.residual.departure_cost_g_per_s if self.residual is not None else 0.0
         from_k, g_per_k_s = self.oil_cost if self.oil_cost is not None else (0.0, 0.0)
         training_rewards(
-            b.reward, b.episode_params.fuel_weight_per_g, b.dt, price, b.env_cycle, ref0, ep["ref_mps"], car0,
-            ep["distance_m"], departure_g_per_s, self.residual.departure if self.residual is not None else _NONE,
-            from_k, g_per_k_s, b.pt.state["oil_temp_k"], reward,
+            b.reward, b.episode_params.fuel_weight_per_g, b.dt, self.shortfall_price, b.env_cycle, ref0,
+            ep["ref_mps"], car0, ep["distance_m"], departure_g_per_s,
+            self.residual.departure if self.residual is not None else _NONE, from_k, g_per_k_s,
+            b.pt.state["oil_temp_k"], reward,
         )  # fmt: skip
         rewards = reward.astype(np.float32)
         dones = b.terminated.copy()
