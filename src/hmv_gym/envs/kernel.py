@@ -41,7 +41,7 @@ from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, j2951_flush, j29
 from hmv_gym.physics import base
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_DTYPE, add_book
-from hmv_gym.physics.numerics import interp_in, jit, jit_inline, jit_parallel
+from hmv_gym.physics.numerics import borrowed, interp_in, jit, jit_inline, jit_parallel
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.physics.powertrain import step_env
 
@@ -307,6 +307,8 @@ def start_kernel(
     k_rec: np.ndarray, obs: np.ndarray,
 ) -> None:  # fmt: skip
     """Finish the reset of the envs in ``mask``: first J2951 sample and first observation."""
+    episodes, rows, table, index, k_rec, obs = borrowed(episodes), borrowed(rows), borrowed(table), borrowed(index), \
+        borrowed(k_rec), borrowed(obs)  # fmt: skip
     for i in range(episodes.shape[0]):
         if not mask[i]:
             continue
@@ -393,6 +395,9 @@ def _step_env_i(
         gather(rows[i], episodes[i], k_rec[d].r_over_i, info[i])
 
 
+# The loops over the envs hand each env's step borrowed views of their arrays (numerics.borrowed): the
+# reference counts numba keeps on arrays passed to a compiled function, an atomic update each, cost about
+# a quarter of the serial step's time.
 # Two loops over the envs with distinct names (numba's disk cache is keyed by the function's name,
 # so one function compiled twice would load the serial build for both).
 @jit
@@ -407,7 +412,8 @@ def episode_step_kernel(
     """
     for i in range(rows.shape[0]):
         if active[i]:
-            _step_env_i(i, controls, rows, episodes, params, table, index, k_rec, obs, info)
+            _step_env_i(i, borrowed(controls), borrowed(rows), borrowed(episodes), borrowed(params), borrowed(table),
+                        borrowed(index), borrowed(k_rec), borrowed(obs), borrowed(info))  # fmt: skip
 
 
 @jit_parallel
@@ -418,7 +424,8 @@ def episode_step_kernel_parallel(
     """Advance every active env by one control step (parallel loop over the cores; large batches)."""
     for i in numba.prange(rows.shape[0]):
         if active[i]:
-            _step_env_i(i, controls, rows, episodes, params, table, index, k_rec, obs, info)
+            _step_env_i(i, borrowed(controls), borrowed(rows), borrowed(episodes), borrowed(params), borrowed(table),
+                        borrowed(index), borrowed(k_rec), borrowed(obs), borrowed(info))  # fmt: skip
 
 
 @jit
@@ -458,4 +465,5 @@ def drive_kernel(
     """
     for i in numba.prange(rows.shape[0]):
         if mask[i]:
-            _drive_env_i(i, rows, episodes, params, table, index, k_rec, obs, driver)
+            _drive_env_i(i, borrowed(rows), borrowed(episodes), borrowed(params), borrowed(table), borrowed(index),
+                         borrowed(k_rec), borrowed(obs), borrowed(driver))  # fmt: skip

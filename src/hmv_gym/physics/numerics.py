@@ -10,11 +10,14 @@ import hashlib
 import math
 import os
 import shutil
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any, cast
 
 import numba
 import numpy as np
-from numba.core import caching
+from numba.core import caching, cgutils
+from numba.extending import intrinsic
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
@@ -82,6 +85,31 @@ Inlined by numba, not left to LLVM, they make the serial episode step 13 % faste
 344 ns per env-substep); inlining the solve, the engine laws and the trace lookups as well gained
 another 8 % and doubled the first run's compile time (38 s against 18 s), so they are not.
 """
+
+
+@intrinsic
+def _borrowed(typingctx: Any, arr: Any) -> tuple[Any, Any]:
+    """``arr`` without its reference count: the same data, shape and strides, no owner.
+
+    Numba counts references to every array it passes to a compiled function that is not
+    inlined: an atomic increment on entry and a decrement on exit, about 40 a control step in
+    the episode's pieces, which cost a quarter of its time (and more when the cores update the
+    same count). A kernel hands its helpers borrowed views of the arrays it was called with:
+    the counts then fall on no owner and cost a test. Only for arrays that outlive the call
+    (the kernel's own arguments); a borrowed view must not be returned or stored.
+    """
+
+    def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:
+        view = cgutils.create_struct_proxy(sig.return_type)(context, builder, value=args[0])
+        view.meminfo = cgutils.get_null_value(view.meminfo.type)
+        view.parent = cgutils.get_null_value(view.parent.type)
+        return view._getvalue()
+
+    return arr(arr), codegen
+
+
+borrowed = cast(Callable[[np.ndarray], np.ndarray], _borrowed)
+"""See :func:`_borrowed` (typed for the checkers; the same object)."""
 
 PARALLEL_MIN_ENVS = 256
 """Batches this large use the parallel kernels; smaller ones the serial (thread start-up costs ~10 us)."""
