@@ -89,39 +89,44 @@ import numpy as np
 
 from hmv_gym.baselines import PassiveDriver
 from hmv_gym.envs import spec
+from hmv_gym.envs.driver import passive_action
 from hmv_gym.envs.spec import SPEED_SCALE_M_S, Obs, action_to_control
 from hmv_gym.physics.numerics import jit
 from hmv_gym.units import KMH_TO_M_S, RAD_S_TO_RPM
 
 REST_M_S = 0.1
-"""Below this speed (m/s) the car counts as standing for ``hold_at_rest``."""
-
-
-def at_rest(obs: np.ndarray) -> np.ndarray:
-    """Which envs of a batch of observations (n, OBS_DIM) stand with the trace (``hold_at_rest``'s test)."""
-    return (obs[:, Obs.speed] * SPEED_SCALE_M_S < REST_M_S) & (obs[:, Obs.ref_speed_now] <= 0.0)
+"""Below this speed (m/s), with the trace standing too, the car counts as standing (``hold_at_rest``,
+``fresh_integral_at_rest``)."""
 
 
 @jit
 def _combine(
-    passive: np.ndarray, agent: np.ndarray, obs: np.ndarray, throttle_scale: float, valve_scale: float,
-    w_max: float, guard_rpm: float, lug_rpm: float, lug_held_rpm: float, held_braking: bool, dt: float,
-    catch_up_m_s: float, hold_at_rest: bool, rest: np.ndarray, throttle: np.ndarray, valve: np.ndarray,
-    departure: np.ndarray, crawl_m_s: float,
+    obs: np.ndarray, driver_obs: np.ndarray, agent: np.ndarray, integral: np.ndarray, driver: np.ndarray,
+    curves: np.ndarray, fresh_integral_at_rest: bool, throttle_scale: float, valve_scale: float, w_max: float,
+    guard_rpm: float, lug_rpm: float, lug_held_rpm: float, held_braking: bool, dt: float, catch_up_m_s: float,
+    hold_at_rest: bool, crawl_m_s: float, throttle: np.ndarray, valve: np.ndarray, departure: np.ndarray,
 ) -> None:  # fmt: skip
     """:meth:`Residual.combine` for a batch, in one compiled call: writes ``throttle``, ``valve`` and ``departure``.
 
-    ``passive``: the passive driver's actions (n, 2); ``agent``: the agent's, clipped to the box;
+    ``obs``: the observations (n, OBS_DIM), float64; ``driver_obs``: what the passive driver sees, float32
+    (the same observations, or with ``make_up_kmh`` the trace raised); ``agent``: the agent's actions (n, 2),
+    clipped to the box; ``integral``: the passive driver's integral term per env, updated; ``driver`` and
+    ``curves``: the driver's record and the engine's curves (:class:`~hmv_gym.baselines.PassiveDriver`).
     ``guard_rpm`` = ``lug_rpm`` = ``lug_held_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the guards off;
     ``held_braking``: the held-carrier guard only while the car is faster than the trace ``dt`` ahead;
-    ``rest``: :func:`at_rest` of ``obs``; ``crawl_m_s`` = -inf switches the crawl guard off.
+    ``crawl_m_s`` = -inf switches the crawl guard off.
     """
-    for i in range(passive.shape[0]):
-        u = action_to_control(passive[i, 0])[0]
-        v = action_to_control(passive[i, 1])[0]
+    d = driver[0]
+    for i in range(obs.shape[0]):
+        rest = obs[i, Obs.speed] * SPEED_SCALE_M_S < REST_M_S and obs[i, Obs.ref_speed_now] <= 0.0  # at_rest
+        if fresh_integral_at_rest and rest:
+            integral[i] = 0.0
+        a0, a1, integral[i] = passive_action(driver_obs[i], integral[i], d, curves, d.overall_ratio, 0.0)
+        u = action_to_control(np.float64(a0))[0]
+        v = action_to_control(np.float64(a1))[0]
         throttle[i] = min(max(u + throttle_scale * agent[i, 0], 0.0), 1.0)
         valve[i] = min(max(v + valve_scale * agent[i, 1], 0.0), 1.0)
-        if hold_at_rest and rest[i]:
+        if hold_at_rest and rest:
             throttle[i] = u
             valve[i] = v
         departure[i] = abs(throttle[i] - u) / throttle_scale + abs(valve[i] - v) / valve_scale
@@ -185,6 +190,9 @@ class Residual:
         if isinstance(c, bool) or not isinstance(c, (int, float)) or not 0.0 <= c <= 10.0:
             raise ValueError(f"residual.departure_cost_g_per_s = {c!r}: expected grams per second in [0, 10]")
         self._driver: PassiveDriver | None = None
+        self._driver_record = np.zeros(0)  # the passive driver's compiled record and the engine's curves (bind)
+        self._curves = np.zeros((0, 0))
+        self._integral = np.zeros(0)  # per env, the passive driver's integral term (empty: all zero)
         self.departure = np.zeros(0)  # the last combine()'s departure per env (see the module docstring)
         self._w_max = 0.0
         self._dt = 0.1
@@ -193,6 +201,8 @@ class Residual:
     def bind(self, batch: Any) -> Residual:
         """Attach a passive driver matched to ``batch`` (a DriveBatch); returns self."""
         self._driver = PassiveDriver(params=batch.params, dt=batch.dt, engine_map=batch.pt.engine_map)
+        self._driver_record = self._driver.kernel()
+        self._curves = batch.pt.engine_map.tables()[0]
         self._w_max = batch.params.engine.max_speed_rad_s
         self._dt = float(batch.dt)
         return self
@@ -200,16 +210,20 @@ class Residual:
     def reset(self, mask: np.ndarray | None = None) -> None:
         """Reset the passive driver's integral term, and the distance behind, for the envs in ``mask``."""
         assert self._driver is not None, "Residual.bind() first"
-        self._driver.reset(mask)
+        if mask is None:
+            self._integral = np.zeros(0)
+        elif self._integral.size:
+            self._integral[np.asarray(mask, dtype=bool)] = 0.0
         if mask is None:
             self.behind_m = np.zeros(0)
         elif self.behind_m.size:
             self.behind_m[np.asarray(mask, dtype=bool)] = 0.0
 
-    def _driver_obs(self, o: np.ndarray) -> np.ndarray:
-        """What the residual's passive driver sees: ``o``, or with ``make_up_kmh`` the moving trace raised."""
+    def _driver_obs(self, obs: np.ndarray) -> np.ndarray:
+        """What the residual's passive driver sees, float32: ``obs``, or with ``make_up_kmh`` the trace raised."""
         if self.make_up_kmh is None:
-            return o
+            return np.ascontiguousarray(obs, dtype=np.float32).reshape(-1, spec.OBS_DIM)
+        o = np.asarray(obs, dtype=np.float64).reshape(-1, spec.OBS_DIM)
         if self.behind_m.shape != (o.shape[0],):
             self.behind_m = np.zeros(o.shape[0])
         self.behind_m += (o[:, Obs.ref_speed_now] - o[:, Obs.speed]) * SPEED_SCALE_M_S * self._dt
@@ -219,7 +233,7 @@ class Residual:
         seen[:, Obs.ref_speed_now : Obs.ref_speed_plus_10s + 1] = np.where(
             refs > 0.0, refs + (raise_m_s / SPEED_SCALE_M_S)[:, None], refs
         )
-        return seen
+        return seen.astype(np.float32)
 
     def combine(self, obs: np.ndarray, agent_action: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The controls ``(throttle, valve)`` (each shape (n,), in [0, 1]) from the observations and the agent's action.
@@ -228,22 +242,22 @@ class Residual:
         """
         assert self._driver is not None, "Residual.bind() first"
         o = np.ascontiguousarray(obs, dtype=np.float64).reshape(-1, spec.OBS_DIM)
-        rest = at_rest(o)
-        if self.fresh_integral_at_rest:
-            self._driver.reset(rest)
-        passive = np.ascontiguousarray(self._driver(self._driver_obs(o)), dtype=np.float64).reshape(-1, 2)
+        n = o.shape[0]
+        if self._integral.shape != (n,):
+            self._integral = np.zeros(n)
         a = np.ascontiguousarray(agent_action, dtype=np.float64).reshape(-1, 2)
-        throttle = np.empty(passive.shape[0])
-        valve = np.empty(passive.shape[0])
-        self.departure = np.empty(passive.shape[0])
+        throttle = np.empty(n)
+        valve = np.empty(n)
+        self.departure = np.empty(n)
         guard = -math.inf if self.stall_guard_rpm is None else float(self.stall_guard_rpm)
         lug = -math.inf if self.lug_guard_rpm is None else float(self.lug_guard_rpm)
         lug_held = -math.inf if self.lug_guard_held_rpm is None else float(self.lug_guard_held_rpm)
         catch_up = math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S
         crawl = -math.inf if self.crawl_guard_kmh is None else self.crawl_guard_kmh * KMH_TO_M_S
-        _combine(passive, a, o, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard, lug,
-                 lug_held, self.held_guard_braking, self._dt, catch_up, self.hold_at_rest, rest, throttle, valve,
-                 self.departure, crawl)  # fmt: skip
+        _combine(o, self._driver_obs(obs), a, self._integral, self._driver_record, self._curves,
+                 self.fresh_integral_at_rest, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard,
+                 lug, lug_held, self.held_guard_braking, self._dt, catch_up, self.hold_at_rest, crawl, throttle,
+                 valve, self.departure)  # fmt: skip
         return throttle, valve
 
 
