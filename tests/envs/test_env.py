@@ -277,10 +277,13 @@ def test_parallel_vector_env_equals_single_envs() -> None:
         s.reset(seed=0)
     actions = _random_actions(13, 150, shape=(n, 2))
     for a in actions:
-        vobs, vrew, *_ = vec.step(a)
+        vobs, vrew, _, _, vinfo = vec.step(a)
         for i, s in singles.items():
-            o, r, *_ = s.step(a[i])
+            o, r, _, _, info = s.step(a[i])
             assert np.array_equal(vobs[i], o) and vrew[i] == r
+            # the vector env's per-env infos at this size too (ref_speed_mps was None above 64 envs)
+            for key in ("fuel_g", "speed_mps", "ref_speed_mps"):
+                assert vinfo[key][i] == info[key], key
 
 
 def test_stalling_never_pays() -> None:

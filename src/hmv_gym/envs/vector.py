@@ -122,7 +122,7 @@ class HMVariatorVectorEnv(VectorEnv):
         infos: dict[str, Any] = {
             "fuel_g": fuel_g,
             "speed_mps": speed,
-            "ref_speed_mps": np.array([b.ref_speed(i) for i in range(n)]) if n <= 64 else None,
+            "ref_speed_mps": b.episodes["ref_mps"].copy(),
             "residual_j": residual,
             "clipped_actions": self._clipped.copy(),
         }
