@@ -312,7 +312,8 @@ def profile(ours_rate_1024: float, cart_rate_1024: float) -> list[str]:
         f"At N = 1 both columns are mostly the call's own overhead. At N = 1024 (ns per env-step, the two cores "
         f"sharing the envs): the vector env's step takes {whole:,.0f} in the table above, {split}. "
         f"0.3x CartPole-v1's vector env leaves {budget:,.0f}: the step is {verdict}. Each piece is timed in its "
-        "own run, so the shares add up only roughly.",
+        "own run, so the shares add up only roughly. Function by function: docs/kernel_profile.md "
+        "(`python benchmarks/profile_kernels.py --doc docs/kernel_profile.md`, with Linux perf).",
     ]
     return lines
 
