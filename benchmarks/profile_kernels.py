@@ -185,6 +185,18 @@ def profile(load: str, envs: int, serial: bool, seconds: float) -> list[str]:
     for label, count in groups:
         if count >= 0.002 * samples:
             text.append(f"| {label} | {100 * count / samples:.1f} % | {count / samples * cpu_ns:,.0f} |")
+    parts = {"physics": 0, "episode": 0, "outside": 0}
+    for label, count in groups:
+        physics = label.startswith(("hmv_gym.physics.", "libm"))
+        parts["physics" if physics else "outside" if label.startswith("outside") else "episode"] += count
+    ns = {k: v / samples * cpu_ns for k, v in parts.items()}
+    text += [
+        "",
+        f"By part, CPU ns per env-step: the physics (`hmv_gym.physics` and libm, whose atan and sin are the "
+        f"grade's) {ns['physics']:,.0f}; the episode's pieces, the passive driver and the loop around them "
+        f"(`hmv_gym.envs`, `hmv_gym.metrics`, the prange loop, reference counts) {ns['episode']:,.0f}; outside "
+        f"the kernel {ns['outside']:,.0f}.",
+    ]
     return text
 
 
