@@ -192,10 +192,10 @@ def profile(load: str, envs: int, serial: bool, seconds: float) -> list[str]:
     ns = {k: v / samples * cpu_ns for k, v in parts.items()}
     text += [
         "",
-        f"By part, CPU ns per env-step: the physics (`hmv_gym.physics` and libm, whose atan and sin are the "
-        f"grade's) {ns['physics']:,.0f}; the episode's pieces, the passive driver and the loop around them "
-        f"(`hmv_gym.envs`, `hmv_gym.metrics`, the prange loop, reference counts) {ns['episode']:,.0f}; outside "
-        f"the kernel {ns['outside']:,.0f}.",
+        f"By part, CPU ns per env-step: the physics (`hmv_gym.physics` and libm) {ns['physics']:,.0f}; the "
+        f"episode's pieces, the passive driver and the loop around them (`hmv_gym.envs`, `hmv_gym.metrics`, the "
+        f"prange loop, reference counts) {ns['episode']:,.0f}; outside the kernel {ns['outside']:,.0f} (libm's "
+        "atan and sin, the grade's, count as physics though the passive driver calls them too).",
     ]
     return text
 
