@@ -212,12 +212,13 @@ class Residual:
         assert self._driver is not None, "Residual.bind() first"
         if mask is None:
             self._integral = np.zeros(0)
-        elif self._integral.size:
-            self._integral[np.asarray(mask, dtype=bool)] = 0.0
-        if mask is None:
             self.behind_m = np.zeros(0)
-        elif self.behind_m.size:
-            self.behind_m[np.asarray(mask, dtype=bool)] = 0.0
+            return
+        chosen = np.asarray(mask, dtype=bool)
+        if self._integral.size:
+            self._integral[chosen] = 0.0
+        if self.behind_m.size:
+            self.behind_m[chosen] = 0.0
 
     def _driver_obs(self, obs: np.ndarray) -> np.ndarray:
         """What the residual's passive driver sees, float32: ``obs``, or with ``make_up_kmh`` the trace raised."""
