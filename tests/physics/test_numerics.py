@@ -7,7 +7,7 @@ import math
 import numba
 import numpy as np
 
-from hmv_gym.physics.numerics import interp1, interp_in, locate, locate_in, secant_tanh
+from hmv_gym.physics.numerics import borrowed, interp1, interp_in, locate, locate_in, secant_tanh
 
 
 def test_secant_tanh_is_tanh_over_x_bit_for_bit() -> None:
@@ -39,3 +39,33 @@ def test_table_lookups_equal_the_lookups_on_the_slice() -> None:
             want_v = interp1(axis, values, x)
             assert _lookups(rows, 1, 2, True, 40, x) == (want_k, want_t, want_v)
             assert _lookups(cols, 2, 1, False, 40, x) == (want_k, want_t, want_v)
+
+
+def test_borrowed_views_read_and_write_the_arrays_they_borrow() -> None:
+    """``borrowed`` keeps data, shape and strides (a strided 2-D view, a record array); only the owner goes."""
+
+    @numba.njit
+    def scale_column(a: np.ndarray, j: int, factor: float) -> float:
+        v = borrowed(a)
+        total = 0.0
+        for i in range(v.shape[0]):
+            v[i, j] *= factor
+            total += v[i, j]
+        return total
+
+    base = np.arange(24.0).reshape(6, 4)
+    view = base[::2, 1:]  # not contiguous: strides (64, 8), offset one element
+    expected = view.copy()
+    expected[:, 1] *= 3.0
+    assert scale_column(view, 1, 3.0) == expected[:, 1].sum()
+    assert np.array_equal(view, expected) and base[1, 2] == 6.0  # the rows between are untouched
+
+    @numba.njit
+    def bump(records: np.ndarray) -> None:
+        r = borrowed(records)
+        for i in range(r.shape[0]):
+            r[i].x += i
+
+    recs = np.zeros(3, dtype=[("x", np.float64), ("n", np.int64)])
+    bump(recs)
+    assert recs["x"].tolist() == [0.0, 1.0, 2.0] and recs["n"].tolist() == [0, 0, 0]
