@@ -396,8 +396,8 @@ def _step_env_i(
 
 
 # The loops over the envs hand each env's step borrowed views of their arrays (numerics.borrowed): the
-# reference counts numba keeps on arrays passed to a compiled function, an atomic update each, cost about
-# a quarter of the serial step's time.
+# reference counts numba keeps on arrays passed to a compiled function, an atomic update each, took a fifth
+# of the serial step's time (benchmarks/profile_kernels.py).
 # Two loops over the envs with distinct names (numba's disk cache is keyed by the function's name,
 # so one function compiled twice would load the serial build for both).
 @jit

@@ -93,10 +93,11 @@ def _borrowed(typingctx: Any, arr: Any) -> tuple[Any, Any]:
 
     Numba counts references to every array it passes to a compiled function that is not
     inlined: an atomic increment on entry and a decrement on exit, about 40 a control step in
-    the episode's pieces, which cost a quarter of its time (and more when the cores update the
-    same count). A kernel hands its helpers borrowed views of the arrays it was called with:
-    the counts then fall on no owner and cost a test. Only for arrays that outlive the call
-    (the kernel's own arguments); a borrowed view must not be returned or stored.
+    the episode's pieces, which took a fifth of the serial step's time (20 % of the samples at
+    819eb6b, benchmarks/profile_kernels.py --serial). A kernel hands its helpers borrowed views
+    of the arrays it was called with: the counts then fall on no owner and cost a test. Only
+    for arrays that outlive the call (the kernel's own arguments); a borrowed view must not be
+    returned or stored.
     """
 
     def codegen(context: Any, builder: Any, sig: Any, args: Any) -> Any:

@@ -118,7 +118,8 @@ def _combine(
     """
     d = driver[0]
     for i in range(obs.shape[0]):
-        rest = obs[i, Obs.speed] * SPEED_SCALE_M_S < REST_M_S and obs[i, Obs.ref_speed_now] <= 0.0  # at_rest
+        # standing with the trace (REST_M_S)
+        rest = obs[i, Obs.speed] * SPEED_SCALE_M_S < REST_M_S and obs[i, Obs.ref_speed_now] <= 0.0
         if fresh_integral_at_rest and rest:
             integral[i] = 0.0
         a0, a1, integral[i] = passive_action(driver_obs[i], integral[i], d, curves, d.overall_ratio, 0.0)
