@@ -22,6 +22,7 @@ is the standard's 10 Hz at the default ``dt = 0.1 s``.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -51,7 +52,14 @@ J2951_DTYPE = [
 ]
 
 
-def _ratings(dd, dt_, iwd, iwt, ced, cet, ascd, asct, sse, n) -> dict[str, float]:
+J2951_TOTALS = ("j_dd", "j_dt", "j_iwd", "j_iwt", "j_ced", "j_cet", "j_ascd", "j_asct", "j_sse", "j_n")
+"""The streaming state's totals the ratings are made of (the order :func:`j2951_ratings` takes them in)."""
+
+
+def j2951_ratings(totals: Sequence[float]) -> dict[str, float]:
+    """The ratings from the totals of a streaming or offline state, :data:`J2951_TOTALS` in order."""
+    dd, dt_, iwd, iwt, ced, cet, ascd, asct, sse, n = totals
+
     def pct(d: float, t: float) -> float:
         return 100.0 * (d - t) / t if t > 0.0 else math.nan
 
@@ -100,7 +108,7 @@ def j2951(
             )
         )
     (dd, iwd, ced, ascd, fd), (dt_, iwt, cet, asct, ft) = out
-    return _ratings(dd, dt_, iwd, iwt, ced, cet, ascd, asct, float(np.sum((fd - ft) ** 2)), vd.size)
+    return j2951_ratings((dd, dt_, iwd, iwt, ced, cet, ascd, asct, float(np.sum((fd - ft) ** 2)), vd.size))
 
 
 @jit
@@ -156,11 +164,3 @@ def j2951_flush(ep, dt: float, a_n: float, b_n: float, c_n: float, me: float) ->
     for _ in range(5):
         j2951_push(ep, 0.0, 0.0, dt, a_n, b_n, c_n, me)
     ep.j_k = real  # keep the count of real samples
-
-
-def j2951_from_record(ep: np.void) -> dict[str, float]:
-    """The ratings from a flushed streaming state."""
-    return _ratings(
-        float(ep["j_dd"]), float(ep["j_dt"]), float(ep["j_iwd"]), float(ep["j_iwt"]), float(ep["j_ced"]),
-        float(ep["j_cet"]), float(ep["j_ascd"]), float(ep["j_asct"]), float(ep["j_sse"]), int(ep["j_n"]),
-    )  # fmt: skip

@@ -16,7 +16,7 @@ from hmv_gym.envs.batch import DriveBatch
 from hmv_gym.envs.hmvariator import HMVariatorEnv
 from hmv_gym.envs.spec import OBSERVATION, EpisodeParams, Obs
 from hmv_gym.evaluation import run_episode
-from hmv_gym.metrics import j2951
+from hmv_gym.metrics import J2951_TOTALS, j2951, j2951_ratings
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
 from hmv_gym.units import RAD_S_TO_RPM, ZERO_CELSIUS_K
@@ -127,6 +127,33 @@ def test_one_call_drives_a_batch_of_cycles_like_single_drives() -> None:
         single = DriveBatch(1, name)
         single.drive_passive()
         assert batch.summary(i) == single.summary(0)
+
+
+def test_summary_reads_every_number_from_the_episode_record() -> None:
+    """The compiled gather behind DriveBatch.summary against the record read field by field."""
+    batch = DriveBatch(3, ["udds", "us06", "hwfet"])
+    rng = np.random.default_rng(5)
+    active = np.ones(3, dtype=np.bool_)
+    for _ in range(700):  # random commands: some of the envs stall, the others drive on
+        batch.step(rng.uniform(0.0, 1.0, 3), rng.uniform(0.0, 1.0, 3), active & ~batch.episodes["done"])
+    batch.drive_passive(mask=np.array([False, False, True]))  # and one drives its whole cycle
+    assert batch.episodes["done"][2] and batch.episodes["steps"].min() > 0
+    for i in range(3):
+        ep = batch.episodes[i]
+        s = batch.summary(i)
+        for key, field in (("duration_s", "t_s"), ("time_outside_band_s", "outside_counted_s"),
+                           ("time_outside_band_total_s", "outside_s")):  # fmt: skip
+            assert s[key] == float(ep[field])
+        assert s["fuel_g"] == float(ep["fuel_kg"]) * 1.0e3
+        assert s["distance_km"] == float(ep["distance_m"]) / 1.0e3
+        assert s["max_oil_temp_c"] == float(ep["max_oil_k"]) - ZERO_CELSIUS_K
+        assert s["max_engine_rpm"] == float(ep["max_engine_rad_s"]) * 30.0 / np.pi
+        assert (s["stalled"], s["overheated"]) == (bool(ep["stalled"]), bool(ep["overheated"]))
+        assert (s["steps"], s["shifts"]) == (int(ep["steps"]), int(ep["shifts"]))
+        assert s["energy"] == {name: float(ep["total"][name]) for name in ep["total"].dtype.names}
+        ratings = j2951_ratings([float(ep[f]) for f in J2951_TOTALS[:-1]] + [int(ep["j_n"])])
+        assert s["j2951"] == pytest.approx(ratings, nan_ok=True, rel=0.0, abs=0.0)
+        assert s["cycle"] == batch.cycles[int(ep["cycle"])].name
 
 
 def test_streaming_j2951_equals_the_offline_one_on_a_recorded_trace() -> None:

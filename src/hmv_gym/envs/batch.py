@@ -21,15 +21,17 @@ from hmv_gym.cycles import Cycle
 from hmv_gym.envs.info import INFO_WIDTH, info_from_values
 from hmv_gym.envs.kernel import (
     EPISODE_DTYPE,
+    SUMMARY_FIELDS,
     cycle_table,
     drive_kernel,
     episode_kernel,
     episode_step_kernel,
     episode_step_kernel_parallel,
     start_kernel,
+    summary_values,
 )
 from hmv_gym.envs.spec import OBS_DIM, EpisodeParams
-from hmv_gym.metrics import j2951_from_record
+from hmv_gym.metrics import j2951_ratings
 from hmv_gym.physics import base
 from hmv_gym.physics.base import FieldView
 from hmv_gym.physics.energy import BOOK_NAMES, shares
@@ -107,6 +109,7 @@ class DriveBatch:
         del state["_step_all"]
         del state["_step_all_args"]
         del state["_episode_bytes"]
+        del state["_summary_values"]
         return state
 
     def __setstate__(self, state: dict[str, Any]) -> None:
@@ -201,6 +204,8 @@ class DriveBatch:
         self._step_all_args = (self._all_active, *self._step_args)
         self._episode_bytes = self.episodes.view(np.uint8).reshape(self.n_envs, -1)  # the records as raw bytes
         self._step_all: Any = None  # the compiled step's entry point, resolved at the first step_all()
+        self._summary_out = np.zeros(len(SUMMARY_FIELDS) + len(BOOK_NAMES))  # what summary() reads, gathered
+        self._summary_values: Any = None  # the compiled gather's entry point, resolved at the first summary()
 
     def step(self, throttle: np.ndarray, valve: np.ndarray, active: np.ndarray) -> None:
         """One control step of the active envs; inputs are float64 arrays in [0, 1], shape (n_envs,)."""
@@ -280,34 +285,39 @@ class DriveBatch:
 
     def summary(self, i: int) -> dict[str, Any]:
         """The episode summary of env ``i`` (complete once its episode has ended)."""
-        ep = self.episodes[i]
-        total = dict(zip(BOOK_NAMES, self.totals[i].tolist(), strict=True))
-        cyc = self.cycle_of(i)
-        fuel = float(ep["fuel_kg"])
-        dist = float(ep["distance_m"])
+        if self._summary_values is None:  # the compiled gather's entry point for exactly these argument types
+            self._summary_values = summary_values.compile(
+                (numba.typeof(self.episodes), numba.int64, numba.typeof(self._summary_out))
+            )
+        self._summary_values(self.episodes, i, self._summary_out)
+        values = self._summary_out.tolist()
+        n = len(SUMMARY_FIELDS)
+        t_s, fuel, dist, outside, counted, max_oil_k, max_w1, stalled, overheated, steps, shifts = values[: n - 10]
+        total = dict(zip(BOOK_NAMES, values[n:], strict=True))
+        cyc = self.cycles[int(self.episodes["cycle"][i])]
         return {
             "cycle": cyc.name,
-            "duration_s": float(ep["t_s"]),
-            "completed": bool(ep["t_s"] >= cyc.duration_s - 1.0e-9),
+            "duration_s": t_s,
+            "completed": t_s >= cyc.duration_s - 1.0e-9,
             "fuel_g": fuel * 1.0e3,
             "distance_km": dist / 1.0e3,
             "target_distance_km": cyc.distance_m / 1.0e3,
             "fuel_l_per_100km": fuel_l_per_100km(fuel, dist),
             "co2_g_per_km": co2_g_per_km(fuel, dist),
-            "time_outside_band_s": float(ep["outside_counted_s"]),
-            "time_outside_band_total_s": float(ep["outside_s"]),
-            "j2951": j2951_from_record(ep),
+            "time_outside_band_s": counted,
+            "time_outside_band_total_s": outside,
+            "j2951": j2951_ratings(values[n - 10 : n]),  # J2951_TOTALS
             "relief_j": total["relief_j"],
             "valve17_j": total["valve17_j"],
-            "max_oil_temp_c": float(ep["max_oil_k"]) - ZERO_CELSIUS_K,
-            "max_engine_rpm": float(ep["max_engine_rad_s"]) * 30.0 / math.pi,
-            "stalled": bool(ep["stalled"]),
-            "overheated": bool(ep["overheated"]),
+            "max_oil_temp_c": max_oil_k - ZERO_CELSIUS_K,
+            "max_engine_rpm": max_w1 * 30.0 / math.pi,
+            "stalled": stalled != 0.0,
+            "overheated": overheated != 0.0,
             "energy": total,
             "energy_shares": shares(total),
-            "steps": int(ep["steps"]),
+            "steps": int(steps),
             "drivetrain": self.params.drivetrain,
-            "shifts": int(ep["shifts"]),
+            "shifts": int(shifts),
         }
 
     def describe(self) -> dict[str, Any]:

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import numba
 import numpy as np
+from numba import literal_unroll
 
 from hmv_gym.envs.driver import passive_action
 from hmv_gym.envs.info import gather
@@ -37,10 +38,10 @@ from hmv_gym.envs.spec import (
     Obs,
     action_to_control,
 )
-from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, j2951_flush, j2951_push
+from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, J2951_TOTALS, j2951_flush, j2951_push
 from hmv_gym.physics import base
 from hmv_gym.physics.base import Kernel
-from hmv_gym.physics.energy import BOOK_DTYPE, add_book
+from hmv_gym.physics.energy import BOOK_DTYPE, BOOK_NAMES, add_book
 from hmv_gym.physics.numerics import borrowed, interp_in, jit, jit_inline, jit_parallel
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.physics.powertrain import step_env
@@ -75,6 +76,11 @@ EPISODE_DTYPE = np.dtype(
 )
 
 _FUEL, _BAND, _STALL, _OIL, _OVERSPEED = range(len(REWARD_PARTS))
+
+SUMMARY_FIELDS = ("t_s", "fuel_kg", "distance_m", "outside_s", "outside_counted_s", "max_oil_k", "max_engine_rad_s",
+                  "stalled", "overheated", "steps", "shifts", *J2951_TOTALS)  # fmt: skip
+"""The episode record's fields an episode summary reads, in the order :func:`summary_values` copies them (and
+:meth:`~hmv_gym.envs.batch.DriveBatch.summary` unpacks them): eleven scalars, then the J2951 totals."""
 _CVT = 2  # the drivetrain code of the CVT, whose accelerator demands a power
 
 EpisodeKernel = base.kernel_type(
@@ -299,6 +305,23 @@ def observe(
 
 
 # --- episodes -----------------------------------------------------------------------------------
+
+
+@jit
+def summary_values(episodes: np.ndarray, i: int, out: np.ndarray) -> None:
+    """Copy what the summary of env ``i``'s episode reads into ``out``: :data:`SUMMARY_FIELDS`, then its book.
+
+    One compiled call and one ``tolist`` instead of a Python read per field of a numpy record
+    (half a microsecond each). The counts and flags come out as floats, exact (counts below 2**53).
+    """
+    ep = episodes[i]
+    k = 0
+    for name in literal_unroll(SUMMARY_FIELDS):
+        out[k] = ep[name]
+        k += 1
+    for name in literal_unroll(BOOK_NAMES):
+        out[k] = ep.total[name]
+        k += 1
 
 
 @jit
