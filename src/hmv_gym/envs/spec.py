@@ -99,24 +99,34 @@ def action_to_control(a: float) -> tuple[float, int]:
 
 
 @jit
-def map_actions(actions: np.ndarray, throttle: np.ndarray, valve: np.ndarray, clipped: np.ndarray) -> None:
-    """:func:`actions_to_controls` into given arrays (which may be strided views, e.g. columns of one array)."""
-    for i in range(actions.shape[0]):
+def map_actions(actions: np.ndarray, throttle: np.ndarray, valve: np.ndarray, clipped: np.ndarray) -> int:
+    """:func:`actions_to_controls` into given arrays (which may be strided views, e.g. columns of one array).
+
+    Returns -1, or, if an entry is NaN or infinite, the flat index ``2 * row + column`` of the first, and then
+    writes nothing. ``actions``: float32 or float64, shape (n, 2).
+    """
+    n = actions.shape[0]
+    for i in range(n):
+        for j in range(ACTION_DIM):
+            if not math.isfinite(actions[i, j]):
+                return ACTION_DIM * i + j
+    for i in range(n):
         throttle[i], c0 = action_to_control(actions[i, 0])
         valve[i], c1 = action_to_control(actions[i, 1])
         clipped[i] = c0 + c1
+    return -1
 
 
-def actions_to_controls(actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A batch of finite actions, shape (n, 2), onto ``(throttle, valve, n_clipped)``, each shape (n,).
+def actions_to_controls(actions: Any, who: str = "actions") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A batch of actions, shape (n, 2), onto ``(throttle, valve, n_clipped)``, each shape (n,).
 
     Entry by entry :func:`action_to_control`: outside [-1, 1] clipped and counted per row; the
-    controls are float64 in [0, 1].
+    controls are float64 in [0, 1]. A NaN or infinite entry is an error naming ``who``.
     """
-    arr = np.ascontiguousarray(actions, dtype=np.float64)
+    arr = check_actions(who, actions, -1)
     n = arr.shape[0]
     throttle, valve, clipped = np.empty(n), np.empty(n), np.empty(n, dtype=np.int64)
-    map_actions(arr, throttle, valve, clipped)
+    raise_if_not_finite(who, arr, map_actions(arr, throttle, valve, clipped))
     return throttle, valve, clipped
 
 
@@ -160,22 +170,29 @@ def parse_action(action: Any, env_id: str = "HMVariator-v0") -> tuple[float, flo
 
 
 def check_actions(env_id: str, actions: Any, n: int) -> np.ndarray:
-    """Validate a batch of actions, shape (n, 2) and finite; returns them as float64."""
+    """A batch of actions of shape (n, 2) (any n if ``n`` is -1) as a float32 or float64 array (no copy if it is one).
+
+    Shape and type only; :func:`map_actions` finds entries that are not finite (:func:`raise_if_not_finite`).
+    """
     if isinstance(actions, (str, bytes)):
         raise ValueError(f"{env_id}: actions {actions!r} is a string; expected shape ({n}, 2)")
     arr = np.asarray(actions)
-    if arr.dtype.kind not in "fiu" or arr.shape != (n, ACTION_DIM):
+    if arr.dtype.kind not in "fiu" or arr.ndim != 2 or arr.shape[1] != ACTION_DIM or (n >= 0 and arr.shape[0] != n):
+        expected = "(n, 2)" if n < 0 else f"({n}, 2)"
         raise ValueError(
             f"{env_id}: actions with shape {arr.shape} and dtype {arr.dtype}; expected finite numbers "
-            f"of shape ({n}, 2) in [-1, 1] [throttle, valve 17 command]"
+            f"of shape {expected} in [-1, 1] [throttle, valve 17 command]"
         )
-    arr = arr.astype(np.float64)
-    if not np.all(np.isfinite(arr)):
-        bad = np.argwhere(~np.isfinite(arr))[0]
-        raise ValueError(
-            f"{env_id}: actions[{bad[0]}, {bad[1]}] = {float(arr[bad[0], bad[1]])}; expected finite numbers"
-        )
+    if arr.dtype != np.float32 and arr.dtype != np.float64:
+        arr = arr.astype(np.float64)
     return arr
+
+
+def raise_if_not_finite(env_id: str, actions: np.ndarray, bad: int) -> None:
+    """The error for the entry :func:`map_actions` found not finite (``bad`` >= 0); nothing if ``bad`` is -1."""
+    if bad >= 0:
+        row, col = divmod(bad, ACTION_DIM)
+        raise ValueError(f"{env_id}: actions[{row}, {col}] = {float(actions[row, col])}; expected finite numbers")
 
 
 @dataclass(frozen=True)

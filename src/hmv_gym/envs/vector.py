@@ -103,10 +103,11 @@ class HMVariatorVectorEnv(VectorEnv):
         """Step every env; envs whose episode ended last step are reset instead."""
         if not self._started:
             raise RuntimeError(f"{ENV_ID} vector env: step() called before reset()")
-        arr = spec.check_actions(f"{ENV_ID} vector env", actions, self.num_envs)
+        who = f"{ENV_ID} vector env"
+        arr = spec.check_actions(who, actions, self.num_envs)
         b = self.batch
         controls = b.controls
-        spec.map_actions(arr, controls[:, 0], controls[:, 1], self._clipped_now)
+        spec.raise_if_not_finite(who, arr, spec.map_actions(arr, controls[:, 0], controls[:, 1], self._clipped_now))
         self._clipped += self._clipped_now
         resetting = self._autoreset
         if resetting.any():

@@ -192,7 +192,7 @@ class HMVariatorSB3VecEnv(VecEnv):
         """Step every env; ended episodes are reset in the same step, as SB3 expects."""
         b = self.batch
         action = spec.check_actions("HMVariatorSB3VecEnv", self._actions, self.num_envs)
-        throttle, valve, clipped = spec.actions_to_controls(action)
+        throttle, valve, clipped = spec.actions_to_controls(action, "HMVariatorSB3VecEnv")
         self.clipped_actions += clipped
         if self.residual is not None:
             throttle, valve = self.residual.combine(b.obs, np.clip(action, spec.ACTION_LOW, spec.ACTION_HIGH))
