@@ -52,10 +52,20 @@ def test_env_design_changes_an_env_at_its_next_reset() -> None:
     assert list(batch.pt.design) == [0, 0]
     batch.reset(np.array([False, True]))
     assert list(batch.pt.design) == [0, 1]
+    batch.step(np.full(2, 0.3), np.ones(2), np.ones(2, dtype=np.bool_))
+    rows, episodes = batch.pt.rows.copy(), batch.episodes.copy()
     batch.env_design[0] = 7
-    with pytest.raises(ValueError, match=r"env_design = .* expected 2 indices in \[0, 1\]"):
+    with pytest.raises(ValueError, match=r"env_design\[0\] = 7, expected an index in \[0, 1\]"):
         batch.reset()
-    assert list(batch.pt.design) == [0, 1]  # the refused reset changed nothing
+    batch.reset(np.array([False, True]))  # env 0 is not reset: its design index does not matter now
+    batch.env_design[1] = -1
+    with pytest.raises(ValueError, match=r"env_design\[1\] = -1, expected an index in \[0, 1\]"):
+        batch.reset(np.array([False, True]))
+    batch.env_design = [0, 1]
+    with pytest.raises(ValueError, match=r"env_design = \[0, 1\], expected an int64 array of 2 indices in \[0, 1\]"):
+        batch.reset()
+    assert list(batch.pt.design) == [0, 1]  # the refused resets changed nothing
+    assert batch.pt.rows[0].tobytes() == rows[0].tobytes() and batch.episodes[0].tobytes() == episodes[0].tobytes()
 
 
 def test_bad_designs_and_assignments_are_refused_whole() -> None:

@@ -27,7 +27,7 @@ from hmv_gym.envs.kernel import (
     episode_kernel,
     episode_step_kernel,
     episode_step_kernel_parallel,
-    start_kernel,
+    restart_kernel,
     summary_values,
 )
 from hmv_gym.envs.spec import OBS_DIM, EpisodeParams
@@ -100,6 +100,7 @@ class DriveBatch:
         self.controls = np.zeros((self.n_envs, 2))  # throttle, valve-17 command of the next step
         self.info = np.zeros((self.n_envs if keep_info else 0, INFO_WIDTH))  # each env's info values, or none
         self.env_design = np.zeros(self.n_envs, dtype=np.int64)  # each env's design from its next reset on
+        self._all_active = np.ones(self.n_envs, dtype=np.bool_)  # every env (never changed)
         self.set_cycles(cycles)
 
     def __getstate__(self) -> dict[str, Any]:
@@ -138,7 +139,6 @@ class DriveBatch:
         env_cycle = _assignment("set_cycles", assignment, self.n_envs, len(items))
         self.cycles = [cycles_mod.load(c) for c in items]
         self.env_cycle = env_cycle
-        self._start_speed = np.array([c.speed_mps[0] for c in self.cycles])  # m/s, per cycle
         self._table, self._index = cycle_table(self.cycles, [self._standing_cost(c) for c in self.cycles])
         self._bind()
 
@@ -176,21 +176,26 @@ class DriveBatch:
     # --- episodes -------------------------------------------------------------------------
     def reset(self, mask: np.ndarray | None = None) -> None:
         """Start new episodes for the envs in ``mask`` (all by default): at rest, or moving with the trace."""
-        mask = np.ones(self.n_envs, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
+        mask = self._all_active if mask is None else np.asarray(mask, dtype=np.bool_)
         if mask.shape != (self.n_envs,):
             raise ValueError(f"DriveBatch.reset: mask has shape {mask.shape}, expected ({self.n_envs},)")
-        for name, value, count in (("env_cycle", self.env_cycle, len(self.cycles)),
-                                   ("env_design", self.env_design, len(self.pt.designs))):  # fmt: skip
-            if value.shape != (self.n_envs,) or value.min() < 0 or value.max() >= count:
+        checked = [("env_cycle", self.env_cycle, len(self.cycles)),
+                   ("env_design", self.env_design, len(self.pt.designs))]  # fmt: skip
+        for name, value, count in checked:
+            if not (isinstance(value, np.ndarray) and value.dtype == np.int64 and value.shape == (self.n_envs,)):
                 raise ValueError(
-                    f"DriveBatch.reset: {name} = {value!r}, expected {self.n_envs} indices in [0, {count - 1}]"
+                    f"DriveBatch.reset: {name} = {value!r}, expected an int64 array of {self.n_envs} indices in "
+                    f"[0, {count - 1}]"
                 )
-        idx = np.flatnonzero(mask)
-        self._episode_bytes[idx] = 0  # every field of the records zero, as np.zeros makes them (30x faster)
-        self.episodes["cycle"][idx] = self.env_cycle[idx]
-        self.pt.rows["design"][idx] = self.env_design[idx]
-        self.pt.reset(mask, speed_m_s=self._start_speed[self.env_cycle], check=False)
-        start_kernel(mask, self.episodes, self.pt.rows, self._table, self._index, self._k_ep, self.obs)
+        k = self.pt.kernel
+        bad = restart_kernel(mask, self.env_cycle, self.env_design, self._episode_bytes, self.episodes, self.pt.rows,
+                             k.params, self._table, self._index, self._k_ep, self.obs)  # fmt: skip
+        if bad >= 0:
+            name, value, count = checked[0] if not 0 <= self.env_cycle[bad] < len(self.cycles) else checked[1]
+            raise ValueError(
+                f"DriveBatch.reset: {name}[{bad}] = {value[bad]}, expected an index in [0, {count - 1}] "
+                f"(env {bad} is to be reset)"
+            )
 
     def _bind(self) -> None:
         """Collect the kernel's persistent arguments once."""
@@ -200,7 +205,6 @@ class DriveBatch:
         self._step_args = (
             self.controls, pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs, self.info,
         )  # fmt: skip
-        self._all_active = np.ones(self.n_envs, dtype=np.bool_)
         self._step_all_args = (self._all_active, *self._step_args)
         self._episode_bytes = self.episodes.view(np.uint8).reshape(self.n_envs, -1)  # the records as raw bytes
         self._step_all: Any = None  # the compiled step's entry point, resolved at the first step_all()

@@ -44,7 +44,7 @@ from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_DTYPE, BOOK_NAMES, add_book
 from hmv_gym.physics.numerics import borrowed, interp_in, jit, jit_inline, jit_parallel
 from hmv_gym.physics.params import PowertrainParams
-from hmv_gym.physics.powertrain import step_env
+from hmv_gym.physics.powertrain import reset_row, step_env
 
 EPISODE_DTYPE = np.dtype(
     [
@@ -345,6 +345,32 @@ def start_kernel(
         ep.trace_k = 0
         j2951_push(ep, v, ep.ref_mps, k.dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
         observe(obs, i, ep, s, table, index, k)
+
+
+@jit
+def restart_kernel(
+    mask: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, raw: np.ndarray, episodes: np.ndarray,
+    rows: np.ndarray, params: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
+) -> int:  # fmt: skip
+    """Start new episodes for the envs in ``mask``: env ``i`` on cycle ``env_cycle[i]`` with design ``env_design[i]``.
+
+    Each episode record zeroed (``raw``: the records as bytes, one row per env), the physics row put
+    at the cycle's start speed (:func:`~hmv_gym.physics.powertrain.reset_row`), then :func:`start_kernel`.
+    Returns -1, or the first env in ``mask`` whose cycle or design index is out of range, and then
+    changes nothing.
+    """
+    for i in range(mask.shape[0]):
+        if mask[i] and not (0 <= env_cycle[i] < index.shape[0] and 0 <= env_design[i] < params.shape[0]):
+            return i
+    for i in range(mask.shape[0]):
+        if mask[i]:
+            c = env_cycle[i]
+            raw[i, :] = 0  # every field zero, as np.zeros makes them
+            episodes[i].cycle = c
+            rows[i].design = env_design[i]
+            reset_row(rows[i], table[index[c, 0], 1], params[env_design[i]])
+    start_kernel(mask, episodes, rows, table, index, k_rec, obs)
+    return -1
 
 
 @jit

@@ -369,6 +369,58 @@ def step_env(
 
 
 @jit
+def reset_row(r: Kernel, v0: float, p: Kernel) -> None:
+    """Put the env row ``r`` (parameters ``p``) at its start, the car at ``v0`` m/s (>= 0); see :func:`reset_kernel`."""
+    kind = p.drivetrain
+    idle = p.engine.idle_speed_rad_s
+    s, o = r.state, r.out
+    w8 = v0 / p.vehicle.r_over_i
+    s.gear = 1
+    s.gear_time_s = 0.0
+    s.pedal = 0.0
+    s.shifting = False
+    s.lockup = 0.0
+    s.lockup_cmd = False
+    if kind == 0:
+        s.ratio = p.variator.k
+        s.wt = 0.0
+        w1 = max(idle, p.variator.k * w8)
+    else:
+        if kind == geared.AUTOMATIC:
+            gear = automatic.start_gear(p.automatic, w8) if w8 > 0.0 else 1
+            ratio = p.automatic.ratio[gear - 1]
+            allowed = gear >= p.automatic.lockup_min_gear
+        else:
+            gear = 1
+            ratio = cvt.target_ratio(p.cvt, 0.0, w8) if w8 > 0.0 else p.cvt.ratio_max
+            allowed = True
+        s.gear = gear
+        s.ratio = ratio
+        s.wt = ratio * w8
+        locked = allowed and ratio * w8 > p.converter.lockup_on_rad_s
+        s.lockup_cmd = locked
+        s.lockup = 1.0 if locked else 0.0
+        w1 = max(idle, s.wt)
+    s.w1 = w1
+    s.wc = 0.0
+    s.w8 = w8
+    s.p1 = 0.0
+    s.p2 = 0.0
+    s.q12 = 0.0
+    s.t8 = 0.0
+    s.load = engine.zero_torque_load(p.engine_map, w1)
+    s.valve = 0.0 if v0 > 0.0 else 1.0
+    s.oil_temp_k = p.thermal.initial_temp_k
+    s.stalled = False
+    s.fw_locked = True
+    s.relief_on = False
+    s.mu1_on = False
+    s.mu2_on = False
+    for name in literal_unroll(OUT_NAMES):
+        o[name] = 0
+
+
+@jit
 def reset_kernel(rows: np.ndarray, mask: np.ndarray, speed_m_s: np.ndarray, params: np.ndarray) -> None:
     """Put the env rows in ``mask`` at their start: at rest or moving at ``speed_m_s[i]`` (m/s, >= 0).
 
@@ -379,57 +431,8 @@ def reset_kernel(rows: np.ndarray, mask: np.ndarray, speed_m_s: np.ndarray, para
     shut. The engine load gives zero brake torque; the outputs are cleared, the book is left.
     """
     for i in range(rows.shape[0]):
-        if not mask[i]:
-            continue
-        p = params[rows[i].design]
-        kind = p.drivetrain
-        idle = p.engine.idle_speed_rad_s
-        s, o = rows[i].state, rows[i].out
-        v0 = speed_m_s[i]
-        w8 = v0 / p.vehicle.r_over_i
-        s.gear = 1
-        s.gear_time_s = 0.0
-        s.pedal = 0.0
-        s.shifting = False
-        s.lockup = 0.0
-        s.lockup_cmd = False
-        if kind == 0:
-            s.ratio = p.variator.k
-            s.wt = 0.0
-            w1 = max(idle, p.variator.k * w8)
-        else:
-            if kind == geared.AUTOMATIC:
-                gear = automatic.start_gear(p.automatic, w8) if w8 > 0.0 else 1
-                ratio = p.automatic.ratio[gear - 1]
-                allowed = gear >= p.automatic.lockup_min_gear
-            else:
-                gear = 1
-                ratio = cvt.target_ratio(p.cvt, 0.0, w8) if w8 > 0.0 else p.cvt.ratio_max
-                allowed = True
-            s.gear = gear
-            s.ratio = ratio
-            s.wt = ratio * w8
-            locked = allowed and ratio * w8 > p.converter.lockup_on_rad_s
-            s.lockup_cmd = locked
-            s.lockup = 1.0 if locked else 0.0
-            w1 = max(idle, s.wt)
-        s.w1 = w1
-        s.wc = 0.0
-        s.w8 = w8
-        s.p1 = 0.0
-        s.p2 = 0.0
-        s.q12 = 0.0
-        s.t8 = 0.0
-        s.load = engine.zero_torque_load(p.engine_map, w1)
-        s.valve = 0.0 if v0 > 0.0 else 1.0
-        s.oil_temp_k = p.thermal.initial_temp_k
-        s.stalled = False
-        s.fw_locked = True
-        s.relief_on = False
-        s.mu1_on = False
-        s.mu2_on = False
-        for name in literal_unroll(OUT_NAMES):
-            o[name] = 0
+        if mask[i]:
+            reset_row(rows[i], speed_m_s[i], params[rows[i].design])
 
 
 # Two loops with distinct names: numba's disk cache is keyed by the function's name.
