@@ -94,6 +94,23 @@ def test_action_mapping_counts_clipped_entries() -> None:
     np.testing.assert_array_equal(valve, [0.0, 0.75, 1.0])
     np.testing.assert_array_equal(clipped, [1, 0, 2])
     assert spec.parse_action(np.array([2.0, 0.0], dtype=np.float32)) == (1.0, 0.5, 1)
+    for dtype in (np.float32, np.float64, np.int64, np.float16):  # the same controls from every numeric type
+        thr, valve, _ = spec.actions_to_controls(np.array([[1, 0], [-1, 0]], dtype=dtype))
+        np.testing.assert_array_equal(thr, [1.0, 0.0])
+        np.testing.assert_array_equal(valve, [0.5, 0.5])
+
+
+def test_action_mapping_refuses_non_finite_entries_and_writes_nothing() -> None:
+    for bad, where in ((np.nan, "[1, 1]"), (np.inf, "[1, 1]"), (-np.inf, "[1, 1]")):
+        actions = np.array([[0.0, 0.5], [2.0, bad], [np.nan, 0.0]], dtype=np.float32)
+        out = np.full((3, 3), 7.0)
+        clipped = np.full(3, 7, dtype=np.int64)
+        assert spec.map_actions(actions, out[:, 0], out[:, 1], clipped) == 3  # flat index: row 1, column 1
+        assert np.all(out == 7.0) and np.all(clipped == 7)
+        with pytest.raises(ValueError, match=re.escape(f"adapter: actions{where} = {float(bad)}; expected finite")):
+            spec.actions_to_controls(actions, "adapter")
+    with pytest.raises(ValueError, match=r"shape \(3,\) and dtype float64; expected finite numbers of shape \(n, 2\)"):
+        spec.actions_to_controls(np.zeros(3))
 
 
 def test_sb3_adapter_counts_clipped_actions_like_the_env() -> None:
@@ -104,9 +121,12 @@ def test_sb3_adapter_counts_clipped_actions_like_the_env() -> None:
     venv.step_async(np.array([[3.0, 3.0], [0.0, 0.0]], dtype=np.float32))
     venv.step_wait()
     np.testing.assert_array_equal(venv.clipped_actions, [3, 1])
-    with pytest.raises(ValueError, match="NaN|finite"):
+    episodes = venv.batch.episodes.copy()
+    with pytest.raises(ValueError, match=r"HMVariatorSB3VecEnv: actions\[0, 0\] = nan; expected finite numbers"):
         venv.step_async(np.array([[np.nan, 0.0], [0.0, 0.0]], dtype=np.float32))
         venv.step_wait()
+    np.testing.assert_array_equal(venv.clipped_actions, [3, 1])  # the refused step changed nothing
+    assert venv.batch.episodes.tobytes() == episodes.tobytes()
 
 
 @pytest.mark.parametrize("cycle", ["udds", "us06", "wltc_low_3"])
