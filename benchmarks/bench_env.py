@@ -15,7 +15,9 @@ they end) of
 * the env's share of PPO training wall time (two rollouts and updates of ``configs/ppo/hmvariator.yaml``);
 * where the single env's step time goes (action parsing, the compiled step,
   building ``info``, gymnasium's wrappers) and the compiled step's cost per
-  env and substep in the vector env.
+  env and substep in the vector env;
+* the vector env at N = 1024 with 4, 2 and 1 substeps per control step: the cost of a substep and of
+  the rest of the step, against the budget the vector target leaves.
 
 and writes the table into ``docs/performance.md`` with the command, commit and machine.
 """
@@ -40,6 +42,7 @@ import hmv_gym  # noqa: F401
 from hmv_gym.baselines import PassiveDriver
 from hmv_gym.envs.batch import DriveBatch
 from hmv_gym.envs.hmvariator import parse_action
+from hmv_gym.envs.vector import HMVariatorVectorEnv
 from hmv_gym.evaluation import passive_drives, run_episode
 from hmv_gym.fileio import write_atomic
 
@@ -240,6 +243,49 @@ def physics_us(n_envs: int, calls: int) -> float:
     return (time.perf_counter() - start) / calls * 1.0e6
 
 
+SUBSTEPS_S = (0.025, 0.05, 0.1)  # the shipped substep, and two that fail the convergence criterion
+
+
+def substep_split(seconds: float, n_envs: int = 1024) -> list[str]:
+    """The vector env's step at ``n_envs``: the cost of a substep and of the rest (the cost side of a longer step).
+
+    The vector env with ``solver.substep_s`` of :data:`SUBSTEPS_S` (4, 2 and 1 substeps per 0.1 s control step)
+    and CartPole-v1's vector env, all taking turns over six rounds, each its best round; a line fitted
+    through the three gives the cost of one substep and of the rest of the step.
+    """
+    envs = [HMVariatorVectorEnv(n_envs, config={"solver": {"substep_s": h}}) for h in SUBSTEPS_S]
+    pole = gym.make_vec("CartPole-v1", num_envs=n_envs, vectorization_mode="vector_entry_point")
+    best = [0.0] * len(envs)
+    cart = 0.0
+    for _ in range(6):
+        for k, env in enumerate(envs):
+            best[k] = max(best[k], vector_rate(env, seconds / 6))
+        cart = max(cart, vector_rate(pole, seconds / 6))
+    subs = np.array([env.batch.n_sub for env in envs], dtype=float)
+    ns = 1.0e9 / np.array(best)
+    per_substep, rest = np.polyfit(subs, ns, 1)
+    budget = 1.0e9 / (0.3 * cart)
+    cells = ", ".join(f"{int(n)} substep{'s' if n > 1 else ''} {t:,.0f} ns ({r / cart:.2f}x)"
+                      for n, t, r in zip(subs, ns, best, strict=True))  # fmt: skip
+    most = (budget - rest) / per_substep
+    if rest >= budget:
+        verdict = "the rest of the step alone is over it: no integrator meets the target unless the rest gets cheaper"
+    elif most < 1.0:
+        verdict = (f"so even one substep per control step misses it: the rest of the step alone takes "
+                   f"{100 * rest / budget:.0f} % of it")  # fmt: skip
+    else:
+        verdict = f"so a step of the same cost per substep meets it with {int(most)} substep(s) or fewer"
+    return [
+        f"**What a longer substep would buy** (cost only: 50 and 100 ms fail the convergence criterion of "
+        f"docs/physics.md §6). The vector env at N = {n_envs}, random actions, with `solver.substep_s` "
+        f"{', '.join(f'{h:g}' for h in SUBSTEPS_S)} s, taking turns with CartPole-v1's vector env "
+        f"({cart:,.0f} steps/s), each its best of six rounds: {cells} per env-step. A line through the three: "
+        f"{per_substep:,.0f} ns per substep and {rest:,.0f} ns for the rest of the step (the episode's pieces, the "
+        f"control step's own bookkeeping and the Python around the compiled call). 0.3x leaves {budget:,.0f} ns, "
+        f"{verdict}.",
+    ]
+
+
 def profile(ours_rate_1024: float, cart_rate_1024: float) -> list[str]:
     """Where one step of the single env goes, and the compiled step's cost per env-substep.
 
@@ -418,6 +464,8 @@ def main(argv: list[str] | None = None) -> int:
         f"{ppo_wall:.1f} s wall, after a warm-up run) | {100 * share:.1f} % | <= 10 % |",
         "",
         *profile(*next((o, t) for label, o, t in rows if "N = 1024" in label and t)),
+        "",
+        *substep_split(2 * sec),
         "",
     ]
     text = "\n".join(lines)
