@@ -246,43 +246,41 @@ def physics_us(n_envs: int, calls: int) -> float:
 SUBSTEPS_S = (0.025, 0.05, 0.1)  # the shipped substep, and two that fail the convergence criterion
 
 
-def substep_split(seconds: float, n_envs: int = 1024) -> list[str]:
+def substep_split(seconds: float, n_envs: int = 1024, rounds: int = 8) -> list[str]:
     """The vector env's step at ``n_envs``: the cost of a substep and of the rest (the cost side of a longer step).
 
     The vector env with ``solver.substep_s`` of :data:`SUBSTEPS_S` (4, 2 and 1 substeps per 0.1 s control step)
-    and CartPole-v1's vector env, all taking turns over six rounds, each its best round; a line fitted
-    through the three gives the cost of one substep and of the rest of the step.
+    and CartPole-v1's vector env, all taking turns over ``rounds`` rounds. The rates shown are each one's best
+    round; a line through the three of each round gives that round's cost of one substep and of the rest of the
+    step, and the split is the median over the rounds (a line through best rounds would mix the VM's speeds).
     """
     envs = [HMVariatorVectorEnv(n_envs, config={"solver": {"substep_s": h}}) for h in SUBSTEPS_S]
     pole = gym.make_vec("CartPole-v1", num_envs=n_envs, vectorization_mode="vector_entry_point")
-    best = [0.0] * len(envs)
-    cart = 0.0
-    for _ in range(6):
-        for k, env in enumerate(envs):
-            best[k] = max(best[k], vector_rate(env, seconds / 6))
-        cart = max(cart, vector_rate(pole, seconds / 6))
     subs = np.array([env.batch.n_sub for env in envs], dtype=float)
-    ns = 1.0e9 / np.array(best)
-    per_substep, rest = np.polyfit(subs, ns, 1)
-    budget = 1.0e9 / (0.3 * cart)
+    rates, carts, fits = [], [], []
+    for _ in range(rounds):
+        rates.append([vector_rate(env, seconds / rounds) for env in envs])
+        carts.append(vector_rate(pole, seconds / rounds))
+        fits.append(np.polyfit(subs, 1.0e9 / np.array(rates[-1]), 1))  # within one round: one speed of the VM
+    per_substep, rest = np.median(np.array(fits), axis=0)
+    budget = float(np.median(1.0e9 / (0.3 * np.array(carts))))
+    best = np.max(np.array(rates), axis=0)
+    cart = max(carts)
+    ns = 1.0e9 / best
     cells = ", ".join(f"{int(n)} substep{'s' if n > 1 else ''} {t:,.0f} ns ({r / cart:.2f}x)"
                       for n, t, r in zip(subs, ns, best, strict=True))  # fmt: skip
-    most = (budget - rest) / per_substep
-    if rest >= budget:
-        verdict = "the rest of the step alone is over it: no integrator meets the target unless the rest gets cheaper"
-    elif most < 1.0:
-        verdict = (f"so even one substep per control step misses it: the rest of the step alone takes "
-                   f"{100 * rest / budget:.0f} % of it")  # fmt: skip
-    else:
-        verdict = f"so a step of the same cost per substep meets it with {int(most)} substep(s) or fewer"
+    met = [int(n) for n, r in zip(subs, best, strict=True) if r / cart >= 0.3]
+    verdict = (f"in this run the target was met with {' and '.join(map(str, met))} substep(s) per control step"
+               if met else "in this run not even one substep per control step met the target")  # fmt: skip
     return [
         f"**What a longer substep would buy** (cost only: 50 and 100 ms fail the convergence criterion of "
         f"docs/physics.md §6). The vector env at N = {n_envs}, random actions, with `solver.substep_s` "
         f"{', '.join(f'{h:g}' for h in SUBSTEPS_S)} s, taking turns with CartPole-v1's vector env "
-        f"({cart:,.0f} steps/s), each its best of six rounds: {cells} per env-step. A line through the three: "
-        f"{per_substep:,.0f} ns per substep and {rest:,.0f} ns for the rest of the step (the episode's pieces, the "
-        f"control step's own bookkeeping and the Python around the compiled call). 0.3x leaves {budget:,.0f} ns, "
-        f"{verdict}.",
+        f"(best {cart:,.0f} steps/s), each its best of {rounds} rounds: {cells} per env-step. A line through the "
+        f"three, the median over the rounds: {per_substep:,.0f} ns per substep and {rest:,.0f} ns for the rest of "
+        "the step (the episode's pieces, the control step's own bookkeeping and the Python around the compiled "
+        f"call; each round's line moves by tens of ns with the VM's speed). 0.3x leaves {budget:,.0f} ns (the "
+        f"median over the rounds); {verdict}.",
     ]
 
 
@@ -465,7 +463,7 @@ def main(argv: list[str] | None = None) -> int:
         "",
         *profile(*next((o, t) for label, o, t in rows if "N = 1024" in label and t)),
         "",
-        *substep_split(2 * sec),
+        *substep_split(4 * sec),
         "",
     ]
     text = "\n".join(lines)
