@@ -13,10 +13,9 @@ count as their caller.
 
 Loads:
 
-* ``vector``: the episode step over ``--envs`` envs with random throttle and valve-17 commands,
-  uniform in [0, 1], episodes reset as they end, as ``benchmarks/bench_env.py``'s vector rows and
-  ``kernel_us`` drive it; the parallel kernel from ``PARALLEL_MIN_ENVS`` envs on (the serial one
-  with ``--serial``);
+* ``vector``: the vector env's step (``HMVariatorVectorEnv``, one compiled call a step) over ``--envs``
+  envs with random actions uniform in the action box, autoreset, as ``benchmarks/bench_env.py``'s vector
+  rows drive it; the parallel kernel from ``PARALLEL_MIN_ENVS`` envs on (the serial one with ``--serial``);
 * ``passive``: whole drives with the passive driver (``hmv_gym.evaluation.passive_drives``, the
   compiled whole-drive kernel) of the seven standard cycles, over and over.
 
@@ -88,31 +87,29 @@ def write_perf_map(dispatcher: object) -> int:
 def child(args: argparse.Namespace) -> None:
     """Drive the load in this process (under perf); print its time window and how many env-steps it took."""
     from hmv_gym.envs import kernel
-    from hmv_gym.envs.batch import DriveBatch
+    from hmv_gym.envs.vector import HMVariatorVectorEnv
     from hmv_gym.evaluation import passive_drives
     from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 
     rng = np.random.default_rng(0)
     if args.load == "vector":
         n = args.envs
-        b = DriveBatch(n)
-        b.reset()
+        env = HMVariatorVectorEnv(n)
+        b = env.batch
         parallel = n >= PARALLEL_MIN_ENVS and not args.serial
-        b._kernel = kernel.episode_step_kernel_parallel if parallel else kernel.episode_step_kernel
-        active = np.ones(n, dtype=np.bool_)
-        b.step(rng.uniform(0.0, 1.0, n), rng.uniform(0.0, 1.0, n), active)  # compiles the kernel
-        symbols = write_perf_map(b._kernel)
-        b.reset()
-        commands = rng.uniform(0.0, 1.0, size=(2, 200, n))
+        b._vector_kernel = kernel.vector_step_kernel_parallel if parallel else kernel.vector_step_kernel
+        env.reset(seed=0)
+        actions = rng.uniform(-1.0, 1.0, size=(200, n, 2)).astype(np.float32)
+        env.step(actions[0])  # compiles the kernel
+        symbols = write_perf_map(b._vector_kernel)
+        env.reset(seed=0)
 
         def run() -> int:
             for k in range(200):
-                b.step(commands[0, k], commands[1, k], active)
-                if b.terminated.any():
-                    b.reset(b.terminated.copy())
+                env.step(actions[k])
             return 200 * n
 
-        what = f"{'parallel' if parallel else 'serial'} episode step, {n} envs, random commands"
+        what = f"{'parallel' if parallel else 'serial'} vector env step, {n} envs, random actions"
     else:
         passive_drives([(None, "udds")])  # compiles the whole-drive kernel
         symbols = write_perf_map(kernel.drive_kernel)

@@ -265,6 +265,39 @@ def test_vector_env_rejects_bad_actions() -> None:
         vec.step(np.array([[0.0, 0.0], [np.nan, 0.0]]))
 
 
+@pytest.mark.parametrize("n", [2, 300])  # the serial and the parallel vector kernel
+def test_refused_vector_steps_change_nothing(n: int) -> None:
+    vec = HMVariatorVectorEnv(num_envs=n, cycle=["wltc_low_3", "udds"])
+    vec.reset(seed=0)
+    stall = np.tile(np.array([[1.0, -1.0]], dtype=np.float32), (n, 1))  # full throttle, valve 17 shut: stalls
+    for _ in range(40):
+        *_, terminated, _, _ = vec.step(stall)
+        if terminated[0]:
+            break
+    assert terminated[0]  # env 0 resets at the next step
+
+    def snapshot() -> tuple[bytes, ...]:
+        b = vec.batch
+        return (b.pt.rows.tobytes(), b.episodes.tobytes(), b.obs.tobytes(), vec._clipped.tobytes(),
+                vec._autoreset.tobytes())  # fmt: skip
+
+    before = snapshot()
+    bad = np.zeros((n, 2), dtype=np.float32)
+    bad[n - 1, 1] = np.inf
+    with pytest.raises(ValueError, match=rf"actions\[{n - 1}, 1\] = inf; expected finite numbers"):
+        vec.step(bad)
+    assert snapshot() == before
+    vec.batch.env_cycle[0] = 5  # env 0, to be reset, on a cycle the batch does not have
+    with pytest.raises(ValueError, match=r"env_cycle\[0\] = 5, expected an index in \[0, 1\] \(env 0 is to be reset\)"):
+        vec.step(np.zeros((n, 2), dtype=np.float32))
+    assert snapshot() == before
+    vec.batch.env_cycle[0] = 1
+    resetting, counted = vec._autoreset.copy(), vec._clipped.copy()
+    obs, reward, terminated, _, info = vec.step(np.full((n, 2), 3.0, dtype=np.float32))  # env 0 reset onto UDDS
+    assert reward[0] == 0.0 and not terminated[0] and vec.batch.cycle_of(0).name == "udds"
+    np.testing.assert_array_equal(info["clipped_actions"], np.where(resetting, 0, counted + 2))
+
+
 def test_parallel_vector_env_equals_single_envs() -> None:
     from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 

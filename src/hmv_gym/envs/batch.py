@@ -29,6 +29,8 @@ from hmv_gym.envs.kernel import (
     episode_step_kernel_parallel,
     restart_kernel,
     summary_values,
+    vector_step_kernel,
+    vector_step_kernel_parallel,
 )
 from hmv_gym.envs.spec import OBS_DIM, EpisodeParams
 from hmv_gym.metrics import j2951_ratings
@@ -107,6 +109,7 @@ class DriveBatch:
         state = self.__dict__.copy()
         del state["_step_args"]
         del state["_kernel"]
+        del state["_vector_kernel"]
         del state["_step_all"]
         del state["_step_all_args"]
         del state["_episode_bytes"]
@@ -179,29 +182,41 @@ class DriveBatch:
         mask = self._all_active if mask is None else np.asarray(mask, dtype=np.bool_)
         if mask.shape != (self.n_envs,):
             raise ValueError(f"DriveBatch.reset: mask has shape {mask.shape}, expected ({self.n_envs},)")
-        checked = [("env_cycle", self.env_cycle, len(self.cycles)),
-                   ("env_design", self.env_design, len(self.pt.designs))]  # fmt: skip
-        for name, value, count in checked:
+        self._check_assignments()
+        k = self.pt.kernel
+        bad = restart_kernel(mask, self.env_cycle, self.env_design, self._episode_bytes, self.episodes, self.pt.rows,
+                             k.params, self._table, self._index, self._k_ep, self.obs)  # fmt: skip
+        if bad >= 0:
+            self.refuse_restart(bad)
+
+    def _assignments(self) -> list[tuple[str, Any, int]]:
+        return [("env_cycle", self.env_cycle, len(self.cycles)), ("env_design", self.env_design, len(self.pt.designs))]
+
+    def _check_assignments(self) -> None:
+        """``env_cycle`` and ``env_design`` must be int64 arrays of one index per env (their range: the kernels)."""
+        for name, value, count in self._assignments():
             if not (isinstance(value, np.ndarray) and value.dtype == np.int64 and value.shape == (self.n_envs,)):
                 raise ValueError(
                     f"DriveBatch.reset: {name} = {value!r}, expected an int64 array of {self.n_envs} indices in "
                     f"[0, {count - 1}]"
                 )
-        k = self.pt.kernel
-        bad = restart_kernel(mask, self.env_cycle, self.env_design, self._episode_bytes, self.episodes, self.pt.rows,
-                             k.params, self._table, self._index, self._k_ep, self.obs)  # fmt: skip
-        if bad >= 0:
-            name, value, count = checked[0] if not 0 <= self.env_cycle[bad] < len(self.cycles) else checked[1]
-            raise ValueError(
-                f"DriveBatch.reset: {name}[{bad}] = {value[bad]}, expected an index in [0, {count - 1}] "
-                f"(env {bad} is to be reset)"
-            )
+
+    def refuse_restart(self, env: int) -> None:
+        """Raise the error for env ``env``, to be reset, whose cycle or design index is out of range."""
+        checked = self._assignments()
+        name, value, count = checked[0] if not 0 <= self.env_cycle[env] < len(self.cycles) else checked[1]
+        raise ValueError(
+            f"DriveBatch.reset: {name}[{env}] = {value[env]}, expected an index in [0, {count - 1}] "
+            f"(env {env} is to be reset)"
+        )
 
     def _bind(self) -> None:
         """Collect the kernel's persistent arguments once."""
         pt = self.pt
         k = pt.kernel
-        self._kernel = episode_step_kernel_parallel if self.n_envs >= PARALLEL_MIN_ENVS else episode_step_kernel
+        parallel = self.n_envs >= PARALLEL_MIN_ENVS
+        self._kernel = episode_step_kernel_parallel if parallel else episode_step_kernel
+        self._vector_kernel = vector_step_kernel_parallel if parallel else vector_step_kernel
         self._step_args = (
             self.controls, pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs, self.info,
         )  # fmt: skip
@@ -220,6 +235,25 @@ class DriveBatch:
     def step_controls(self, active: np.ndarray) -> None:
         """One control step of the ``active`` envs with the controls already written into ``self.controls``."""
         self._kernel(active, *self._step_args)
+
+    def step_autoreset(
+        self, actions: np.ndarray, resetting: np.ndarray, clipped: np.ndarray, out: np.ndarray, done: np.ndarray,
+        counts: np.ndarray, obs: np.ndarray,
+    ) -> int:  # fmt: skip
+        """The vector env's step in one compiled call (:func:`~hmv_gym.envs.kernel.vector_step_kernel`).
+
+        ``actions`` (n_envs, 2), float32 or float64, in the action box's units: every env's action is
+        mapped onto :attr:`controls` and counted into ``clipped``; the envs in ``resetting`` start a new
+        episode (their action ignored, their count restarted), the others take a control step. Writes
+        ``out`` (``VECTOR_OUTPUTS`` x n_envs), ``done``, ``counts`` and ``obs`` (a copy of :attr:`obs`).
+        Returns -1, or, refusing before any change, ``2 * row + column`` of an action entry that is not
+        finite, or ``2 * n_envs + i`` for an env ``i`` to be reset whose index is out of range.
+        """
+        self._check_assignments()
+        k = self.pt.kernel
+        return int(self._vector_kernel(actions, resetting, self.env_cycle, self.env_design, self._episode_bytes,
+                                       clipped, self.controls, self.pt.rows, self.episodes, k.params, self._table,
+                                       self._index, self._k_ep, self.obs, out, done, counts, obs))  # fmt: skip
 
     @property
     def episode_kernel_records(self) -> np.ndarray:

@@ -21,6 +21,8 @@ The data, each defined once here or in the physics core:
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
 from numba import literal_unroll
@@ -325,26 +327,57 @@ def summary_values(episodes: np.ndarray, i: int, out: np.ndarray) -> None:
 
 
 @jit
+def start_env(ep: Kernel, r: Kernel, table: np.ndarray, index: np.ndarray, k: Kernel, obs: np.ndarray, i: int) -> None:
+    """Finish the reset of one env (episode record ``ep``, physics row ``r``): first J2951 sample, observation ``i``."""
+    s = r.state
+    v = s.w8 * k.r_over_i
+    ep.max_oil_k = s.oil_temp_k
+    ep.max_engine_rad_s = s.w1
+    ep.ref_mps = trace_at(table, index, ep.cycle, 1, ep.t_s)
+    ep.trace_k = 0
+    j2951_push(ep, v, ep.ref_mps, k.dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
+    observe(obs, i, ep, s, table, index, k)
+
+
+@jit
 def start_kernel(
     mask: np.ndarray, episodes: np.ndarray, rows: np.ndarray, table: np.ndarray, index: np.ndarray,
     k_rec: np.ndarray, obs: np.ndarray,
 ) -> None:  # fmt: skip
-    """Finish the reset of the envs in ``mask``: first J2951 sample and first observation."""
+    """Finish the reset of the envs in ``mask``: first J2951 sample and first observation (:func:`start_env`)."""
     episodes, rows, table, index, k_rec, obs = borrowed(episodes), borrowed(rows), borrowed(table), borrowed(index), \
         borrowed(k_rec), borrowed(obs)  # fmt: skip
     for i in range(episodes.shape[0]):
-        if not mask[i]:
-            continue
-        k = k_rec[rows[i].design]
-        ep = episodes[i]
-        s = rows[i].state
-        v = s.w8 * k.r_over_i
-        ep.max_oil_k = s.oil_temp_k
-        ep.max_engine_rad_s = s.w1
-        ep.ref_mps = trace_at(table, index, ep.cycle, 1, ep.t_s)
-        ep.trace_k = 0
-        j2951_push(ep, v, ep.ref_mps, k.dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
-        observe(obs, i, ep, s, table, index, k)
+        if mask[i]:
+            start_env(episodes[i], rows[i], table, index, k_rec[rows[i].design], obs, i)
+
+
+@jit
+def restart_refused(
+    mask: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, index: np.ndarray, params: np.ndarray
+) -> int:  # fmt: skip
+    """-1, or the first env in ``mask`` whose cycle or design index is out of range (a restart must refuse it)."""
+    for i in range(mask.shape[0]):
+        if mask[i] and not (0 <= env_cycle[i] < index.shape[0] and 0 <= env_design[i] < params.shape[0]):
+            return i
+    return -1
+
+
+@jit
+def restart_env(
+    i: int, c: int, d: int, raw: np.ndarray, episodes: np.ndarray, rows: np.ndarray, params: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
+) -> None:  # fmt: skip
+    """Start a new episode of env ``i`` on cycle ``c`` with design ``d`` (indices checked by the caller).
+
+    The episode record zeroed (``raw``: the records as bytes, one row per env), the physics row put at
+    the cycle's start speed (:func:`~hmv_gym.physics.powertrain.reset_row`), then :func:`start_env`.
+    """
+    raw[i, :] = 0  # every field zero, as np.zeros makes them
+    episodes[i].cycle = c
+    rows[i].design = d
+    reset_row(rows[i], table[index[c, 0], 1], params[d])
+    start_env(episodes[i], rows[i], table, index, k_rec[d], obs, i)
 
 
 @jit
@@ -354,22 +387,17 @@ def restart_kernel(
 ) -> int:  # fmt: skip
     """Start new episodes for the envs in ``mask``: env ``i`` on cycle ``env_cycle[i]`` with design ``env_design[i]``.
 
-    Each episode record zeroed (``raw``: the records as bytes, one row per env), the physics row put
-    at the cycle's start speed (:func:`~hmv_gym.physics.powertrain.reset_row`), then :func:`start_kernel`.
     Returns -1, or the first env in ``mask`` whose cycle or design index is out of range, and then
-    changes nothing.
+    changes nothing (:func:`restart_refused`); each env by :func:`restart_env`.
     """
-    for i in range(mask.shape[0]):
-        if mask[i] and not (0 <= env_cycle[i] < index.shape[0] and 0 <= env_design[i] < params.shape[0]):
-            return i
+    bad = restart_refused(mask, env_cycle, env_design, index, params)
+    if bad >= 0:
+        return bad
+    raw, episodes, rows, params, table, index, k_rec, obs = borrowed(raw), borrowed(episodes), borrowed(rows), \
+        borrowed(params), borrowed(table), borrowed(index), borrowed(k_rec), borrowed(obs)  # fmt: skip
     for i in range(mask.shape[0]):
         if mask[i]:
-            c = env_cycle[i]
-            raw[i, :] = 0  # every field zero, as np.zeros makes them
-            episodes[i].cycle = c
-            rows[i].design = env_design[i]
-            reset_row(rows[i], table[index[c, 0], 1], params[env_design[i]])
-    start_kernel(mask, episodes, rows, table, index, k_rec, obs)
+            restart_env(i, env_cycle[i], env_design[i], raw, episodes, rows, params, table, index, k_rec, obs)
     return -1
 
 
@@ -475,6 +503,115 @@ def episode_step_kernel_parallel(
         if active[i]:
             _step_env_i(i, borrowed(controls), borrowed(rows), borrowed(episodes), borrowed(params), borrowed(table),
                         borrowed(index), borrowed(k_rec), borrowed(obs), borrowed(info))  # fmt: skip
+
+
+VECTOR_OUTPUTS = ("reward", "fuel_g", "speed_mps", "ref_speed_mps", "residual_j")
+"""The rows of the vector step's float output ``out`` (:func:`vector_step_kernel`), in this order."""
+
+
+@jit
+def vector_refused(
+    actions: np.ndarray, resetting: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, index: np.ndarray,
+    params: np.ndarray,
+) -> int:  # fmt: skip
+    """-1, or why the vector step must refuse (:func:`vector_step_kernel`).
+
+    ``2 * row + column`` of the first action entry that is not finite, or ``2 * n_envs + i`` for the
+    first env ``i`` to be reset whose cycle or design index is out of range.
+    """
+    n = actions.shape[0]
+    for i in range(n):
+        for j in range(2):
+            if not math.isfinite(actions[i, j]):
+                return 2 * i + j
+    bad = restart_refused(resetting, env_cycle, env_design, index, params)
+    return -1 if bad < 0 else 2 * n + bad
+
+
+@jit
+def _vector_env_i(
+    i: int, actions: np.ndarray, resetting: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray,
+    raw: np.ndarray, clipped: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray,
+    params: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, out: np.ndarray,
+    done: np.ndarray, counts: np.ndarray, obs_out: np.ndarray,
+) -> None:  # fmt: skip
+    """Env ``i``'s part of :func:`vector_step_kernel`, on the core that steps it.
+
+    Its action mapped and counted, then the env reset (its episode ended last step; the action
+    ignored, the count restarted) or stepped, and its outputs and observation written.
+    """
+    thr, c0 = action_to_control(actions[i, 0])
+    valve, c1 = action_to_control(actions[i, 1])
+    controls[i, 0] = thr
+    controls[i, 1] = valve
+    ep = episodes[i]
+    if resetting[i]:
+        restart_env(i, env_cycle[i], env_design[i], raw, episodes, rows, params, table, index, k_rec, obs)
+        clipped[i] = 0
+        out[0, i] = 0.0
+        out[1, i] = 0.0
+        out[4, i] = 0.0
+        done[i] = False
+    else:
+        clipped[i] += c0 + c1
+        d = rows[i].design
+        episode_env_step(rows[i], ep, thr, valve, params[d], table, index, k_rec[d], obs, i)
+        out[0, i] = ep.reward
+        out[1, i] = rows[i].book.fuel_kg * 1.0e3
+        out[4, i] = rows[i].book.residual_j
+        done[i] = ep.terminated
+    out[2, i] = rows[i].state.w8 * k_rec[rows[i].design].r_over_i
+    out[3, i] = ep.ref_mps
+    counts[i] = clipped[i]
+    for m in range(obs.shape[1]):
+        obs_out[i, m] = obs[i, m]
+
+
+# The vector env's whole step in one call, the serial and the parallel loop: each env's action, reset,
+# step and outputs on the core that owns the env (the outputs read and copied afterwards in Python
+# cost a cache line from the other core per env: docs/performance.md).
+@jit
+def vector_step_kernel(
+    actions: np.ndarray, resetting: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, raw: np.ndarray,
+    clipped: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, out: np.ndarray, done: np.ndarray,
+    counts: np.ndarray, obs_out: np.ndarray,
+) -> int:  # fmt: skip
+    """One step of the vector env with next-step autoreset; -1, or a refusal before any change (:func:`vector_refused`).
+
+    ``actions`` (n, 2) in the action box's units; ``resetting``: the envs whose episode ended last step;
+    ``clipped``: clipped entries per env since its episode started (updated); ``controls``: the batch's
+    controls (written); outputs: ``out`` (len(VECTOR_OUTPUTS), n), ``done`` and ``counts`` (n,) (the
+    clipped counts), ``obs_out`` (n, OBS_DIM), a copy of the observations.
+    """
+    bad = vector_refused(actions, resetting, env_cycle, env_design, index, params)
+    if bad >= 0:
+        return bad
+    for i in range(actions.shape[0]):
+        _vector_env_i(i, borrowed(actions), borrowed(resetting), borrowed(env_cycle), borrowed(env_design),
+                      borrowed(raw), borrowed(clipped), borrowed(controls), borrowed(rows), borrowed(episodes),
+                      borrowed(params), borrowed(table), borrowed(index), borrowed(k_rec), borrowed(obs),
+                      borrowed(out), borrowed(done), borrowed(counts), borrowed(obs_out))  # fmt: skip
+    return -1
+
+
+@jit_parallel
+def vector_step_kernel_parallel(
+    actions: np.ndarray, resetting: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, raw: np.ndarray,
+    clipped: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
+    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, out: np.ndarray, done: np.ndarray,
+    counts: np.ndarray, obs_out: np.ndarray,
+) -> int:  # fmt: skip
+    """The same as :func:`vector_step_kernel`, its loop over the envs spread over the cores."""
+    bad = vector_refused(actions, resetting, env_cycle, env_design, index, params)
+    if bad >= 0:
+        return bad
+    for i in numba.prange(actions.shape[0]):
+        _vector_env_i(i, borrowed(actions), borrowed(resetting), borrowed(env_cycle), borrowed(env_design),
+                      borrowed(raw), borrowed(clipped), borrowed(controls), borrowed(rows), borrowed(episodes),
+                      borrowed(params), borrowed(table), borrowed(index), borrowed(k_rec), borrowed(obs),
+                      borrowed(out), borrowed(done), borrowed(counts), borrowed(obs_out))  # fmt: skip
+    return -1
 
 
 @jit

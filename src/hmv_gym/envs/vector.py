@@ -12,24 +12,8 @@ from gymnasium.vector.utils import batch_space
 from hmv_gym.envs import spec
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
 from hmv_gym.envs.hmvariator import ENV_ID, HMVariatorEnv
-from hmv_gym.envs.spec import EpisodeParams
-from hmv_gym.physics.numerics import jit
-
-
-@jit
-def _outputs(
-    active: np.ndarray, rows: np.ndarray, episodes: np.ndarray, k_rec: np.ndarray, rewards: np.ndarray,
-    terminated: np.ndarray, fuel_g: np.ndarray, speed: np.ndarray, residual: np.ndarray,
-) -> None:  # fmt: skip
-    """A vector step's per-env outputs in one compiled pass: zero reward, fuel and residual for resetting envs."""
-    for i in range(rows.shape[0]):
-        r = rows[i]
-        on = active[i]
-        rewards[i] = episodes[i].reward if on else 0.0
-        terminated[i] = episodes[i].terminated and on
-        fuel_g[i] = r.book.fuel_kg * 1.0e3 if on else 0.0
-        residual[i] = r.book.residual_j if on else 0.0
-        speed[i] = r.state.w8 * k_rec[r.design].r_over_i
+from hmv_gym.envs.kernel import VECTOR_OUTPUTS
+from hmv_gym.envs.spec import OBS_DIM, EpisodeParams
 
 
 class HMVariatorVectorEnv(VectorEnv):
@@ -73,7 +57,6 @@ class HMVariatorVectorEnv(VectorEnv):
         self.spec = None
         self._autoreset = np.zeros(self.num_envs, dtype=np.bool_)
         self._clipped = np.zeros(self.num_envs, dtype=np.int64)
-        self._clipped_now = np.zeros(self.num_envs, dtype=np.int64)  # this step's clipped entries per env
         self._started = False
 
     def reset(self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None):
@@ -106,26 +89,23 @@ class HMVariatorVectorEnv(VectorEnv):
         who = f"{ENV_ID} vector env"
         arr = spec.check_actions(who, actions, self.num_envs)
         b = self.batch
-        controls = b.controls
-        spec.raise_if_not_finite(who, arr, spec.map_actions(arr, controls[:, 0], controls[:, 1], self._clipped_now))
-        self._clipped += self._clipped_now
-        resetting = self._autoreset
-        if resetting.any():
-            b.reset(resetting)
-            self._clipped[resetting] = 0
-        active = ~resetting
-        b.step_controls(active)
         n = self.num_envs
-        rewards, terminated = np.empty(n), np.empty(n, dtype=np.bool_)
-        fuel_g, speed, residual = np.empty(n), np.empty(n), np.empty(n)
-        _outputs(active, b.pt.rows, b.episodes, b.episode_kernel_records, rewards, terminated, fuel_g, speed, residual)
+        out = np.empty((len(VECTOR_OUTPUTS), n))
+        terminated = np.empty(n, dtype=np.bool_)
+        clipped = np.empty(n, dtype=np.int64)
+        obs = np.empty((n, OBS_DIM), dtype=np.float32)
+        bad = b.step_autoreset(arr, self._autoreset, self._clipped, out, terminated, clipped, obs)
+        if bad >= 2 * n:
+            b.refuse_restart(bad - 2 * n)
+        spec.raise_if_not_finite(who, arr, bad)
+        rewards, fuel_g, speed, ref_speed, residual = out
         truncated = np.zeros(n, dtype=np.bool_)
         infos: dict[str, Any] = {
             "fuel_g": fuel_g,
             "speed_mps": speed,
-            "ref_speed_mps": b.episodes["ref_mps"].copy(),
+            "ref_speed_mps": ref_speed,
             "residual_j": residual,
-            "clipped_actions": self._clipped.copy(),
+            "clipped_actions": clipped,
         }
         if terminated.any():
             summaries = np.full(self.num_envs, None, dtype=object)
@@ -134,7 +114,7 @@ class HMVariatorVectorEnv(VectorEnv):
             infos["episode_summary"] = summaries
             infos["_episode_summary"] = terminated.copy()
         self._autoreset = terminated | truncated
-        return b.obs.copy(), rewards, terminated, truncated, infos
+        return obs, rewards, terminated, truncated, infos
 
 
 __all__ = ["HMVariatorEnv", "HMVariatorVectorEnv"]
