@@ -174,6 +174,10 @@ def test_summary_reads_every_number_from_the_episode_record() -> None:
         ratings = j2951_ratings([float(ep[f]) for f in J2951_TOTALS[:-1]] + [int(ep["j_n"])])
         assert s["j2951"] == pytest.approx(ratings, nan_ok=True, rel=0.0, abs=0.0)
         assert s["cycle"] == batch.cycles[int(ep["cycle"])].name
+    assert batch.summary(-1) == batch.summary(2)
+    for bad in (3, -4, 1.0, True):
+        with pytest.raises(ValueError, match=r"DriveBatch.summary: env .*, expected an index in \[0, 2\]"):
+            batch.summary(bad)  # type: ignore[arg-type]
 
 
 def test_streaming_j2951_equals_the_offline_one_on_a_recorded_trace() -> None:

@@ -22,6 +22,7 @@ from hmv_gym.envs.info import INFO_WIDTH, info_from_values
 from hmv_gym.envs.kernel import (
     EPISODE_DTYPE,
     SUMMARY_FIELDS,
+    VECTOR_OUTPUTS,
     cycle_table,
     drive_kernel,
     episode_kernel,
@@ -249,6 +250,13 @@ class DriveBatch:
         Returns -1, or, refusing before any change, ``2 * row + column`` of an action entry that is not
         finite, or ``2 * n_envs + i`` for an env ``i`` to be reset whose index is out of range.
         """
+        n = self.n_envs
+        shapes = (("actions", actions, (n, 2)), ("resetting", resetting, (n,)), ("clipped", clipped, (n,)),
+                  ("out", out, (len(VECTOR_OUTPUTS), n)), ("done", done, (n,)), ("counts", counts, (n,)),
+                  ("obs", obs, (n, OBS_DIM)))  # fmt: skip
+        for name, array, shape in shapes:
+            if array.shape != shape:  # the kernel writes them unchecked
+                raise ValueError(f"DriveBatch.step_autoreset: {name} has shape {array.shape}, expected {shape}")
         self._check_assignments()
         k = self.pt.kernel
         return int(self._vector_kernel(actions, resetting, self.env_cycle, self.env_design, self._episode_bytes,
@@ -323,6 +331,10 @@ class DriveBatch:
 
     def summary(self, i: int) -> dict[str, Any]:
         """The episode summary of env ``i`` (complete once its episode has ended)."""
+        n_envs = self.n_envs
+        if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not -n_envs <= i < n_envs:
+            raise ValueError(f"DriveBatch.summary: env {i!r}, expected an index in [0, {n_envs - 1}]")
+        i = int(i) % n_envs  # the compiled gather reads the record unchecked
         if self._summary_values is None:  # the compiled gather's entry point for exactly these argument types
             self._summary_values = summary_values.compile(
                 (numba.typeof(self.episodes), numba.int64, numba.typeof(self._summary_out))
