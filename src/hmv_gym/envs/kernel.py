@@ -21,8 +21,6 @@ The data, each defined once here or in the physics core:
 
 from __future__ import annotations
 
-import math
-
 import numba
 import numpy as np
 from numba import literal_unroll
@@ -39,6 +37,7 @@ from hmv_gym.envs.spec import (
     EpisodeParams,
     Obs,
     action_to_control,
+    first_non_finite,
 )
 from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, J2951_TOTALS, j2951_flush, j2951_push
 from hmv_gym.physics import base
@@ -520,10 +519,9 @@ def vector_refused(
     first env ``i`` to be reset whose cycle or design index is out of range.
     """
     n = actions.shape[0]
-    for i in range(n):
-        for j in range(2):
-            if not math.isfinite(actions[i, j]):
-                return 2 * i + j
+    bad = first_non_finite(actions)
+    if bad >= 0:
+        return bad
     bad = restart_refused(resetting, env_cycle, env_design, index, params)
     return -1 if bad < 0 else 2 * n + bad
 

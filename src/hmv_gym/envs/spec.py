@@ -99,33 +99,41 @@ def action_to_control(a: float) -> tuple[float, int]:
 
 
 @jit
+def first_non_finite(actions: np.ndarray) -> int:
+    """-1, or the flat index ``2 * row + column`` of the first entry of ``actions`` (n, 2) that is NaN or infinite."""
+    for i in range(actions.shape[0]):
+        for j in range(ACTION_DIM):
+            if not math.isfinite(actions[i, j]):
+                return ACTION_DIM * i + j
+    return -1
+
+
+@jit
 def map_actions(actions: np.ndarray, throttle: np.ndarray, valve: np.ndarray, clipped: np.ndarray) -> int:
     """:func:`actions_to_controls` into given arrays (which may be strided views, e.g. columns of one array).
 
     Returns -1, or, if an entry is NaN or infinite, the flat index ``2 * row + column`` of the first, and then
     writes nothing. ``actions``: float32 or float64, shape (n, 2).
     """
-    n = actions.shape[0]
-    for i in range(n):
-        for j in range(ACTION_DIM):
-            if not math.isfinite(actions[i, j]):
-                return ACTION_DIM * i + j
-    for i in range(n):
+    bad = first_non_finite(actions)
+    if bad >= 0:
+        return bad
+    for i in range(actions.shape[0]):
         throttle[i], c0 = action_to_control(actions[i, 0])
         valve[i], c1 = action_to_control(actions[i, 1])
         clipped[i] = c0 + c1
     return -1
 
 
-def actions_to_controls(actions: Any, who: str = "actions") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A batch of actions, shape (n, 2), onto ``(throttle, valve, n_clipped)``, each shape (n,).
+def actions_to_controls(actions: Any, who: str = "actions", n: int = -1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A batch of actions, shape (n, 2) (``n`` rows if given), onto ``(throttle, valve, n_clipped)``, each shape (n,).
 
     Entry by entry :func:`action_to_control`: outside [-1, 1] clipped and counted per row; the
     controls are float64 in [0, 1]. A NaN or infinite entry is an error naming ``who``.
     """
-    arr = check_actions(who, actions, -1)
-    n = arr.shape[0]
-    throttle, valve, clipped = np.empty(n), np.empty(n), np.empty(n, dtype=np.int64)
+    arr = check_actions(who, actions, n)
+    rows = arr.shape[0]
+    throttle, valve, clipped = np.empty(rows), np.empty(rows), np.empty(rows, dtype=np.int64)
     raise_if_not_finite(who, arr, map_actions(arr, throttle, valve, clipped))
     return throttle, valve, clipped
 

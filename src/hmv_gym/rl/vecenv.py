@@ -191,11 +191,10 @@ class HMVariatorSB3VecEnv(VecEnv):
     def step_wait(self):
         """Step every env; ended episodes are reset in the same step, as SB3 expects."""
         b = self.batch
-        action = spec.check_actions("HMVariatorSB3VecEnv", self._actions, self.num_envs)
-        throttle, valve, clipped = spec.actions_to_controls(action, "HMVariatorSB3VecEnv")
+        throttle, valve, clipped = spec.actions_to_controls(self._actions, "HMVariatorSB3VecEnv", self.num_envs)
         self.clipped_actions += clipped
         if self.residual is not None:
-            throttle, valve = self.residual.combine(b.obs, np.clip(action, spec.ACTION_LOW, spec.ACTION_HIGH))
+            throttle, valve = self.residual.combine(b.obs, np.clip(self._actions, spec.ACTION_LOW, spec.ACTION_HIGH))
         ep = b.episodes
         priced = self.shortfall_price.size > 0
         car0, ref0 = (ep["distance_m"].copy(), ep["ref_mps"].copy()) if priced else (_NONE, _NONE)
