@@ -107,8 +107,12 @@ def road_coeffs(vk: base.Kernel, v_last: float, brake_n: float) -> tuple[float, 
 
 @jit
 def grade_force(vk: base.Kernel, grade: float) -> float:
-    """Grade force (N) opposing forward motion on ``grade`` (rise over run)."""
-    return vk.mass_kg * GRAVITY_M_S2 * math.sin(math.atan(grade))
+    """Grade force (N) opposing forward motion on ``grade`` (rise over run).
+
+    On the flat (``grade`` 0.0 or -0.0) ``sin(atan(grade))`` is ``grade`` itself, to the sign:
+    taken without the two libm calls (the standard cycles are flat).
+    """
+    return vk.mass_kg * GRAVITY_M_S2 * (math.sin(math.atan(grade)) if grade != 0.0 else grade)
 
 
 @jit
