@@ -101,6 +101,7 @@ def child(args: argparse.Namespace) -> None:
         env.reset(seed=0)
         actions = rng.uniform(-1.0, 1.0, size=(200, n, 2)).astype(np.float32)
         env.step(actions[0])  # compiles the kernel
+        b.summary(0)  # and the summaries' gather (compiled on first use: in the window it took a fifth of it)
         symbols = write_perf_map(b._vector_kernel)
         env.reset(seed=0)
 
