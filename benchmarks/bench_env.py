@@ -17,7 +17,8 @@ they end) of
   building ``info``, gymnasium's wrappers) and the compiled step's cost per
   env and substep in the vector env;
 * the vector env at N = 1024 with 4, 2 and 1 substeps per control step: the cost of a substep and of
-  the rest of the step, against the budget the vector target leaves.
+  the rest of the step, and the physics alone, against the budget the vector target leaves; the share of
+  steps whose active set changes under random actions.
 
 and writes the table into ``docs/performance.md`` with the command, commit and machine.
 """
@@ -246,32 +247,62 @@ def physics_us(n_envs: int, calls: int) -> float:
 SUBSTEPS_S = (0.025, 0.05, 0.1)  # the shipped substep, and two that fail the convergence criterion
 
 
+def event_share(n_envs: int = 1024, steps: int = 600) -> float:
+    """Share of env-steps, under random actions, in which a substep's active set changed.
+
+    The actions are drawn as :func:`vector_rate` draws them; the active set is the freewheel's, the relief
+    valve's and the make-up valves' (``passes_max > 1``): the steps an event-aware longer substep would have
+    to cut finer (docs/physics.md §6). Deterministic (seed 0).
+    """
+    env = HMVariatorVectorEnv(n_envs)
+    rng = np.random.default_rng(0)
+    env.reset(seed=0)
+    out = env.batch.pt.rows["out"]
+    events = 0
+    for _ in range(steps):
+        env.step(rng.uniform(-1.0, 1.0, size=(n_envs, 2)).astype(np.float32))
+        events += int(np.count_nonzero(out["passes_max"] > 1))
+    return events / (steps * n_envs)
+
+
 def substep_split(seconds: float, n_envs: int = 1024, rounds: int = 8) -> list[str]:
     """The vector env's step at ``n_envs``: the cost of a substep and of the rest (the cost side of a longer step).
 
-    The vector env with ``solver.substep_s`` of :data:`SUBSTEPS_S` (4, 2 and 1 substeps per 0.1 s control step)
-    and CartPole-v1's vector env, all taking turns over ``rounds`` rounds. The rates shown are each one's best
-    round; a line through the three of each round gives that round's cost of one substep and of the rest of the
-    step, and the split is the median over the rounds (a line through best rounds would mix the VM's speeds).
+    The vector env with ``solver.substep_s`` of :data:`SUBSTEPS_S` (4, 2 and 1 substeps per 0.1 s control step),
+    the physics alone at the shipped substep (:func:`physics_us`) and CartPole-v1's vector env, all taking turns
+    over ``rounds`` rounds. The rates shown are each one's best round; a line through the three of each round
+    gives that round's cost of one substep and of the rest of the step, and the split is the median over the
+    rounds (a line through best rounds would mix the VM's speeds); the physics alone is set against the budget
+    of its own round.
     """
     envs = [HMVariatorVectorEnv(n_envs, config={"solver": {"substep_s": h}}) for h in SUBSTEPS_S]
     pole = gym.make_vec("CartPole-v1", num_envs=n_envs, vectorization_mode="vector_entry_point")
     subs = np.array([env.batch.n_sub for env in envs], dtype=float)
-    rates, carts, fits = [], [], []
+    rates, carts, fits, physics = [], [], [], []
     for _ in range(rounds):
         rates.append([vector_rate(env, seconds / rounds) for env in envs])
         carts.append(vector_rate(pole, seconds / rounds))
+        physics.append(physics_us(n_envs, 400) * 1.0e3 / n_envs)
         fits.append(np.polyfit(subs, 1.0e9 / np.array(rates[-1]), 1))  # within one round: one speed of the VM
     per_substep, rest = np.median(np.array(fits), axis=0)
-    budget = float(np.median(1.0e9 / (0.3 * np.array(carts))))
+    budgets = 1.0e9 / (0.3 * np.array(carts))
+    budget = float(np.median(budgets))
+    physics_share = float(np.median(np.array(physics) / budgets))
     best = np.max(np.array(rates), axis=0)
     cart = max(carts)
     ns = 1.0e9 / best
-    cells = ", ".join(f"{int(n)} substep{'s' if n > 1 else ''} {t:,.0f} ns ({r / cart:.2f}x)"
+    cells = ", ".join(f"{int(n)} substep{'s' if n > 1 else ''} {t:,.0f} ns ({r / cart:.3f}x)"
                       for n, t, r in zip(subs, ns, best, strict=True))  # fmt: skip
     met = [int(n) for n, r in zip(subs, best, strict=True) if r / cart >= 0.3]
     verdict = (f"in this run the target was met with {' and '.join(map(str, met))} substep(s) per control step"
                if met else "in this run not even one substep per control step met the target")  # fmt: skip
+    share = event_share(n_envs)
+    aware = rest + per_substep * (2.0 + 2.0 * share)  # 2 substeps, 4 on the steps with an event
+    reach = (
+        f"the episode's pieces and the Python would have to fit in the other {100 * (1.0 - physics_share):.0f} %"
+        if physics_share < 1.0
+        else "even with the episode's pieces and the Python at zero cost the target is out of reach at this substep"
+    )
     return [
         f"**What a longer substep would buy** (cost only: 50 and 100 ms fail the convergence criterion of "
         f"docs/physics.md §6). The vector env at N = {n_envs}, random actions, with `solver.substep_s` "
@@ -281,6 +312,15 @@ def substep_split(seconds: float, n_envs: int = 1024, rounds: int = 8) -> list[s
         "the step (the episode's pieces, the control step's own bookkeeping and the Python around the compiled "
         f"call; each round's line moves by tens of ns with the VM's speed). 0.3x leaves {budget:,.0f} ns (the "
         f"median over the rounds); {verdict}.",
+        "",
+        f"The physics alone at the shipped substep (`Powertrain.step`, {int(subs[0])} substeps, taking the same "
+        f"turns; best round {min(physics):,.0f} ns per env-step) takes {100 * physics_share:.0f} % of that budget "
+        f"(the median over the rounds, each round's physics against its own budget): {reach}. Under these random "
+        f"actions {100 * share:.1f} % of the env-steps change a substep's active set "
+        "(`event_share`: the freewheel, relief or a make-up valve), the least an event-aware longer step "
+        "(docs/physics.md §6) would have to cut finer. A 50 ms step that cut only those steps into four substeps "
+        f"would cost about {aware:,.0f} ns per env-step ({budget / aware * 0.3:.2f}x; an estimate from the split "
+        "above at backward Euler's cost per substep, not a measurement).",
     ]
 
 
