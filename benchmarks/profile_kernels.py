@@ -45,6 +45,10 @@ LIBM = {"__tanh": "tanh", "__expm1_fma": "tanh", "__ieee754_exp_fma": "exp", "ex
         "@plt": "call stubs"}  # fmt: skip
 """libm's functions by what the kernels call (glibc's tanh works through expm1)."""
 SAMPLE_HZ = 1999
+OUTSIDE = "outside the kernel (Python, numpy, the OS)"
+WAITING = "threads waiting in the threading layer (OpenMP)"
+THREADING_LAYERS = ("libgomp", "libiomp", "libomp", "libtbb", "omppool", "tbbpool", "workqueue")
+"""The shared objects of numba's threading layers: where a core spins while the other runs Python or its share."""
 CYCLES = ("udds", "hwfet", "us06", "nedc", "ftp75", "wltc_3b", "wltc_3a")
 
 
@@ -145,8 +149,10 @@ def report(data: Path, window: str) -> tuple[list[tuple[str, int]], int]:
             label = "numba's reference counts (NRT_incref, NRT_decref)" if sym.startswith("NRT_") else short_name(sym)
         elif dso.startswith("libm"):
             label = f"libm ({LIBM.get(sym, sym)})"
+        elif dso.startswith(THREADING_LAYERS):
+            label = WAITING
         else:
-            label = "outside the kernel (Python, numpy, the OS)"
+            label = OUTSIDE
         grouped[label] = grouped.get(label, 0) + count
     return sorted(grouped.items(), key=lambda kv: -kv[1]), sum(grouped.values())
 
@@ -169,7 +175,7 @@ def profile(load: str, envs: int, serial: bool, seconds: float) -> list[str]:
     wall = float(t1) - float(t0)
     n_steps = int(steps)
     cpu_ns = samples / SAMPLE_HZ / n_steps * 1.0e9  # CPU time of every core per env-step
-    inside = sum(count for label, count in groups if not label.startswith("outside"))
+    inside = sum(count for label, count in groups if label not in (OUTSIDE, WAITING))
     shown = [f for f in flags if f != "--envs" and f != str(envs)] if load == "passive" else flags
     text = [
         f"**{what}** (`python benchmarks/profile_kernels.py {' '.join(shown)}`): {n_steps:,} env-steps in "
@@ -183,17 +189,19 @@ def profile(load: str, envs: int, serial: bool, seconds: float) -> list[str]:
     for label, count in groups:
         if count >= 0.002 * samples:
             text.append(f"| {label} | {100 * count / samples:.1f} % | {count / samples * cpu_ns:,.0f} |")
-    parts = {"physics": 0, "episode": 0, "outside": 0}
+    parts = {"physics": 0, "episode": 0, "outside": 0, "waiting": 0}
     for label, count in groups:
         physics = label.startswith(("hmv_gym.physics.", "libm"))
-        parts["physics" if physics else "outside" if label.startswith("outside") else "episode"] += count
+        parts["physics" if physics else "outside" if label == OUTSIDE else "waiting" if label == WAITING
+              else "episode"] += count  # fmt: skip
     ns = {k: v / samples * cpu_ns for k, v in parts.items()}
     text += [
         "",
         f"By part, CPU ns per env-step: the physics (`hmv_gym.physics` and libm) {ns['physics']:,.0f}; the "
         f"episode's pieces, the passive driver and the loop around them (`hmv_gym.envs`, `hmv_gym.metrics`, the "
-        f"prange loop, reference counts) {ns['episode']:,.0f}; outside the kernel {ns['outside']:,.0f} (libm's "
-        "atan and sin, the grade's, count as physics though the passive driver calls them too).",
+        f"prange loop, reference counts) {ns['episode']:,.0f}; outside the kernel {ns['outside']:,.0f}; threads "
+        f"waiting {ns['waiting']:,.0f} (libm's atan and sin, the grade's, count as physics though the passive driver "
+        "calls them too).",
     ]
     return text
 
@@ -239,9 +247,10 @@ def main(argv: list[str] | None = None) -> int:
             "",
             f"perf's cpu-clock samples at {SAMPLE_HZ} Hz on every core, read back for the load's time window only (not "
             "the kernels' compile); a function that numba or LLVM inlined counts as its caller. \"Outside the "
-            'kernel" is Python, numpy and the OS, and with the parallel kernels also the worker threads waiting for '
-            "each other (the passive load's seven drives of different lengths share two cores). "
-            "docs/performance.md has the rates these loads reach.",
+            'kernel" is Python, numpy and the OS; "threads waiting" is the parallel kernels\' threading layer, where a '
+            "core spins while the other runs the Python between two steps or finishes its share of the envs (the "
+            "passive load's seven drives of different lengths share two cores). docs/performance.md has the rates "
+            "these loads reach.",
             "",
         ]
         write_atomic(args.doc, "\n".join(head + body))
