@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
@@ -118,6 +119,22 @@ def test_oversized_files_are_refused_with_the_limit(tmp_path: Path, monkeypatch:
     path = _csv(tmp_path, "time_s,speed_kmh\n" + "".join(f"{i},1\n" for i in range(50)))
     with pytest.raises(ValueError, match=r"larger than the limit of 100 bytes"):
         cycles.load(path)
+
+
+def test_a_file_is_parsed_once_per_content_and_its_arrays_are_read_only(tmp_path: Path) -> None:
+    from hmv_gym import csvio
+
+    path = _csv(tmp_path, "time_s,speed_kmh\n0,0\n1,10\n2,0\n", "trip.csv")
+    first = csvio.read_numeric_csv(path)
+    again = csvio.read_numeric_csv(path)
+    assert again.columns["speed_kmh"] is first.columns["speed_kmh"]  # parsed once, shared
+    with pytest.raises(ValueError, match="read-only"):
+        first.columns["speed_kmh"][1] = 99.0
+    assert cycles.load(path).max_speed_kmh == pytest.approx(10.0)
+    stamp = path.stat()
+    path.write_text("time_s,speed_kmh\n0,0\n1,20\n2,0\n")  # the same size ...
+    os.utime(path, ns=(stamp.st_atime_ns, stamp.st_mtime_ns))  # ... and time stamp: only the content differs
+    assert cycles.load(path).max_speed_kmh == pytest.approx(20.0)
 
 
 def test_repeat_and_write_csv_round_trip(tmp_path: Path) -> None:

@@ -9,9 +9,11 @@ else with a ``ValueError`` that names the file, the line and the problem.
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import math
 import os
+from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,6 +21,15 @@ import numpy as np
 
 MAX_CSV_BYTES = 64 * 1024 * 1024
 """Largest CSV accepted (64 MiB, about 3 million 1 Hz rows: 35 days of driving)."""
+
+PARSED_CACHE_FILES = 64
+PARSED_CACHE_MAX_BYTES = 4 * 1024 * 1024
+"""Files up to 4 MiB (every shipped cycle and engine map) are parsed once per content and kept, the last 64 of
+them (the first kept, the first dropped): each env, batch and whole-drive call reads its cycles and engine map
+again, and parsing them took half of a call driving the seven standard cycles
+(``hmv_gym.evaluation.passive_drives``)."""
+
+_PARSED: OrderedDict[tuple[bytes, str, str], tuple[dict[str, np.ndarray], np.ndarray]] = OrderedDict()
 
 
 @dataclass(frozen=True)
@@ -55,7 +66,9 @@ def read_numeric_csv(path: str | os.PathLike[str], *, what: str = "CSV file") ->
 
     Column names are stripped and lower-cased. Every cell must parse as a
     finite float; the checks of meaning (monotonic time, ranges) belong to
-    the caller, which gets the line numbers to report them.
+    the caller, which gets the line numbers to report them. The arrays are
+    read-only: a file's content is parsed once and its arrays shared by every
+    later read of the same bytes (files up to :data:`PARSED_CACHE_MAX_BYTES`).
     """
     p = Path(path)
     name = str(p)
@@ -64,8 +77,26 @@ def read_numeric_csv(path: str | os.PathLike[str], *, what: str = "CSV file") ->
     size = p.stat().st_size
     if size > MAX_CSV_BYTES:
         raise ValueError(f"{what} {name!r}: {size} bytes, larger than the limit of {MAX_CSV_BYTES} bytes")
+    raw = p.read_bytes()
+    key = (hashlib.blake2b(raw, digest_size=16).digest(), name, what)  # the content, not the file's time stamp
+    hit = _PARSED.get(key)
+    if hit is not None:
+        columns, lines = hit
+        return Table(path=name, columns=dict(columns), line_numbers=lines)
+    table = _parse(raw, name, what)
+    for arr in (*table.columns.values(), table.line_numbers):
+        arr.setflags(write=False)
+    if len(raw) <= PARSED_CACHE_MAX_BYTES:
+        _PARSED[key] = (dict(table.columns), table.line_numbers)
+        while len(_PARSED) > PARSED_CACHE_FILES:
+            _PARSED.popitem(last=False)
+    return table
+
+
+def _parse(raw: bytes, name: str, what: str) -> Table:
+    """The cells of the CSV text ``raw`` (the file ``name``) as a :class:`Table`; see :func:`read_numeric_csv`."""
     try:
-        text = p.read_bytes().decode("utf-8-sig")
+        text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         raise ValueError(f"{what} {name!r}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
     if "\x00" in text:
