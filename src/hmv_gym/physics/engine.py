@@ -218,13 +218,16 @@ def load_engine_map(fuel_map_csv: str | Path | None = None, curves_csv: str | Pa
     grid = np.full((speeds.size, torques.size), np.nan)
     i = np.searchsorted(speeds, m_rpm)
     j = np.searchsorted(torques, m_t)
-    for k in range(len(table)):
-        if not np.isnan(grid[i[k], j[k]]):
-            raise ValueError(
-                f"{what} {str(fuel_path)!r} line {table.line_numbers[k]}: rpm = {m_rpm[k]:g}, "
-                f"torque_nm = {m_t[k]:g} appears twice; expected each grid point once"
-            )
-        grid[i[k], j[k]] = m_f[k]
+    cell = i * torques.size + j
+    order = np.argsort(cell, kind="stable")  # the rows of each grid point in file order
+    repeated = order[1:][np.diff(cell[order]) == 0]  # every row after the first of its grid point
+    if repeated.size:
+        k = int(repeated.min())  # the first row, in file order, whose grid point came before
+        raise ValueError(
+            f"{what} {str(fuel_path)!r} line {table.line_numbers[k]}: rpm = {m_rpm[k]:g}, "
+            f"torque_nm = {m_t[k]:g} appears twice; expected each grid point once"
+        )
+    grid[i, j] = m_f
     holes = np.argwhere(np.isnan(grid))
     if holes.size:
         a, b = holes[0]
