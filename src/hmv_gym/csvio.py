@@ -22,12 +22,12 @@ import numpy as np
 MAX_CSV_BYTES = 64 * 1024 * 1024
 """Largest CSV accepted (64 MiB, about 3 million 1 Hz rows: 35 days of driving)."""
 
-PARSED_CACHE_FILES = 64
-PARSED_CACHE_MAX_BYTES = 4 * 1024 * 1024
-"""Files up to 4 MiB (every shipped cycle and engine map) are parsed once per content and kept, the last 64 of
-them (the first kept, the first dropped): each env, batch and whole-drive call reads its cycles and engine map
-again, and parsing them took half of a call driving the seven standard cycles
-(``hmv_gym.evaluation.passive_drives``)."""
+PARSED_CACHE_FILES = 32
+PARSED_CACHE_MAX_BYTES = 1024 * 1024
+"""Files up to 1 MiB (every shipped cycle and engine map: 70 kB at most) are parsed once per content and kept, the
+last 32 of them (the first kept, the first dropped; the shipped files' arrays take under 1 MB): each env, batch and
+whole-drive call reads its cycles and engine map again, and parsing them took half of a call driving the seven
+standard cycles (``hmv_gym.evaluation.passive_drives``)."""
 
 _PARSED: OrderedDict[tuple[bytes, str, str], tuple[dict[str, np.ndarray], np.ndarray]] = OrderedDict()
 
