@@ -97,11 +97,9 @@ def optimal_line(engine_map: object, idle_rad_s: float, rated_rad_s: float) -> t
     wot = engine_map.wot(speeds)  # type: ignore[attr-defined]
     p_max = float(np.max(wot * speeds))
     powers = np.linspace(0.0, p_max, OOL_POINTS)
-    best = np.empty(OOL_POINTS)
-    for k, p in enumerate(powers):
-        torque = np.maximum(p, 1.0) / speeds
-        fuel = np.where(torque <= wot, engine_map.fuel_rate(speeds, torque), np.inf)  # type: ignore[attr-defined]
-        best[k] = speeds[int(np.argmin(fuel))]
+    torque = np.maximum(powers, 1.0)[:, None] / speeds  # a row per power, a column per speed
+    fuel = np.where(torque <= wot, engine_map.fuel_rate(speeds, torque), np.inf)  # type: ignore[attr-defined]
+    best = speeds[np.argmin(fuel, axis=1)]
     return powers, np.maximum.accumulate(best)
 
 
