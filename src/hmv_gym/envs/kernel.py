@@ -339,19 +339,6 @@ def start_env(ep: Kernel, r: Kernel, table: np.ndarray, index: np.ndarray, k: Ke
 
 
 @jit
-def start_kernel(
-    mask: np.ndarray, episodes: np.ndarray, rows: np.ndarray, table: np.ndarray, index: np.ndarray,
-    k_rec: np.ndarray, obs: np.ndarray,
-) -> None:  # fmt: skip
-    """Finish the reset of the envs in ``mask``: first J2951 sample and first observation (:func:`start_env`)."""
-    episodes, rows, table, index, k_rec, obs = borrowed(episodes), borrowed(rows), borrowed(table), borrowed(index), \
-        borrowed(k_rec), borrowed(obs)  # fmt: skip
-    for i in range(episodes.shape[0]):
-        if mask[i]:
-            start_env(episodes[i], rows[i], table, index, k_rec[rows[i].design], obs, i)
-
-
-@jit
 def restart_refused(
     mask: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, index: np.ndarray, params: np.ndarray
 ) -> int:  # fmt: skip
