@@ -22,7 +22,7 @@ clutch's slip loss, booked as ``shift_j``.
 
 from __future__ import annotations
 
-from hmv_gym.physics import automatic, converter, cvt, engine, thermal, vehicle
+from hmv_gym.physics import automatic, converter, cvt, engine, thermal, vehicle, writeback
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.numerics import jit, lag_factor, secant_tanh
 
@@ -97,7 +97,8 @@ def substep(
     c_acc = 0.0 if s.stalled else ek.accessory_power_w / max(w1o, ek.stall_speed_rad_s) ** 2
     c_sp = spin_nm * secant_tanh(wto, 1.0) + spin_nm_s * visc
     c_ms = (1.0 - eta) * abs(s.t8) * secant_tanh(w8o, wk.torque_smoothing_rad_s)
-    f_roll, f_aero, f_brake, c_fd, c_o = vehicle.output_coeffs(wk, s.t8, w8o, brake_n)
+    road = vehicle.output_coeffs(wk, s.t8, w8o, brake_n)
+    c_o = road[4]
     j1 = ek.inertia_kg_m2 + cv.impeller_inertia_kg_m2
     jt = cv.turbine_inertia_kg_m2
     j8 = vehicle.reflected_inertia(wk)
@@ -122,33 +123,23 @@ def substep(
     mesh = c_ms * w8 * w8 * h
     turbine_damping = 0.5 * jt * (wt - wto) ** 2
     shift = turbine_damping if s.shifting else 0.0
-    b.engine_work_j += t_e * w1 * h
+    writeback.book_engine_and_road(r, p, t_e, c_acc, w1, w8, road, t_grade, h)
     b.converter_j += conv
     b.lockup_j += lock
     b.pump_j += pump
-    b.accessory_j += c_acc * w1 * w1 * h
     b.spin_j += spin
     if kind == CVT:
         b.belt_j += mesh
     else:
         b.mesh_j += mesh
     b.shift_j += shift
-    vehicle.book_road(b, wk, c_fd, f_roll, f_aero, f_brake, t_grade, w8, h)
     b.kinetic_j += 0.5 * (j1 * (w1 * w1 - w1o * w1o) + jt * (wt * wt - wto * wto) + j8 * (w8 * w8 - w8o * w8o))
     b.numerical_j += 0.5 * (j1 * (w1 - w1o) ** 2 + j8 * (w8 - w8o) ** 2) + (turbine_damping - shift)
     s.shifting = False
 
-    # --- slow states ---------------------------------------------------------------------
-    thermal.book_oil(r, p.thermal, conv + lock + pump + spin + mesh + shift, h)
-    rate = engine.book_fuel_and_stall(r, ek, p.engine_map, w1, t_e, cut, h)
-
+    # --- slow states and outputs ---------------------------------------------------------
     t_in = c_tc * (w1 - tr * wt) + c_lu * (w1 - wt)
     t8 = g * (tr * c_tc * (w1 - tr * wt) + c_lu * (w1 - wt) - c_sp * wt) - c_ms * w8
+    writeback.close(r, p, conv + lock + pump + spin + mesh + shift, w1, t_e, cut, t_in, t8, h)
     s.w1, s.w8, s.wt = w1, w8, wt
-    s.t8 = t8
-    o.engine_torque_nm = t_e
-    o.t1_nm = t_in
-    o.t8_nm = t8
-    o.fuel_rate_kg_s = rate
-    o.fuel_cut = cut
     o.passes_max = max(o.passes_max, 1)

@@ -45,7 +45,7 @@ import numba
 import numpy as np
 from numba import literal_unroll
 
-from hmv_gym.physics import automatic, cvt, engine, geared, hydraulics, thermal, variator, vehicle
+from hmv_gym.physics import automatic, cvt, engine, geared, hydraulics, thermal, variator, vehicle, writeback
 from hmv_gym.physics.automatic import AutomaticKernel
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.converter import ConverterKernel
@@ -232,7 +232,8 @@ def _substep(
     g_by = hydraulics.valve17_conductance_dp(hk, s.valve, p1o)
     k_lp = hk.pump_leak_m3_s_pa / visc
     k_lm = hk.motor_leak_m3_s_pa / visc
-    f_roll, f_aero, f_brake, c_fd, c_o = vehicle.output_coeffs(wk, s.t8, w8o, brake_n)
+    road = vehicle.output_coeffs(wk, s.t8, w8o, brake_n)
+    c_o = road[4]
     j1 = ek.inertia_kg_m2
     jc = vk.carrier_inertia_kg_m2
     j8 = vk.output_inertia_kg_m2 + vehicle.reflected_inertia(wk)
@@ -297,7 +298,7 @@ def _substep(
     makeup = -(q1 * p1 + q2 * p2) * h
     machine = (c_p * (w1 - wc) ** 2 + c_m * (w8 - wc) ** 2) * h
     carrier = c_c * wc * wc * h
-    b.engine_work_j += t_e * w1 * h
+    writeback.book_engine_and_road(r, p, t_e, c_acc, w1, w8, road, t_grade, h)
     b.relief_j += relief
     b.valve17_j += v17
     b.channel_j += ch
@@ -305,8 +306,6 @@ def _substep(
     b.makeup_j += makeup
     b.machine_friction_j += machine
     b.carrier_drag_j += carrier
-    b.accessory_j += c_acc * w1 * w1 * h
-    vehicle.book_road(b, wk, c_fd, f_roll, f_aero, f_brake, t_grade, w8, h)
     b.kinetic_j += 0.5 * (j1 * (w1 * w1 - w1o * w1o) + jc * (wc * wc - wco * wco) + j8 * (w8 * w8 - w8o * w8o))
     b.hydraulic_j += 0.5 * (c1 * (p1 * p1 - p1o * p1o) + c2 * (p2 * p2 - p2o * p2o))
     b.numerical_j += 0.5 * (
@@ -319,22 +318,14 @@ def _substep(
     t8 = dm * p2 - c_m * (w8 - wc)
     o.balance_max_nm = max(o.balance_max_nm, abs(jc * (wc - wco) / h - (t1 - t8 - c_c * wc + tau)))
 
-    # --- slow states ---------------------------------------------------------------------
-    thermal.book_oil(r, tk, relief + v17 + ch + leak + makeup + machine + carrier, h)
-    rate = engine.book_fuel_and_stall(r, ek, p.engine_map, w1, t_e, cut, h)
-
+    # --- slow states and outputs ---------------------------------------------------------
+    writeback.close(r, p, relief + v17 + ch + leak + makeup + machine + carrier, w1, t_e, cut, t1, t8, h)
     s.w1, s.wc, s.w8, s.p1, s.p2 = w1, wc, w8, p1, p2
     s.q12 = q12
-    s.t8 = t8
-    o.engine_torque_nm = t_e
-    o.t1_nm = t1
-    o.t8_nm = t8
     o.tau_fw_nm = tau
     o.q12_m3_s = q12
     o.q16_m3_s = q16
     o.q17_m3_s = q17
-    o.fuel_rate_kg_s = rate
-    o.fuel_cut = cut
 
 
 @jit

@@ -1,0 +1,87 @@
+"""The results' fingerprint: hashes of what the env, the vector env and the whole-drive calls return.
+
+A change that claims to leave behaviour alone (a reshaping, a speed-up) must leave every hash
+printed here unchanged. Run it on the commit before and after and compare:
+
+    python scripts/fingerprint.py > before.json   # at the old commit
+    python scripts/fingerprint.py --compare before.json
+
+The parts: ``single`` (a passive drive of WLTC low through ``gym.make``), ``vector`` (600 seeded
+random steps of the native vector env over three cycles), ``sb3`` (the same actions through the
+SB3 adapter), ``passive``, ``automatic`` and ``cvt`` (passive drives of the seven standard cycles
+with each drivetrain of the default car), ``camry`` (the reference car on the seven cycles).
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+CYCLES = ["wltc_3b", "udds", "hwfet", "us06", "nedc", "ftp75", "wltc_3a"]
+REFERENCE_CAR = "configs/vehicles/camry_2018_8at.yaml"
+
+
+def _digest(value: Any) -> str:
+    return hashlib.sha256(json.dumps(value, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def fingerprint() -> dict[str, str]:
+    import hmv_gym  # noqa: F401  (registers HMVariator-v0)
+    from hmv_gym.baselines import PassiveDriver
+    from hmv_gym.drivetrains import drive, with_drivetrain
+    from hmv_gym.envs import HMVariatorVectorEnv
+    from hmv_gym.evaluation import run_episode
+    from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
+
+    out: dict[str, Any] = {}
+    env = gym.make("HMVariator-v0", cycle="wltc_low_3").unwrapped
+    out["single"] = run_episode(env, PassiveDriver.for_env(env)).summary
+    acts = np.random.default_rng(5).uniform(-1, 1, (600, 3, 2)).astype(np.float32)
+    names = ["wltc_low_3", "udds", "hwfet"]
+    vec = HMVariatorVectorEnv(num_envs=3, cycle=names)
+    vec.reset(seed=1)
+    rows = []
+    for a in acts:
+        obs, r, term, trunc, _ = vec.step(a)
+        rows.append([*map(float, r), *map(float, obs.ravel()), *map(bool, term), *map(bool, trunc)])
+    out["vector"] = rows
+    sb3 = HMVariatorSB3VecEnv(3, names)
+    sb3.reset()
+    rows = []
+    for a in acts:
+        sb3.step_async(a)
+        obs, r, done, _ = sb3.step_wait()
+        rows.append([*map(float, r), *map(float, obs.ravel()), *map(bool, done)])
+    out["sb3"] = rows
+    out["passive"] = drive(with_drivetrain(None, None), CYCLES)
+    out["automatic"] = drive(with_drivetrain(None, "automatic"), CYCLES)
+    out["cvt"] = drive(with_drivetrain(None, "cvt"), CYCLES)
+    out["camry"] = drive(with_drivetrain(REFERENCE_CAR, None), CYCLES)
+    return {k: _digest(v) for k, v in out.items()}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--compare", metavar="JSON", help="a fingerprint printed before; exit 1 if any hash differs")
+    args = ap.parse_args(argv)
+    now = fingerprint()
+    print(json.dumps(now, indent=1))
+    if args.compare:
+        with open(args.compare) as f:
+            before = json.load(f)
+        changed = sorted(k for k in before.keys() | now.keys() if before.get(k) != now.get(k))
+        if changed:
+            print(f"changed: {', '.join(changed)}", file=sys.stderr)
+            return 1
+        print("all hashes unchanged", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
