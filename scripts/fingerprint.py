@@ -9,7 +9,8 @@ printed here unchanged. Run it on the commit before and after and compare:
 The parts: ``single`` (a passive drive of WLTC low through ``gym.make``), ``vector`` (600 seeded
 random steps of the native vector env over three cycles), ``sb3`` (the same actions through the
 SB3 adapter), ``passive``, ``automatic`` and ``cvt`` (passive drives of the seven standard cycles
-with each drivetrain of the default car), ``camry`` (the reference car on the seven cycles).
+with each drivetrain of the default car), ``camry`` (the reference car on the seven cycles),
+``oracle`` (the oracle's bound, replayed plan and replay on WLTC low, uncached; its run times left out).
 """
 
 from __future__ import annotations
@@ -37,6 +38,7 @@ def fingerprint() -> dict[str, str]:
     from hmv_gym.drivetrains import drive, with_drivetrain
     from hmv_gym.envs import HMVariatorVectorEnv
     from hmv_gym.evaluation import run_episode
+    from hmv_gym.oracle import oracle
     from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
 
     out: dict[str, Any] = {}
@@ -63,6 +65,8 @@ def fingerprint() -> dict[str, str]:
     out["automatic"] = drive(with_drivetrain(None, "automatic"), CYCLES)
     out["cvt"] = drive(with_drivetrain(None, "cvt"), CYCLES)
     out["camry"] = drive(with_drivetrain(REFERENCE_CAR, None), CYCLES)
+    solved = oracle("wltc_low_3", use_cache=False)
+    out["oracle"] = {k: v for k, v in solved.items() if k != "run_time_s"}
     return {k: _digest(v) for k, v in out.items()}
 
 
