@@ -10,6 +10,8 @@ The parts: ``single`` (a passive drive of WLTC low through ``gym.make``), ``vect
 random steps of the native vector env over three cycles), ``sb3`` (the same actions through the
 SB3 adapter), ``passive``, ``automatic`` and ``cvt`` (passive drives of the seven standard cycles
 with each drivetrain of the default car), ``camry`` (the reference car on the seven cycles),
+``residual`` (the same actions through the adapter with a residual policy, every guard on, and every
+training cost), ``ppo`` (the seed-0 pretrained agent's drive of UDDS),
 ``oracle`` (the oracle's bound, replayed plan and replay on WLTC low, uncached; its run times left out).
 """
 
@@ -26,6 +28,7 @@ import numpy as np
 
 CYCLES = ["wltc_3b", "udds", "hwfet", "us06", "nedc", "ftp75", "wltc_3a"]
 REFERENCE_CAR = "configs/vehicles/camry_2018_8at.yaml"
+PPO_AGENT = "agents/pretrained/ppo_hmvariator_seed0"
 
 
 def _digest(value: Any) -> str:
@@ -39,6 +42,8 @@ def fingerprint() -> dict[str, str]:
     from hmv_gym.envs import HMVariatorVectorEnv
     from hmv_gym.evaluation import run_episode
     from hmv_gym.oracle import oracle
+    from hmv_gym.rl.policy import load_policy
+    from hmv_gym.rl.residual import Residual
     from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
 
     out: dict[str, Any] = {}
@@ -61,6 +66,19 @@ def fingerprint() -> dict[str, str]:
         obs, r, done, _ = sb3.step_wait()
         rows.append([*map(float, r), *map(float, obs.ravel()), *map(bool, done)])
     out["sb3"] = rows
+    guards = Residual(stall_guard_rpm=700.0, lug_guard_rpm=900.0, lug_guard_held_rpm=1000.0, held_guard_braking=True,
+                      catch_up_kmh=3.0, departure_cost_g_per_s=0.5, hold_at_rest=True, make_up_kmh=1.0,
+                      crawl_guard_kmh=50.0)  # fmt: skip
+    res = HMVariatorSB3VecEnv(3, names, residual=guards, oil_cost=[60.0, 0.5], shortfall_price_g_per_m=[0.1] * 3)
+    res.reset()
+    rows = []
+    for a in acts:
+        res.step_async(0.3 * a)
+        obs, r, done, _ = res.step_wait()
+        rows.append([*map(float, r), *map(float, obs.ravel()), *map(bool, done)])
+    out["residual"] = rows
+    env = gym.make("HMVariator-v0", cycle="udds").unwrapped
+    out["ppo"] = run_episode(env, load_policy(PPO_AGENT)).summary
     out["passive"] = drive(with_drivetrain(None, None), CYCLES)
     out["automatic"] = drive(with_drivetrain(None, "automatic"), CYCLES)
     out["cvt"] = drive(with_drivetrain(None, "cvt"), CYCLES)

@@ -7,7 +7,7 @@ import itertools
 import numpy as np
 import pytest
 
-from hmv_gym.physics.powertrain import solve_unit
+from hmv_gym.physics.powertrain import UnitSystem, solve_unit
 
 PMIN = -5.0e4
 
@@ -61,11 +61,21 @@ def test_structured_solve_equals_dense_solve(fw: bool, m1: bool, m2: bool, rigid
         c = random_system(rng)
         if rigid:
             c["g"] = 0.0
-        got = np.array(
-            solve_unit(fw, m1, m2, rigid, c["m00"], c["m01"], c["m11"], c["m12"], c["m22"], c["r0"], c["r1"],
-                       c["r2"], c["a"], c["dm"], c["n1"], c["n2"], c["g"], c["rh1"], c["rh2"], PMIN)
-        )  # fmt: skip
+        unit = UnitSystem(c["m00"], c["m01"], c["m11"], c["m12"], c["m22"], c["r0"], c["r1"], c["r2"], c["a"],
+                          c["dm"], c["n1"], c["n2"], c["g"], c["rh1"], c["rh2"], PMIN, 0.0, 0.0, rigid)  # fmt: skip
+        got = np.array(solve_unit(fw, m1, m2, False, unit))
         assert got[1] == 0.0 if fw else True
         assert got[3] == PMIN if m1 else True
         assert got[4] == (got[3] if rigid else PMIN if m2 else got[4])
         assert np.all(backward_errors(c, got, fw, m1, m2, rigid) <= 1.0e-13), (c, got)
+
+
+def test_open_relief_valve_adds_its_gain_to_node_1() -> None:
+    rng = np.random.default_rng(3)
+    c = random_system(rng)
+    k16, pmax = 2.0e-10, 3.0e7
+    base = (c["m00"], c["m01"], c["m11"], c["m12"], c["m22"], c["r0"], c["r1"], c["r2"], c["a"], c["dm"])
+    shut = UnitSystem(*base, c["n1"] + k16, c["n2"], c["g"], c["rh1"] + k16 * pmax, c["rh2"], PMIN, 0.0, 0.0, False)
+    open_ = UnitSystem(*base, c["n1"], c["n2"], c["g"], c["rh1"], c["rh2"], PMIN, k16, pmax, False)
+    assert solve_unit(False, False, False, True, open_) == solve_unit(False, False, False, False, shut)
+    assert solve_unit(False, False, False, True, open_) != solve_unit(False, False, False, False, open_)

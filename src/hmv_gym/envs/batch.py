@@ -17,12 +17,14 @@ import numba
 import numpy as np
 
 from hmv_gym import cycles as cycles_mod
-from hmv_gym.cycles import Cycle
 from hmv_gym.envs.info import INFO_WIDTH, info_from_values
 from hmv_gym.envs.kernel import (
     EPISODE_DTYPE,
     SUMMARY_FIELDS,
     VECTOR_OUTPUTS,
+    BatchParams,
+    BatchState,
+    VectorIO,
     cycle_table,
     drive_kernel,
     episode_kernel,
@@ -41,6 +43,7 @@ from hmv_gym.physics.energy import BOOK_NAMES, shares
 from hmv_gym.physics.model import Powertrain, check_assignment
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 from hmv_gym.physics.params import PowertrainParams, load_params
+from hmv_gym.traces import Cycle
 from hmv_gym.units import ZERO_CELSIUS_K, co2_g_per_km, fuel_l_per_100km
 
 CycleLike = str | Cycle
@@ -113,7 +116,8 @@ class DriveBatch:
         del state["_vector_kernel"]
         del state["_step_all"]
         del state["_step_all_args"]
-        del state["_episode_bytes"]
+        del state["state"]
+        del state["setup"]
         del state["_summary_values"]
         return state
 
@@ -184,9 +188,7 @@ class DriveBatch:
         if mask.shape != (self.n_envs,):
             raise ValueError(f"DriveBatch.reset: mask has shape {mask.shape}, expected ({self.n_envs},)")
         self._check_assignments()
-        k = self.pt.kernel
-        bad = restart_kernel(mask, self.env_cycle, self.env_design, self._episode_bytes, self.episodes, self.pt.rows,
-                             k.params, self._table, self._index, self._k_ep, self.obs)  # fmt: skip
+        bad = restart_kernel(mask, self.env_cycle, self.env_design, self.state, self.setup)
         if bad >= 0:
             self.refuse_restart(bad)
 
@@ -218,11 +220,11 @@ class DriveBatch:
         parallel = self.n_envs >= PARALLEL_MIN_ENVS
         self._kernel = episode_step_kernel_parallel if parallel else episode_step_kernel
         self._vector_kernel = vector_step_kernel_parallel if parallel else vector_step_kernel
-        self._step_args = (
-            self.controls, pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs, self.info,
-        )  # fmt: skip
+        raw = self.episodes.view(np.uint8).reshape(self.n_envs, -1)  # the records as raw bytes
+        self.state = BatchState(pt.rows, self.episodes, raw, self.obs)
+        self.setup = BatchParams(k.params, self._table, self._index, self._k_ep)
+        self._step_args = (self.controls, self.info, self.state, self.setup)
         self._step_all_args = (self._all_active, *self._step_args)
-        self._episode_bytes = self.episodes.view(np.uint8).reshape(self.n_envs, -1)  # the records as raw bytes
         self._step_all: Any = None  # the compiled step's entry point, resolved at the first step_all()
         self._summary_out = np.zeros(len(SUMMARY_FIELDS) + len(BOOK_NAMES))  # what summary() reads, gathered
         self._summary_values: Any = None  # the compiled gather's entry point, resolved at the first summary()
@@ -258,10 +260,9 @@ class DriveBatch:
             if array.shape != shape:  # the kernel writes them unchecked
                 raise ValueError(f"DriveBatch.step_autoreset: {name} has shape {array.shape}, expected {shape}")
         self._check_assignments()
-        k = self.pt.kernel
-        return int(self._vector_kernel(actions, resetting, self.env_cycle, self.env_design, self._episode_bytes,
-                                       clipped, self.controls, self.pt.rows, self.episodes, k.params, self._table,
-                                       self._index, self._k_ep, self.obs, out, done, counts, obs))  # fmt: skip
+        io = VectorIO(actions, resetting, self.env_cycle, self.env_design, clipped, self.controls, out, done, counts,
+                      obs)  # fmt: skip
+        return int(self._vector_kernel(io, self.state, self.setup))
 
     @property
     def episode_kernel_records(self) -> np.ndarray:
@@ -302,10 +303,8 @@ class DriveBatch:
                 raise ValueError(f"drive_passive: driver.dt = {d.dt!r}, expected the batch's dt = {self.dt!r}")
         mask = np.ones(self.n_envs, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
         self.reset(mask)
-        k = self.pt.kernel
         records = np.concatenate([d.kernel() for d in drivers])
-        drive_kernel(mask, self.pt.rows, self.episodes, k.params, self._table, self._index, self._k_ep, self.obs,
-                     records)  # fmt: skip
+        drive_kernel(mask, self.state, self.setup, records)
 
     def overall_ratio(self) -> np.ndarray:
         """Every env's engine speed per wheel speed now: the held ratio K i_fd, or the gear's or belt's."""

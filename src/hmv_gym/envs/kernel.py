@@ -21,6 +21,8 @@ The data, each defined once here or in the physics core:
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numba
 import numpy as np
 from numba import literal_unroll
@@ -111,6 +113,77 @@ def episode_kernel(ep: EpisodeParams, p: PowertrainParams, dt: float, n_sub: int
         "n_sub": float(n_sub),
     }
     return base.to_kernel(ep, EpisodeKernel, derived)
+
+
+class BatchState(NamedTuple):
+    """What a batch's episodes are now: the one state record every compiled episode function takes.
+
+    ``rows``: the physics rows (:data:`~hmv_gym.physics.powertrain.ROW_DTYPE`); ``episodes``: one
+    :data:`EPISODE_DTYPE` record per env; ``raw``: the same records as bytes, one row per env (a reset
+    zeroes them); ``obs``: the observations, float32 (n_envs, OBS_DIM).
+    """
+
+    rows: np.ndarray
+    episodes: np.ndarray
+    raw: np.ndarray
+    obs: np.ndarray
+
+
+class BatchParams(NamedTuple):
+    """What the batch's episodes are driven with: the one parameter record every compiled episode function takes.
+
+    ``designs``: the physics parameter records, one per design; ``table``, ``index``: the cycle table
+    (:func:`cycle_table`); ``rules``: the episode rules and the car they act on, one
+    :func:`episode_kernel` record per design. Env ``i`` reads ``designs[rows[i].design]`` and
+    ``rules[rows[i].design]``.
+    """
+
+    designs: np.ndarray
+    table: np.ndarray
+    index: np.ndarray
+    rules: np.ndarray
+
+
+class VectorIO(NamedTuple):
+    """The vector step's inputs and outputs (:func:`vector_step_kernel`), one entry or row per env.
+
+    In: ``actions`` (n, 2) in the action box's units, ``resetting`` (the envs whose episode ended
+    last step), ``env_cycle`` and ``env_design`` (what an env to be reset drives next). Updated:
+    ``clipped`` (clipped entries per env since its episode started), ``controls`` (n, 2). Out:
+    ``out`` (len(VECTOR_OUTPUTS), n), ``done`` and ``counts`` (n,) (the clipped counts), ``obs_out``
+    (n, OBS_DIM), a copy of the observations.
+    """
+
+    actions: np.ndarray
+    resetting: np.ndarray
+    env_cycle: np.ndarray
+    env_design: np.ndarray
+    clipped: np.ndarray
+    controls: np.ndarray
+    out: np.ndarray
+    done: np.ndarray
+    counts: np.ndarray
+    obs_out: np.ndarray
+
+
+@jit_inline
+def borrow_state(st: BatchState) -> BatchState:
+    """``st`` with every array :func:`~hmv_gym.physics.numerics.borrowed` (for the loops over the envs)."""
+    return BatchState(borrowed(st.rows), borrowed(st.episodes), borrowed(st.raw), borrowed(st.obs))
+
+
+@jit_inline
+def borrow_params(pr: BatchParams) -> BatchParams:
+    """``pr`` with every array :func:`~hmv_gym.physics.numerics.borrowed` (for the loops over the envs)."""
+    return BatchParams(borrowed(pr.designs), borrowed(pr.table), borrowed(pr.index), borrowed(pr.rules))
+
+
+@jit_inline
+def borrow_io(io: VectorIO) -> VectorIO:
+    """``io`` with every array :func:`~hmv_gym.physics.numerics.borrowed` (for the loops over the envs)."""
+    return VectorIO(borrowed(io.actions), borrowed(io.resetting), borrowed(io.env_cycle), borrowed(io.env_design),
+                    borrowed(io.clipped), borrowed(io.controls), borrowed(io.out), borrowed(io.done),
+                    borrowed(io.counts), borrowed(io.obs_out))  # fmt: skip
 
 
 def cycle_table(cycles: list, rest: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
@@ -350,40 +423,34 @@ def restart_refused(
 
 
 @jit
-def restart_env(
-    i: int, c: int, d: int, raw: np.ndarray, episodes: np.ndarray, rows: np.ndarray, params: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
-) -> None:  # fmt: skip
+def restart_env(i: int, c: int, d: int, st: BatchState, pr: BatchParams) -> None:
     """Start a new episode of env ``i`` on cycle ``c`` with design ``d`` (indices checked by the caller).
 
-    The episode record zeroed (``raw``: the records as bytes, one row per env), the physics row put at
+    The episode record zeroed (``st.raw``: the records as bytes, one row per env), the physics row put at
     the cycle's start speed (:func:`~hmv_gym.physics.powertrain.reset_row`), then :func:`start_env`.
     """
-    raw[i, :] = 0  # every field zero, as np.zeros makes them
-    episodes[i].cycle = c
-    rows[i].design = d
-    reset_row(rows[i], table[index[c, 0], 1], params[d])
-    start_env(episodes[i], rows[i], table, index, k_rec[d], obs, i)
+    st.raw[i, :] = 0  # every field zero, as np.zeros makes them
+    st.episodes[i].cycle = c
+    st.rows[i].design = d
+    reset_row(st.rows[i], pr.table[pr.index[c, 0], 1], pr.designs[d])
+    start_env(st.episodes[i], st.rows[i], pr.table, pr.index, pr.rules[d], st.obs, i)
 
 
 @jit
 def restart_kernel(
-    mask: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, raw: np.ndarray, episodes: np.ndarray,
-    rows: np.ndarray, params: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray,
+    mask: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, st: BatchState, pr: BatchParams
 ) -> int:  # fmt: skip
     """Start new episodes for the envs in ``mask``: env ``i`` on cycle ``env_cycle[i]`` with design ``env_design[i]``.
 
     Returns -1, or the first env in ``mask`` whose cycle or design index is out of range, and then
     changes nothing (:func:`restart_refused`); each env by :func:`restart_env`.
     """
-    bad = restart_refused(mask, env_cycle, env_design, index, params)
+    bad = restart_refused(mask, env_cycle, env_design, pr.index, pr.designs)
     if bad >= 0:
         return bad
-    raw, episodes, rows, params, table, index, k_rec, obs = borrowed(raw), borrowed(episodes), borrowed(rows), \
-        borrowed(params), borrowed(table), borrowed(index), borrowed(k_rec), borrowed(obs)  # fmt: skip
     for i in range(mask.shape[0]):
         if mask[i]:
-            restart_env(i, env_cycle[i], env_design[i], raw, episodes, rows, params, table, index, k_rec, obs)
+            restart_env(i, env_cycle[i], env_design[i], borrow_state(st), borrow_params(pr))
     return -1
 
 
@@ -442,20 +509,18 @@ def episode_env_step(
 
 
 @jit
-def _step_env_i(
-    i: int, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, table: np.ndarray,
-    index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, info: np.ndarray,
-) -> None:  # fmt: skip
+def _step_env_i(i: int, controls: np.ndarray, info: np.ndarray, st: BatchState, pr: BatchParams) -> None:
     """:func:`episode_env_step` of env ``i``, and its info row if ``info`` has rows.
 
     The records are taken inside: a parallel loop cannot take them. Env ``i``'s design
     (``rows[i].design``) picks its parameter and episode records.
     """
+    rows, episodes = st.rows, st.episodes
     d = rows[i].design
-    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], params[d], table, index, k_rec[d],
-                     obs, i)  # fmt: skip
+    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], pr.designs[d], pr.table, pr.index,
+                     pr.rules[d], st.obs, i)  # fmt: skip
     if info.shape[0] > 0:
-        gather(rows[i], episodes[i], k_rec[d].r_over_i, info[i])
+        gather(rows[i], episodes[i], pr.rules[d].r_over_i, info[i])
 
 
 # The loops over the envs hand each env's step borrowed views of their arrays (numerics.borrowed): the
@@ -465,151 +530,121 @@ def _step_env_i(
 # so one function compiled twice would load the serial build for both).
 @jit
 def episode_step_kernel(
-    active: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, info: np.ndarray,
+    active: np.ndarray, controls: np.ndarray, info: np.ndarray, st: BatchState, pr: BatchParams
 ) -> None:  # fmt: skip
     """Advance every active env by one control step (serial loop; small batches).
 
     ``controls`` (n_envs, 2): throttle and valve-17 command in [0, 1]; ``info`` (n_envs or 0,
     ``INFO_WIDTH``): the envs' info rows (:func:`hmv_gym.envs.info.gather`), or none.
     """
-    for i in range(rows.shape[0]):
+    for i in range(active.shape[0]):
         if active[i]:
-            _step_env_i(i, borrowed(controls), borrowed(rows), borrowed(episodes), borrowed(params), borrowed(table),
-                        borrowed(index), borrowed(k_rec), borrowed(obs), borrowed(info))  # fmt: skip
+            _step_env_i(i, borrowed(controls), borrowed(info), borrow_state(st), borrow_params(pr))
 
 
 @jit_parallel
 def episode_step_kernel_parallel(
-    active: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, info: np.ndarray,
+    active: np.ndarray, controls: np.ndarray, info: np.ndarray, st: BatchState, pr: BatchParams
 ) -> None:  # fmt: skip
     """Advance every active env by one control step (parallel loop over the cores; large batches)."""
-    for i in numba.prange(rows.shape[0]):
+    for i in numba.prange(active.shape[0]):
         if active[i]:
-            _step_env_i(i, borrowed(controls), borrowed(rows), borrowed(episodes), borrowed(params), borrowed(table),
-                        borrowed(index), borrowed(k_rec), borrowed(obs), borrowed(info))  # fmt: skip
+            _step_env_i(i, borrowed(controls), borrowed(info), borrow_state(st), borrow_params(pr))
 
 
 VECTOR_OUTPUTS = ("reward", "fuel_g", "speed_mps", "ref_speed_mps", "residual_j")
 """The rows of the vector step's float output ``out`` (:func:`vector_step_kernel`), in this order."""
+_REWARD, _FUEL_G, _SPEED, _REF_SPEED, _RESIDUAL = range(len(VECTOR_OUTPUTS))
 
 
 @jit
-def vector_refused(
-    actions: np.ndarray, resetting: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, index: np.ndarray,
-    params: np.ndarray,
-) -> int:  # fmt: skip
+def vector_refused(io: VectorIO, pr: BatchParams) -> int:
     """-1, or why the vector step must refuse (:func:`vector_step_kernel`).
 
     ``2 * row + column`` of the first action entry that is not finite, or ``2 * n_envs + i`` for the
     first env ``i`` to be reset whose cycle or design index is out of range.
     """
-    n = actions.shape[0]
-    bad = first_non_finite(actions)
+    n = io.actions.shape[0]
+    bad = first_non_finite(io.actions)
     if bad >= 0:
         return bad
-    bad = restart_refused(resetting, env_cycle, env_design, index, params)
+    bad = restart_refused(io.resetting, io.env_cycle, io.env_design, pr.index, pr.designs)
     return -1 if bad < 0 else 2 * n + bad
 
 
 @jit
-def _vector_env_i(
-    i: int, actions: np.ndarray, resetting: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray,
-    raw: np.ndarray, clipped: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray,
-    params: np.ndarray, table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, out: np.ndarray,
-    done: np.ndarray, counts: np.ndarray, obs_out: np.ndarray,
-) -> None:  # fmt: skip
+def _vector_env_i(i: int, io: VectorIO, st: BatchState, pr: BatchParams) -> None:
     """Env ``i``'s part of :func:`vector_step_kernel`, on the core that steps it.
 
     Its action mapped and counted, then the env reset (its episode ended last step; the action
     ignored, the count restarted) or stepped, and its outputs and observation written.
     """
-    thr, c0 = action_to_control(actions[i, 0])
-    valve, c1 = action_to_control(actions[i, 1])
-    controls[i, 0] = thr
-    controls[i, 1] = valve
-    ep = episodes[i]
-    if resetting[i]:
-        restart_env(i, env_cycle[i], env_design[i], raw, episodes, rows, params, table, index, k_rec, obs)
-        clipped[i] = 0
-        out[0, i] = 0.0
-        out[1, i] = 0.0
-        out[4, i] = 0.0
-        done[i] = False
+    thr, c0 = action_to_control(io.actions[i, 0])
+    valve, c1 = action_to_control(io.actions[i, 1])
+    io.controls[i, 0] = thr
+    io.controls[i, 1] = valve
+    rows, out = st.rows, io.out
+    ep = st.episodes[i]
+    if io.resetting[i]:
+        restart_env(i, io.env_cycle[i], io.env_design[i], st, pr)
+        io.clipped[i] = 0
+        out[_REWARD, i] = 0.0
+        out[_FUEL_G, i] = 0.0
+        out[_RESIDUAL, i] = 0.0
+        io.done[i] = False
     else:
-        clipped[i] += c0 + c1
+        io.clipped[i] += c0 + c1
         d = rows[i].design
-        episode_env_step(rows[i], ep, thr, valve, params[d], table, index, k_rec[d], obs, i)
-        out[0, i] = ep.reward
-        out[1, i] = rows[i].book.fuel_kg * 1.0e3
-        out[4, i] = rows[i].book.residual_j
-        done[i] = ep.terminated
-    out[2, i] = rows[i].state.w8 * k_rec[rows[i].design].r_over_i
-    out[3, i] = ep.ref_mps
-    counts[i] = clipped[i]
-    for m in range(obs.shape[1]):
-        obs_out[i, m] = obs[i, m]
+        episode_env_step(rows[i], ep, thr, valve, pr.designs[d], pr.table, pr.index, pr.rules[d], st.obs, i)
+        out[_REWARD, i] = ep.reward
+        out[_FUEL_G, i] = rows[i].book.fuel_kg * 1.0e3
+        out[_RESIDUAL, i] = rows[i].book.residual_j
+        io.done[i] = ep.terminated
+    out[_SPEED, i] = rows[i].state.w8 * pr.rules[rows[i].design].r_over_i
+    out[_REF_SPEED, i] = ep.ref_mps
+    io.counts[i] = io.clipped[i]
+    for m in range(st.obs.shape[1]):
+        io.obs_out[i, m] = st.obs[i, m]
 
 
 # The vector env's whole step in one call, the serial and the parallel loop: each env's action, reset,
 # step and outputs on the core that owns the env (the outputs read and copied afterwards in Python
 # cost a cache line from the other core per env: docs/performance.md).
 @jit
-def vector_step_kernel(
-    actions: np.ndarray, resetting: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, raw: np.ndarray,
-    clipped: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, out: np.ndarray, done: np.ndarray,
-    counts: np.ndarray, obs_out: np.ndarray,
-) -> int:  # fmt: skip
+def vector_step_kernel(io: VectorIO, st: BatchState, pr: BatchParams) -> int:
     """One step of the vector env with next-step autoreset; -1, or a refusal before any change (:func:`vector_refused`).
 
-    ``actions`` (n, 2) in the action box's units; ``resetting``: the envs whose episode ended last step;
-    ``clipped``: clipped entries per env since its episode started (updated); ``controls``: the batch's
-    controls (written); outputs: ``out`` (len(VECTOR_OUTPUTS), n), ``done`` and ``counts`` (n,) (the
-    clipped counts), ``obs_out`` (n, OBS_DIM), a copy of the observations.
+    ``io`` (:class:`VectorIO`) holds the actions, the envs to reset and the outputs; every env's action
+    is mapped onto ``io.controls`` and counted into ``io.clipped``.
     """
-    bad = vector_refused(actions, resetting, env_cycle, env_design, index, params)
+    bad = vector_refused(io, pr)
     if bad >= 0:
         return bad
-    for i in range(actions.shape[0]):
-        _vector_env_i(i, borrowed(actions), borrowed(resetting), borrowed(env_cycle), borrowed(env_design),
-                      borrowed(raw), borrowed(clipped), borrowed(controls), borrowed(rows), borrowed(episodes),
-                      borrowed(params), borrowed(table), borrowed(index), borrowed(k_rec), borrowed(obs),
-                      borrowed(out), borrowed(done), borrowed(counts), borrowed(obs_out))  # fmt: skip
+    for i in range(io.actions.shape[0]):
+        _vector_env_i(i, borrow_io(io), borrow_state(st), borrow_params(pr))
     return -1
 
 
 @jit_parallel
-def vector_step_kernel_parallel(
-    actions: np.ndarray, resetting: np.ndarray, env_cycle: np.ndarray, env_design: np.ndarray, raw: np.ndarray,
-    clipped: np.ndarray, controls: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray,
-    table: np.ndarray, index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, out: np.ndarray, done: np.ndarray,
-    counts: np.ndarray, obs_out: np.ndarray,
-) -> int:  # fmt: skip
+def vector_step_kernel_parallel(io: VectorIO, st: BatchState, pr: BatchParams) -> int:
     """The same as :func:`vector_step_kernel`, its loop over the envs spread over the cores."""
-    bad = vector_refused(actions, resetting, env_cycle, env_design, index, params)
+    bad = vector_refused(io, pr)
     if bad >= 0:
         return bad
-    for i in numba.prange(actions.shape[0]):
-        _vector_env_i(i, borrowed(actions), borrowed(resetting), borrowed(env_cycle), borrowed(env_design),
-                      borrowed(raw), borrowed(clipped), borrowed(controls), borrowed(rows), borrowed(episodes),
-                      borrowed(params), borrowed(table), borrowed(index), borrowed(k_rec), borrowed(obs),
-                      borrowed(out), borrowed(done), borrowed(counts), borrowed(obs_out))  # fmt: skip
+    for i in numba.prange(io.actions.shape[0]):
+        _vector_env_i(i, borrow_io(io), borrow_state(st), borrow_params(pr))
     return -1
 
 
 @jit
-def _drive_env_i(
-    i: int, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, table: np.ndarray, index: np.ndarray,
-    k_rec: np.ndarray, obs: np.ndarray, driver: np.ndarray,
-) -> None:  # fmt: skip
+def _drive_env_i(i: int, st: BatchState, pr: BatchParams, driver: np.ndarray) -> None:
     """Drive env ``i`` to the end of its episode with the passive driver."""
-    ep = episodes[i]
+    rows, obs = st.rows, st.obs
+    ep = st.episodes[i]
     d = rows[i].design
     drv = driver[d]
-    p = params[d]
-    k = k_rec[d]
+    p = pr.designs[d]
+    k = pr.rules[d]
     ep.driver_integral = 0.0
     s = rows[i].state
     curves = p.engine_map.curves[:, : p.engine_map.n_curve]
@@ -619,14 +654,11 @@ def _drive_env_i(
         a0, a1, ep.driver_integral = passive_action(obs[i], ep.driver_integral, drv, curves, ratio, pedal_w)
         throttle, _ = action_to_control(a0)
         valve, _ = action_to_control(a1)
-        episode_env_step(rows[i], ep, throttle, valve, p, table, index, k, obs, i)
+        episode_env_step(rows[i], ep, throttle, valve, p, pr.table, pr.index, k, obs, i)
 
 
 @jit_parallel
-def drive_kernel(
-    mask: np.ndarray, rows: np.ndarray, episodes: np.ndarray, params: np.ndarray, table: np.ndarray,
-    index: np.ndarray, k_rec: np.ndarray, obs: np.ndarray, driver: np.ndarray,
-) -> None:  # fmt: skip
+def drive_kernel(mask: np.ndarray, st: BatchState, pr: BatchParams, driver: np.ndarray) -> None:
     """Drive the envs in ``mask`` to the end of their episodes with the passive driver, all in one call.
 
     ``driver`` is the driver's record (:meth:`~hmv_gym.baselines.PassiveDriver.kernel`): exactly
@@ -634,7 +666,6 @@ def drive_kernel(
     and the same mapping onto [0, 1], so the episode is the one stepping the env would give.
     The envs are spread over the cores.
     """
-    for i in numba.prange(rows.shape[0]):
+    for i in numba.prange(mask.shape[0]):
         if mask[i]:
-            _drive_env_i(i, borrowed(rows), borrowed(episodes), borrowed(params), borrowed(table), borrowed(index),
-                         borrowed(k_rec), borrowed(obs), borrowed(driver))  # fmt: skip
+            _drive_env_i(i, borrow_state(st), borrow_params(pr), borrowed(driver))

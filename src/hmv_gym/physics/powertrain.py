@@ -41,6 +41,8 @@ the single env is ``n_envs = 1``.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numba
 import numpy as np
 from numba import literal_unroll
@@ -51,7 +53,7 @@ from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.converter import ConverterKernel
 from hmv_gym.physics.cvt import CvtKernel
 from hmv_gym.physics.energy import BOOK_DTYPE, clear_book, close_book
-from hmv_gym.physics.numerics import jit, jit_parallel, lag_factor
+from hmv_gym.physics.numerics import jit, jit_inline, jit_parallel, lag_factor
 
 STATE_DTYPE = np.dtype(
     [
@@ -139,11 +141,40 @@ def _ldl_solve(
     return b0 / m00 - l1 * x1, x1, x2
 
 
+class UnitSystem(NamedTuple):
+    """The substep's linear system for ``(w1, wc, w8, p1, p2)``, assembled once a substep (:func:`solve_unit`).
+
+    The mechanical block ``m00 .. m22`` and its right side ``r0 .. r2``; the pump and motor
+    displacements ``a``, ``dm``; node 1's and node 2's conductance to the case ``n1``, ``n2`` and
+    right sides ``rh1``, ``rh2`` (node 1's with relief valve 16 shut: its gain ``k16`` and opening
+    pressure ``pmax`` are added while it is open); channel 22's conductance ``g`` (``rigid``: one
+    pressure); the make-up valves' pressure ``pmin``.
+    """
+
+    m00: float
+    m01: float
+    m11: float
+    m12: float
+    m22: float
+    r0: float
+    r1: float
+    r2: float
+    a: float
+    dm: float
+    n1: float
+    n2: float
+    g: float
+    rh1: float
+    rh2: float
+    pmin: float
+    k16: float
+    pmax: float
+    rigid: bool
+
+
 @jit
 def solve_unit(
-    fw: bool, m1: bool, m2: bool, rigid: bool, m00: float, m01: float, m11: float, m12: float, m22: float,
-    r0: float, r1: float, r2: float, a: float, dm: float, n1: float, n2: float, g: float, rh1: float, rh2: float,
-    pmin: float,
+    fw: bool, m1: bool, m2: bool, relief: bool, u: UnitSystem
 ) -> tuple[float, float, float, float, float]:  # fmt: skip
     """The substep's linear system for ``(w1, wc, w8, p1, p2)`` under the active set, by its structure.
 
@@ -151,7 +182,8 @@ def solve_unit(
     ``[[m00, m01, 0], [m01, m11, m12], [0, m12, m22]]`` and the pressure columns
     ``c1 = (a, -a, 0)``, ``c2 = (0, Dm, -Dm)``; node rows ``-ck' m + H p = rh`` with
     ``H = [[n1 + g, -g], [-g, n2 + g]]``. Held unknowns (``fw``: ``wc = 0``; ``m1``, ``m2``: a node at
-    ``pmin``; ``rigid``: ``p2 = p1``) leave their rows to the multipliers, which the caller computes.
+    ``pmin``; ``rigid``: ``p2 = p1``) leave their rows to the multipliers, which the caller computes;
+    ``relief``: relief valve 16 open, in node 1's row.
 
     ``M`` is symmetric positive definite, so it is eliminated without pivoting (LDL'), and what
     is left for the pressures, ``(H + E) p = rh + f`` with ``E = ck' M^-1 cl``, is symmetric
@@ -159,6 +191,10 @@ def solve_unit(
     its rows is taken as the sum of the two (the total flow), in which the channel's ``g`` cancels
     exactly, so that a stiff channel does not drown the rest in round-off.
     """
+    m00, m01, m11, m12, m22, r0, r1, r2 = u.m00, u.m01, u.m11, u.m12, u.m22, u.r0, u.r1, u.r2
+    a, dm, n2, g, rh2, pmin, rigid = u.a, u.dm, u.n2, u.g, u.rh2, u.pmin, u.rigid
+    n1 = u.n1 + (u.k16 if relief else 0.0)  # node 1 to the case, relief valve 16 as it stands
+    rh1 = u.rh1 + (u.k16 * u.pmax if relief else 0.0)
     if fw:  # wc = 0 held: the block is diagonal in w1 and w8
         u0 = (r0 / m00, 0.0, r2 / m22)
         u1 = (a / m00, 0.0, 0.0)
@@ -200,24 +236,74 @@ def solve_unit(
             p1, p2)  # fmt: skip
 
 
-@jit
-def _substep(
-    r: Kernel, thr: float, vcmd: float, brake_n: float, t_grade: float, h: float,
-    gains: tuple[float, float, float], p: Kernel,
-) -> None:  # fmt: skip
-    """One implicit substep of the env row ``r`` (state, book, outputs) with parameters ``p``.
+class Lagged(NamedTuple):
+    """What a substep's assembly leaves for its book: the speeds and pressures before it, and the coefficients.
 
-    ``gains`` are the discrete gains of the engine-load, valve-17 and lock-up lags over ``h``; ``t_grade``
-    is the grade torque at sun 8 (explicit).
+    The engine's fired torque ``t_drive`` and damping ``c_e`` (``cut``: fuel cut off), the machines' and
+    carrier's loss coefficients ``c_p``, ``c_m``, ``c_c``, the accessories' ``c_acc``, valve 17's ``g_by``,
+    the leakages ``k_lp``, ``k_lm``, the output side's ``road`` (:func:`.vehicle.output_coeffs`), the
+    inertias ``j1``, ``jc``, ``j8`` and the node compliances ``c1``, ``c2``.
     """
-    s, b, o = r.state, r.book, r.out
+
+    w1o: float
+    wco: float
+    w8o: float
+    p1o: float
+    p2o: float
+    t_drive: float
+    c_e: float
+    cut: bool
+    c_p: float
+    c_m: float
+    c_c: float
+    c_acc: float
+    g_by: float
+    k_lp: float
+    k_lm: float
+    road: tuple[float, float, float, float, float]
+    j1: float
+    jc: float
+    j8: float
+    c1: float
+    c2: float
+
+
+class Solution(NamedTuple):
+    """A substep's solution under its settled active set: speeds, pressures and the multipliers.
+
+    ``tau``: the freewheel's torque on the carrier; ``q1``, ``q2``: the make-up flows into the nodes;
+    ``relief``: relief valve 16 open.
+    """
+
+    w1: float
+    wc: float
+    w8: float
+    p1: float
+    p2: float
+    tau: float
+    q1: float
+    q2: float
+    relief: bool
+
+
+# The substep's three jobs are inlined into it (numba's inline="always"): as three compiled calls, the records
+# passed between them cost 45 % of the physics' time (1006-1058 against 654-700 ns per env-step at N = 1024).
+@jit_inline
+def _assemble(
+    r: Kernel, thr: float, vcmd: float, brake_n: float, t_grade: float, h: float, gains: tuple[float, float, float],
+    p: Kernel,
+) -> tuple[UnitSystem, Lagged]:  # fmt: skip
+    """The explicit parts of a substep (engine load, valve 17's lag) and its lagged linear system.
+
+    Writes the engine load and valve position of row ``r``; ``gains`` are the discrete gains of the
+    engine-load and valve-17 lags over ``h``; ``t_grade`` the grade torque at sun 8 (explicit).
+    """
+    s = r.state
     ek, vk, hk, tk, wk = p.engine, p.variator, p.hydraulics, p.thermal, p.vehicle
-    max_passes = p.solver.max_passes
     a = vk.a_m3_rad
     dm = vk.dm_m3_rad
     w1o, wco, w8o, p1o, p2o = s.w1, s.wc, s.w8, s.p1, s.p2
 
-    # --- explicit parts and lagged coefficients --------------------------------------
     load, t_drive, c_e, cut = engine.drive_torque(ek, p.engine_map, w1o, s.load, thr, s.stalled, gains[0])
     s.load = load
     s.valve += (vcmd - s.valve) * gains[1]
@@ -226,9 +312,7 @@ def _substep(
     c_m = variator.motor_loss_coeff(vk, p2o, w8o - wco, visc)
     c_c = variator.carrier_drag_coeff(vk, wco, visc)
     c_acc = 0.0 if s.stalled else ek.accessory_power_w / max(w1o, ek.stall_speed_rad_s) ** 2
-    g12 = hydraulics.channel_conductance(hk, s.q12, visc)
-    rigid = hk.rigid > 0.0
-    g_ch = g12
+    g_ch = hydraulics.channel_conductance(hk, s.q12, visc)
     g_by = hydraulics.valve17_conductance_dp(hk, s.valve, p1o)
     k_lp = hk.pump_leak_m3_s_pa / visc
     k_lm = hk.motor_leak_m3_s_pa / visc
@@ -239,21 +323,32 @@ def _substep(
     j8 = vk.output_inertia_kg_m2 + vehicle.reflected_inertia(wk)
     c1 = hk.c1_m3_pa
     c2 = hk.c2_m3_pa
-    pmax = hk.relief_pressure_pa
-    pmin = hk.makeup_pressure_pa
-    k16 = hk.relief_gain_m3_s_pa
 
-    # --- active-set solve --------------------------------------------------------------
     # The mechanical block (rows w1, wc, w8) is symmetric tridiagonal; the pressures enter it
     # through the columns (a, -a, 0) and (0, Dm, -Dm), and the node rows through their negatives.
-    m00 = j1 / h + c_e + c_p + c_acc
-    m11 = jc / h + c_p + c_m + c_c
-    m22 = j8 / h + c_m + c_o
-    r0 = j1 * w1o / h + t_drive
-    r1 = jc * wco / h
-    r2 = j8 * w8o / h - t_grade
-    n2 = c2 / h + k_lm  # node 2 to the case
-    rh2 = c2 * p2o / h
+    u = UnitSystem(
+        j1 / h + c_e + c_p + c_acc, -c_p, jc / h + c_p + c_m + c_c, -c_m, j8 / h + c_m + c_o,  # m00 .. m22
+        j1 * w1o / h + t_drive, jc * wco / h, j8 * w8o / h - t_grade,  # r0, r1, r2
+        a, dm,
+        c1 / h + g_by + k_lp,  # n1: node 1 to the case, relief valve 16 shut
+        c2 / h + k_lm,  # n2: node 2 to the case
+        g_ch, c1 * p1o / h, c2 * p2o / h,  # g, rh1, rh2
+        hk.makeup_pressure_pa, hk.relief_gain_m3_s_pa, hk.relief_pressure_pa, hk.rigid > 0.0,  # pmin, k16, pmax, rigid
+    )  # fmt: skip
+    lag = Lagged(w1o, wco, w8o, p1o, p2o, t_drive, c_e, cut, c_p, c_m, c_c, c_acc, g_by, k_lp, k_lm, road, j1, jc, j8,
+                 c1, c2)  # fmt: skip
+    return u, lag
+
+
+@jit_inline
+def _active_set(r: Kernel, u: UnitSystem, max_passes: int) -> Solution:
+    """Solve the substep under the complementarity of freewheel 11, relief valve 16 and the make-up valves.
+
+    A held unknown leaves its row to its multiplier: solve, flip what is inconsistent, solve again, from
+    the last substep's set (row ``r``'s state); the settled set is written back, with the passes counted.
+    """
+    s, o = r.state, r.out
+    a, dm, g_ch, pmin, pmax, rigid = u.a, u.dm, u.g, u.pmin, u.pmax, u.rigid
     fw, rl, m1, m2 = s.fw_locked, s.relief_on, s.mu1_on, s.mu2_on
     if rigid:
         m2 = False
@@ -261,16 +356,14 @@ def _substep(
     passes = 0
     for _ in range(max_passes):
         passes += 1
-        n1 = c1 / h + g_by + k_lp + (k16 if rl else 0.0)  # node 1 to the case, relief valve 16 as it stands
-        rh1 = c1 * p1o / h + (k16 * pmax if rl else 0.0)
-        w1, wc, w8, p1, p2 = solve_unit(
-            fw, m1, m2, rigid, m00, -c_p, m11, -c_m, m22, r0, r1, r2, a, dm, n1, n2, g_ch, rh1, rh2, pmin
-        )
-        tau = (-c_p * w1 - c_m * w8 - a * p1 + dm * p2 - r1) if fw else 0.0
-        q_sum = -a * w1 + (a - dm) * wc + dm * w8 + n1 * p1 + n2 * p2 - rh1 - rh2  # make-up into both nodes
+        n1 = u.n1 + (u.k16 if rl else 0.0)  # node 1 to the case, relief valve 16 as it stands
+        rh1 = u.rh1 + (u.k16 * pmax if rl else 0.0)
+        w1, wc, w8, p1, p2 = solve_unit(fw, m1, m2, rl, u)
+        tau = (u.m01 * w1 + u.m12 * w8 - a * p1 + dm * p2 - u.r1) if fw else 0.0  # m01 = -c_p, m12 = -c_m
+        q_sum = -a * w1 + (a - dm) * wc + dm * w8 + n1 * p1 + u.n2 * p2 - rh1 - u.rh2  # make-up into both nodes
         q2 = 0.0
         if m2:
-            q2 = (-dm * wc + dm * w8 + n2 * p2 + g_ch * (p2 - p1) - rh2) if m1 else q_sum
+            q2 = (-dm * wc + dm * w8 + u.n2 * p2 + g_ch * (p2 - p1) - u.rh2) if m1 else q_sum
         q1 = q_sum - q2 if m1 else 0.0
         nfw = (tau >= 0.0) if fw else (wc < 0.0)
         nm1 = (q1 >= 0.0) if m1 else (p1 < pmin)
@@ -284,21 +377,33 @@ def _substep(
         fw, rl, m1, m2 = nfw, nrl, nm1, nm2
     s.fw_locked, s.relief_on, s.mu1_on, s.mu2_on = fw, rl, m1, m2
     o.passes_max = max(o.passes_max, passes)
+    return Solution(w1, wc, w8, p1, p2, tau, q1, q2, rl)
+
+
+@jit_inline
+def _book(r: Kernel, p: Kernel, u: UnitSystem, c: Lagged, x: Solution, t_grade: float, h: float) -> None:
+    """Book the substep's energy (J), check the whole unit's torque balance, write the state and the outputs."""
+    s, b, o = r.state, r.book, r.out
+    w1, wc, w8, p1, p2, tau, q1, q2 = x.w1, x.wc, x.w8, x.p1, x.p2, x.tau, x.q1, x.q2
+    w1o, wco, w8o, p1o, p2o = c.w1o, c.wco, c.w8o, c.p1o, c.p2o
+    a, dm, g_ch, k16, pmax = u.a, u.dm, u.g, u.k16, u.pmax
+    c_p, c_m, c_c, g_by, k_lp, k_lm = c.c_p, c.c_m, c.c_c, c.g_by, c.k_lp, c.k_lm
+    j1, jc, j8, c1, c2 = c.j1, c.jc, c.j8, c.c1, c.c2
 
     # --- energy book (J over the substep) ------------------------------------------------
-    t_e = t_drive - c_e * w1
+    t_e = c.t_drive - c.c_e * w1
     dp = p1 - p2
     q12 = g_ch * dp
     ch = g_ch * dp * dp * h
     v17 = g_by * p1 * p1 * h
     q17 = g_by * p1
-    q16 = k16 * (p1 - pmax) if rl else 0.0
+    q16 = k16 * (p1 - pmax) if x.relief else 0.0
     relief = q16 * p1 * h
     leak = (k_lp * p1 * p1 + k_lm * p2 * p2) * h
     makeup = -(q1 * p1 + q2 * p2) * h
     machine = (c_p * (w1 - wc) ** 2 + c_m * (w8 - wc) ** 2) * h
     carrier = c_c * wc * wc * h
-    writeback.book_engine_and_road(r, p, t_e, c_acc, w1, w8, road, t_grade, h)
+    writeback.book_engine_and_road(r, p, t_e, c.c_acc, w1, w8, c.road, t_grade, h)
     b.relief_j += relief
     b.valve17_j += v17
     b.channel_j += ch
@@ -319,13 +424,28 @@ def _substep(
     o.balance_max_nm = max(o.balance_max_nm, abs(jc * (wc - wco) / h - (t1 - t8 - c_c * wc + tau)))
 
     # --- slow states and outputs ---------------------------------------------------------
-    writeback.close(r, p, relief + v17 + ch + leak + makeup + machine + carrier, w1, t_e, cut, t1, t8, h)
+    writeback.close(r, p, relief + v17 + ch + leak + makeup + machine + carrier, w1, t_e, c.cut, t1, t8, h)
     s.w1, s.wc, s.w8, s.p1, s.p2 = w1, wc, w8, p1, p2
     s.q12 = q12
     o.tau_fw_nm = tau
     o.q12_m3_s = q12
     o.q16_m3_s = q16
     o.q17_m3_s = q17
+
+
+@jit
+def _substep(
+    r: Kernel, thr: float, vcmd: float, brake_n: float, t_grade: float, h: float,
+    gains: tuple[float, float, float], p: Kernel,
+) -> None:  # fmt: skip
+    """One implicit substep of the env row ``r`` (state, book, outputs) with parameters ``p``: assemble, solve, book.
+
+    ``gains`` are the discrete gains of the engine-load, valve-17 and lock-up lags over ``h``; ``t_grade``
+    is the grade torque at sun 8 (explicit).
+    """
+    u, lag = _assemble(r, thr, vcmd, brake_n, t_grade, h, gains, p)
+    x = _active_set(r, u, p.solver.max_passes)
+    _book(r, p, u, lag, x, t_grade, h)
 
 
 @jit

@@ -99,24 +99,38 @@ REST_M_S = 0.1
 ``fresh_integral_at_rest``)."""
 
 
+GUARDS_DTYPE = np.dtype(
+    [("fresh_integral_at_rest", np.bool_), ("throttle_scale", np.float64), ("valve_scale", np.float64),
+     ("w_max", np.float64), ("guard_rpm", np.float64), ("lug_rpm", np.float64), ("lug_held_rpm", np.float64),
+     ("held_braking", np.bool_), ("dt", np.float64), ("catch_up_m_s", np.float64), ("hold_at_rest", np.bool_),
+     ("crawl_m_s", np.float64)]
+)  # fmt: skip
+"""The compiled combine's view of a :class:`Residual`: its scales and guards in SI units and rpm, the engine's
+maximum speed and the control step (``Residual._guards`` fills it)."""
+
+
 @jit
 def _combine(
     obs: np.ndarray, driver_obs: np.ndarray, agent: np.ndarray, integral: np.ndarray, driver: np.ndarray,
-    curves: np.ndarray, fresh_integral_at_rest: bool, throttle_scale: float, valve_scale: float, w_max: float,
-    guard_rpm: float, lug_rpm: float, lug_held_rpm: float, held_braking: bool, dt: float, catch_up_m_s: float,
-    hold_at_rest: bool, crawl_m_s: float, throttle: np.ndarray, valve: np.ndarray, departure: np.ndarray,
+    curves: np.ndarray, guards: np.ndarray, throttle: np.ndarray, valve: np.ndarray, departure: np.ndarray,
 ) -> None:  # fmt: skip
     """:meth:`Residual.combine` for a batch, in one compiled call: writes ``throttle``, ``valve`` and ``departure``.
 
     ``obs``: the observations (n, OBS_DIM), float64; ``driver_obs``: what the passive driver sees, float32
     (the same observations, or with ``make_up_kmh`` the trace raised); ``agent``: the agent's actions (n, 2),
     clipped to the box; ``integral``: the passive driver's integral term per env, updated; ``driver`` and
-    ``curves``: the driver's record and the engine's curves (:class:`~hmv_gym.baselines.PassiveDriver`).
-    ``guard_rpm`` = ``lug_rpm`` = ``lug_held_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the guards off;
-    ``held_braking``: the held-carrier guard only while the car is faster than the trace ``dt`` ahead;
-    ``crawl_m_s`` = -inf switches the crawl guard off.
+    ``curves``: the driver's record and the engine's curves (:class:`~hmv_gym.baselines.PassiveDriver`);
+    ``guards``: the scales and guards, one :data:`GUARDS_DTYPE` record. Its ``guard_rpm`` = ``lug_rpm`` =
+    ``lug_held_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the guards off; ``held_braking``: the
+    held-carrier guard only while the car is faster than the trace ``dt`` ahead; ``crawl_m_s`` = -inf
+    switches the crawl guard off.
     """
     d = driver[0]
+    g = guards[0]
+    throttle_scale, valve_scale, w_max, dt = g.throttle_scale, g.valve_scale, g.w_max, g.dt
+    guard_rpm, lug_rpm, lug_held_rpm, catch_up_m_s, crawl_m_s = g.guard_rpm, g.lug_rpm, g.lug_held_rpm, \
+        g.catch_up_m_s, g.crawl_m_s  # fmt: skip
+    fresh_integral_at_rest, held_braking, hold_at_rest = g.fresh_integral_at_rest, g.held_braking, g.hold_at_rest
     for i in range(obs.shape[0]):
         # standing with the trace (REST_M_S)
         rest = obs[i, Obs.speed] * SPEED_SCALE_M_S < REST_M_S and obs[i, Obs.ref_speed_now] <= 0.0
@@ -198,6 +212,8 @@ class Residual:
         self._w_max = 0.0
         self._dt = 0.1
         self.behind_m = np.zeros(0)  # per env, the distance behind the trace so far (``make_up_kmh``)
+        self._guard_values: tuple[Any, ...] = ()  # what _guard_record was built from
+        self._guard_record = np.zeros(1, dtype=GUARDS_DTYPE)
 
     def bind(self, batch: Any) -> Residual:
         """Attach a passive driver matched to ``batch`` (a DriveBatch); returns self."""
@@ -251,16 +267,30 @@ class Residual:
         throttle = np.empty(n)
         valve = np.empty(n)
         self.departure = np.empty(n)
-        guard = -math.inf if self.stall_guard_rpm is None else float(self.stall_guard_rpm)
-        lug = -math.inf if self.lug_guard_rpm is None else float(self.lug_guard_rpm)
-        lug_held = -math.inf if self.lug_guard_held_rpm is None else float(self.lug_guard_held_rpm)
-        catch_up = math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S
-        crawl = -math.inf if self.crawl_guard_kmh is None else self.crawl_guard_kmh * KMH_TO_M_S
-        _combine(o, self._driver_obs(obs), a, self._integral, self._driver_record, self._curves,
-                 self.fresh_integral_at_rest, float(self.throttle_scale), float(self.valve_scale), self._w_max, guard,
-                 lug, lug_held, self.held_guard_braking, self._dt, catch_up, self.hold_at_rest, crawl, throttle,
-                 valve, self.departure)  # fmt: skip
+        _combine(o, self._driver_obs(obs), a, self._integral, self._driver_record, self._curves, self._guards(),
+                 throttle, valve, self.departure)  # fmt: skip
         return throttle, valve
+
+    def _guards(self) -> np.ndarray:
+        """The scales and guards as they are now: one :data:`GUARDS_DTYPE` record (rebuilt when one changed)."""
+        values = (
+            self.fresh_integral_at_rest,
+            float(self.throttle_scale),
+            float(self.valve_scale),
+            self._w_max,
+            -math.inf if self.stall_guard_rpm is None else float(self.stall_guard_rpm),
+            -math.inf if self.lug_guard_rpm is None else float(self.lug_guard_rpm),
+            -math.inf if self.lug_guard_held_rpm is None else float(self.lug_guard_held_rpm),
+            self.held_guard_braking,
+            self._dt,
+            math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S,
+            self.hold_at_rest,
+            -math.inf if self.crawl_guard_kmh is None else self.crawl_guard_kmh * KMH_TO_M_S,
+        )
+        if values != self._guard_values:
+            self._guard_record = np.array([values], dtype=GUARDS_DTYPE)
+            self._guard_values = values
+        return self._guard_record
 
 
 def check_residual_keys(keys: Any, where: str) -> None:

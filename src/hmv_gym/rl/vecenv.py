@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv
@@ -80,20 +80,36 @@ _NONE = np.zeros(0)
 """An empty array: a training cost the adapter does not charge."""
 
 
+class TrainingCosts(NamedTuple):
+    """The training costs the adapter charges on top of the env's reward (:func:`training_rewards`).
+
+    ``price_g_per_m``: the shortfall price per cycle of the batch (empty: none); ``departure_g_per_s``
+    (0: none); ``oil_from_k`` and ``oil_g_per_k_s`` (0: none); each converted to reward at
+    ``fuel_weight_per_g``, as the env's fuel term is, over the control step ``dt``.
+    """
+
+    fuel_weight_per_g: float
+    dt: float
+    price_g_per_m: np.ndarray
+    departure_g_per_s: float
+    oil_from_k: float
+    oil_g_per_k_s: float
+
+
 @jit
 def training_rewards(
-    reward: np.ndarray, fuel_weight_per_g: float, dt: float, price_g_per_m: np.ndarray, env_cycle: np.ndarray,
-    ref0: np.ndarray, ref1: np.ndarray, car0: np.ndarray, car1: np.ndarray, departure_g_per_s: float,
-    departure: np.ndarray, oil_from_k: float, oil_g_per_k_s: float, oil_k: np.ndarray, out: np.ndarray,
+    reward: np.ndarray, costs: TrainingCosts, env_cycle: np.ndarray, ref0: np.ndarray, ref1: np.ndarray,
+    car0: np.ndarray, car1: np.ndarray, departure: np.ndarray, oil_k: np.ndarray, out: np.ndarray,
 ) -> None:  # fmt: skip
     """The env's ``reward`` less the training costs, per env, into ``out``, in one compiled call.
 
-    The shortfall cost (``price_g_per_m`` empty: none) charges the step's growth of the distance behind the
-    trace, the trace's step (trapezoidal, from ``ref0`` to ``ref1``) minus the car's (``car1 - car0``), at
-    the cycle's price; the departure cost (``departure_g_per_s`` = 0: none) ``departure_g_per_s dt`` per unit
-    of departure; the oil cost (``oil_g_per_k_s`` = 0: none) each kelvin of ``oil_k`` above ``oil_from_k``.
-    Each is converted to reward at ``fuel_weight_per_g``, as the env's fuel term is.
+    The shortfall cost charges the step's growth of the distance behind the trace, the trace's step
+    (trapezoidal, from ``ref0`` to ``ref1``) minus the car's (``car1 - car0``), at the cycle's price; the
+    departure cost ``departure_g_per_s dt`` per unit of ``departure``; the oil cost each kelvin of
+    ``oil_k`` above ``oil_from_k`` (:class:`TrainingCosts`).
     """
+    fuel_weight_per_g, dt, price_g_per_m = costs.fuel_weight_per_g, costs.dt, costs.price_g_per_m
+    departure_g_per_s, oil_from_k, oil_g_per_k_s = costs.departure_g_per_s, costs.oil_from_k, costs.oil_g_per_k_s
     for i in range(reward.shape[0]):
         r = reward[i]
         if price_g_per_m.size:
@@ -203,12 +219,11 @@ class HMVariatorSB3VecEnv(VecEnv):
         reward = np.empty(self.num_envs)
         departure_g_per_s = self.residual.departure_cost_g_per_s if self.residual is not None else 0.0
         from_k, g_per_k_s = self.oil_cost if self.oil_cost is not None else (0.0, 0.0)
-        training_rewards(
-            b.reward, b.episode_params.fuel_weight_per_g, b.dt, self.shortfall_price, b.env_cycle, ref0,
-            ep["ref_mps"], car0, ep["distance_m"], departure_g_per_s,
-            self.residual.departure if self.residual is not None else _NONE, from_k, g_per_k_s,
-            b.pt.state["oil_temp_k"], reward,
-        )  # fmt: skip
+        costs = TrainingCosts(float(b.episode_params.fuel_weight_per_g), b.dt, self.shortfall_price,
+                              float(departure_g_per_s), float(from_k), float(g_per_k_s))  # fmt: skip
+        departure = self.residual.departure if self.residual is not None else _NONE
+        training_rewards(b.reward, costs, b.env_cycle, ref0, ep["ref_mps"], car0, ep["distance_m"], departure,
+                         b.pt.state["oil_temp_k"], reward)  # fmt: skip
         rewards = reward.astype(np.float32)
         dones = b.terminated.copy()
         self._returns += reward
