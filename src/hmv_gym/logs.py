@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hmv_gym.cycles import Cycle
+from hmv_gym.traces import Cycle
 from hmv_gym.units import KMH_TO_M_S, MPH_TO_M_S
 
 TIME_NAMES = ("time_s", "time", "timestamp", "datetime", "date_time", "utc", "t", "seconds", "secs")

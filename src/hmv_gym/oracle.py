@@ -51,12 +51,12 @@ from typing import Any
 import numpy as np
 
 from hmv_gym import cycles as cycles_mod
-from hmv_gym.cycles import Cycle
 from hmv_gym.envs.spec import EpisodeParams
 from hmv_gym.physics.bench import load_sweep
 from hmv_gym.physics.engine import EngineMap, load_engine_map
 from hmv_gym.physics.numerics import CACHE_ROOT, cache_base, interp1, interp2, jit
 from hmv_gym.physics.params import PowertrainParams, load_params
+from hmv_gym.traces import Cycle
 from hmv_gym.units import GASOLINE_LHV_J_KG, GRAVITY_M_S2, RPM_TO_RAD_S, fuel_l_per_100km
 
 INF = 1.0e30

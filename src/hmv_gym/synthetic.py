@@ -37,7 +37,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from hmv_gym.cycles import Cycle, load
+from hmv_gym.traces import Cycle, shipped
 
 SPEED_STEP_M_S = 1.0  # speed grid of the chain's state (3.6 km/h)
 ACCEL_STEP_M_S2 = 0.1  # acceleration grid of the chain's state
@@ -74,12 +74,15 @@ def _state(v: float, a: float) -> tuple[int, int]:
 
 
 def fit(cycles: Sequence[Cycle | str]) -> MarkovChain:
-    """Fit the chain on 1 Hz cycles: the transitions while moving, and the stops between micro-trips."""
+    """Fit the chain on 1 Hz cycles: the transitions while moving, and the stops between micro-trips.
+
+    Each cycle is a :class:`~hmv_gym.traces.Cycle` or the name of a shipped trace.
+    """
     table: dict[tuple[int, int], list[float]] = {}
     stops: list[float] = []
     names = []
     for c in cycles:
-        c = load(c)
+        c = c if isinstance(c, Cycle) else shipped(c)
         names.append(c.name)
         if not np.allclose(np.diff(c.time_s), 1.0):
             raise ValueError(f"synthetic.fit: cycle {c.name!r} is not sampled at 1 Hz")
