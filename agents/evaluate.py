@@ -1,4 +1,4 @@
-"""Evaluate an agent over the protocol: a thin command over ``hmv_gym.leaderboard``.
+"""Evaluate an agent over the protocol: a thin command over ``hmv_gym.protocol.leaderboard``.
 
 Usage:  python agents/evaluate.py --agent passive|random|ppo|RUN_DIR [--cycle NAME ...] [--seeds 0 1 2] [--json out]
 Same as ``hmv-gym evaluate``.

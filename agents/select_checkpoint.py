@@ -15,7 +15,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from hmv_gym.rl.select import VALIDATION_CYCLES, select_checkpoint
+from hmv_gym.protocol.cycle_sets import VALIDATION_CYCLES
+from hmv_gym.rl.select import select_checkpoint
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -24,7 +25,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--run", required=True, nargs="+", help="run folder(s) written by agents/train_ppo.py")
     parser.add_argument("--from-step", type=int, default=0, help="the first checkpoint considered (steps)")
     parser.add_argument(
-        "--cycle", action="append", help="a validation cycle (repeatable); default hmv_gym.rl.select.VALIDATION_CYCLES"
+        "--cycle",
+        action="append",
+        help="a validation cycle (repeatable); default hmv_gym.protocol.cycle_sets.VALIDATION_CYCLES",
     )
     args = parser.parse_args(argv)
     cycles = args.cycle or list(VALIDATION_CYCLES)

@@ -40,12 +40,12 @@ import gymnasium as gym
 import numpy as np
 
 import hmv_gym  # noqa: F401
-from hmv_gym.baselines import PassiveDriver
 from hmv_gym.envs.batch import DriveBatch
 from hmv_gym.envs.hmvariator import parse_action
 from hmv_gym.envs.vector import HMVariatorVectorEnv
-from hmv_gym.evaluation import passive_drives, run_episode
 from hmv_gym.fileio import write_atomic
+from hmv_gym.policies.passive import PassiveDriver
+from hmv_gym.protocol.evaluation import passive_drives, run_episode
 
 ROOT = Path(__file__).resolve().parents[1]
 VECTOR_SIZES = (1, 64, 1024, 4096)
@@ -130,7 +130,7 @@ def whole_drive(cycle: str, repeats: int = 5) -> tuple[float, int]:
 def design_sweep(cycle: str = "udds") -> tuple[int, float, float, int]:
     """A sweep of 1,000 designs (40 masses x 25 gear ratios i78) over ``cycle`` with the passive driver.
 
-    Returns the count, the wall time of the one call of :func:`hmv_gym.evaluation.passive_drives`
+    Returns the count, the wall time of the one call of :func:`hmv_gym.protocol.evaluation.passive_drives`
     (building the 1,000 parameter records included), the best wall time of one such drive alone
     (``hmv-gym simulate``'s path), and the count of designs whose drive is valid (no stall, in the band).
     """

@@ -31,10 +31,10 @@ from numpy.lib.recfunctions import structured_to_unstructured
 
 import hmv_gym  # noqa: F401
 from hmv_gym import cycles
-from hmv_gym.baselines import PassiveDriver
 from hmv_gym.cli import replace_section
 from hmv_gym.envs import HMVariatorVectorEnv
 from hmv_gym.envs.spec import OBS_HIGH, OBS_LOW
+from hmv_gym.policies.passive import PassiveDriver
 
 ROOT = Path(__file__).resolve().parents[1]
 PATTERNS = ("uniform", "bang-bang", "flapping", "wot-standing", "out-of-box", "passive-noisy", "passive-mild")

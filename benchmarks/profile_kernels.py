@@ -16,7 +16,7 @@ Loads:
 * ``vector``: the vector env's step (``HMVariatorVectorEnv``, one compiled call a step) over ``--envs``
   envs with random actions uniform in the action box, autoreset, as ``benchmarks/bench_env.py``'s vector
   rows drive it; the parallel kernel from ``PARALLEL_MIN_ENVS`` envs on (the serial one with ``--serial``);
-* ``passive``: whole drives with the passive driver (``hmv_gym.evaluation.passive_drives``, the
+* ``passive``: whole drives with the passive driver (``hmv_gym.protocol.evaluation.passive_drives``, the
   compiled whole-drive kernel) of the seven standard cycles, over and over.
 
 Prints a table of the samples by function (share, and CPU ns per env-step in the window); ``--doc``
@@ -92,8 +92,8 @@ def child(args: argparse.Namespace) -> None:
     """Drive the load in this process (under perf); print its time window and how many env-steps it took."""
     from hmv_gym.envs import kernel
     from hmv_gym.envs.vector import HMVariatorVectorEnv
-    from hmv_gym.evaluation import passive_drives
     from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
+    from hmv_gym.protocol.evaluation import passive_drives
 
     rng = np.random.default_rng(0)
     if args.load == "vector":

@@ -20,7 +20,7 @@ import numpy as np
 
 import hmv_gym  # noqa: F401
 from hmv_gym.envs.kernel import cycle_table, trace_range
-from hmv_gym.evaluation import policy_by_name, run_episode
+from hmv_gym.protocol.evaluation import policy_by_name, run_episode
 from hmv_gym.units import RAD_S_TO_RPM
 
 

@@ -18,8 +18,8 @@ import argparse
 import dataclasses
 import sys
 
-from hmv_gym.drivetrains import drive, with_drivetrain
 from hmv_gym.physics.params import DRIVETRAINS
+from hmv_gym.protocol.drivetrains import drive, with_drivetrain
 
 CYCLES = ["wltc_3b", "udds", "ftp75", "hwfet", "us06", "nedc", "wltc_3a"]
 
@@ -53,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
 def replays(h: float) -> bool:
     """The oracle's plans replayed at h, h/2 and h/4 (variator); True if the gate agrees at h and h/4."""
     from hmv_gym import oracle
-    from hmv_gym.leaderboard import feasible
+    from hmv_gym.protocol.gate import feasible
 
     base = with_drivetrain(None, "variator")
     print("\n| cycle | h: L/100 km, peak oil, gate | h/2 | h/4 |")

@@ -1,7 +1,7 @@
 """The crawl guard's speed, chosen on the validation cycles (docs/agents.md, item 24).
 
-Drives each committed PPO agent (``hmv_gym.leaderboard.PPO_RUNS``, the chosen model of each training
-seed) over the validation cycles (``hmv_gym.rl.select.VALIDATION_CYCLES``, which neither training
+Drives each committed PPO agent (``hmv_gym.protocol.leaderboard.PPO_RUNS``, the chosen model of each training
+seed) over the validation cycles (``hmv_gym.protocol.cycle_sets.VALIDATION_CYCLES``, which neither training
 nor the protocol uses) with the residual's ``crawl_guard_kmh`` set to each speed given (``none``:
 switched off, whatever the run's ``evaluation.yaml`` adds), and prints a markdown table: each
 seed's worst fuel change against passive and the mean change, every drive checked by the
@@ -16,8 +16,8 @@ import argparse
 import sys
 from typing import Any
 
-from hmv_gym.leaderboard import PPO_RUNS, feasible
-from hmv_gym.rl.policy import PPOPolicy
+from hmv_gym.policies.ppo import PPOPolicy
+from hmv_gym.protocol.leaderboard import PPO_RUNS, feasible
 from hmv_gym.rl.select import VALIDATION_CYCLES, _drive, passive_references
 
 

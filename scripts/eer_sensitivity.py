@@ -21,9 +21,9 @@ import numpy as np
 
 from hmv_gym import cycles
 from hmv_gym.envs.kernel import EFFECTIVE_MASS_FACTOR
-from hmv_gym.evaluation import passive_drives
 from hmv_gym.metrics import j2951
 from hmv_gym.physics.params import PowertrainParams
+from hmv_gym.protocol.evaluation import passive_drives
 
 STANDARD = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a")
 DT_S = 0.1

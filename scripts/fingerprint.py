@@ -37,13 +37,13 @@ def _digest(value: Any) -> str:
 
 def fingerprint() -> dict[str, str]:
     import hmv_gym  # noqa: F401  (registers HMVariator-v0)
-    from hmv_gym.baselines import PassiveDriver
-    from hmv_gym.drivetrains import drive, with_drivetrain
     from hmv_gym.envs import HMVariatorVectorEnv
-    from hmv_gym.evaluation import run_episode
     from hmv_gym.oracle import oracle
-    from hmv_gym.rl.policy import load_policy
-    from hmv_gym.rl.residual import Residual
+    from hmv_gym.policies.passive import PassiveDriver
+    from hmv_gym.policies.ppo import load_policy
+    from hmv_gym.policies.residual import Residual
+    from hmv_gym.protocol.drivetrains import drive, with_drivetrain
+    from hmv_gym.protocol.evaluation import run_episode
     from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
 
     out: dict[str, Any] = {}

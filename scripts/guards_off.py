@@ -16,9 +16,9 @@ from pathlib import Path
 import gymnasium as gym
 
 import hmv_gym  # noqa: F401
-from hmv_gym.evaluation import run_episode
-from hmv_gym.leaderboard import PROTOCOL_CYCLES, feasible
-from hmv_gym.rl.policy import load_policy
+from hmv_gym.policies.ppo import load_policy
+from hmv_gym.protocol.evaluation import run_episode
+from hmv_gym.protocol.leaderboard import PROTOCOL_CYCLES, feasible
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -21,9 +21,9 @@ import gymnasium as gym
 import numpy as np
 import yaml
 
-from hmv_gym.baselines import PassiveDriver
-from hmv_gym.evaluation import run_episode
-from hmv_gym.rl.policy import PPOPolicy
+from hmv_gym.policies.passive import PassiveDriver
+from hmv_gym.policies.ppo import PPOPolicy
+from hmv_gym.protocol.evaluation import run_episode
 
 KMH = 3.6
 MOVING_M_S = 0.1  # the trace counts as moving above this

@@ -2,7 +2,7 @@
 
 Usage:  python scripts/make_agent_figures.py [--agent RUN] [--out-dir docs/img]
 
-``--agent`` defaults to the committed ``ppo`` agent (``hmv_gym.leaderboard.PPO_AGENT``).
+``--agent`` defaults to the committed ``ppo`` agent (``hmv_gym.protocol.leaderboard.PPO_AGENT``).
 
 One PNG per protocol cycle: speed trace, throttle and valve 17, engine operating points on the
 BSFC map, cumulative fuel. Also prints where each agent's fuel energy went.
@@ -17,11 +17,11 @@ from pathlib import Path
 import gymnasium as gym
 
 import hmv_gym  # noqa: F401
-from hmv_gym.baselines import PassiveDriver
-from hmv_gym.evaluation import run_episode
-from hmv_gym.leaderboard import PPO_AGENT, PROTOCOL_CYCLES
 from hmv_gym.plots import episode_figure
-from hmv_gym.rl.policy import load_policy
+from hmv_gym.policies.passive import PassiveDriver
+from hmv_gym.policies.ppo import load_policy
+from hmv_gym.protocol.evaluation import run_episode
+from hmv_gym.protocol.leaderboard import PPO_AGENT, PROTOCOL_CYCLES
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -15,10 +15,10 @@ from pathlib import Path
 import gymnasium as gym
 
 import hmv_gym  # noqa: F401
-from hmv_gym.baselines import PassiveDriver
 from hmv_gym.cli import ENERGY_LABELS
-from hmv_gym.evaluation import run_episode
 from hmv_gym.fileio import write_atomic
+from hmv_gym.policies.passive import PassiveDriver
+from hmv_gym.protocol.evaluation import run_episode
 
 ROOT = Path(__file__).resolve().parents[1]
 CYCLES = ("wltc_3b", "wltc_3a", "udds", "ftp75", "hwfet", "nedc", "us06")
@@ -53,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
             f"`{commit.strip()}`; do not edit by hand. Each row is one deterministic run of",
             "`hmv-gym simulate --policy passive --cycle NAME` (dt = 0.1 s, default design, oil starting at 60 °C).",
             "",
-            "The policy (`hmv_gym.baselines.PassiveDriver`): a driver model on the throttle (feedforward from the",
+            "The policy (`hmv_gym.policies.PassiveDriver`): a driver model on the throttle (feedforward from the",
             "trace's road-load and inertia demand 1 s ahead, plus an integral term), valve 17 only as the paper",
             "intends it (open at standstill, a fixed ramp in road speed at launch, shut above 1.15 x the speed at",
             "which the held carrier pulls the engine to idle, 22.4 km/h), and the variator's own torque balance for",

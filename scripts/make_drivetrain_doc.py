@@ -15,13 +15,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from hmv_gym.drivetrains import drive, performance, steady, trace, with_drivetrain
 from hmv_gym.fileio import write_atomic
 from hmv_gym.physics.energy import OIL_LOSS_TERMS
 from hmv_gym.physics.engine import load_engine_map
 from hmv_gym.physics.params import DRIVETRAINS, PowertrainParams
 from hmv_gym.plots import drivetrain_figure
-from hmv_gym.rl.train import git_commit
+from hmv_gym.protocol.drivetrains import drive, performance, steady, trace, with_drivetrain
+from hmv_gym.protocol.versioning import git_commit
 
 ROOT = Path(__file__).resolve().parents[1]
 CYCLES = ("wltc_3b", "udds", "ftp75", "hwfet", "us06", "nedc", "wltc_3a")
@@ -150,7 +150,7 @@ def main(argv: list[str] | None = None) -> int:
         "## Method",
         "",
         "One engine (the default 2.0 L map, `scripts/make_engine_map.py`), one car (1500 kg, the default",
-        "coast-down and final drive 2.4), one passive driver (`hmv_gym.baselines.PassiveDriver`: the same gains and",
+        "coast-down and final drive 2.4), one passive driver (`hmv_gym.policies.PassiveDriver`: the same gains and",
         "lookahead for all three; its feedforward is told the ratio it is in) and one energy book; only the",
         "transmission between the engine and the final drive changes (`drivetrain:` in the config,",
         "`hmv-gym simulate --drivetrain variator|automatic|cvt`):",

@@ -15,12 +15,12 @@ from pathlib import Path
 
 import numpy as np
 
-from hmv_gym.drivetrains import drive, with_drivetrain
 from hmv_gym.fileio import write_atomic
-from hmv_gym.leaderboard import feasible
 from hmv_gym.oracle import OracleGrid, oracle, solve
 from hmv_gym.plots import oracle_figure
-from hmv_gym.rl.train import git_commit
+from hmv_gym.protocol.drivetrains import drive, with_drivetrain
+from hmv_gym.protocol.gate import feasible
+from hmv_gym.protocol.versioning import git_commit
 
 ROOT = Path(__file__).resolve().parents[1]
 CYCLES = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a", "udds", "wltc_3b")

@@ -34,11 +34,11 @@ def prelaunch(trace: dict[str, np.ndarray], dt: float) -> dict[str, float]:
 
 
 def drives(cycle: str, agent: Any) -> dict[str, dict[str, float]]:
-    """Passive and ``agent`` (a :class:`hmv_gym.rl.policy.PPOPolicy`) recorded on ``cycle``."""
+    """Passive and ``agent`` (a :class:`hmv_gym.policies.ppo.PPOPolicy`) recorded on ``cycle``."""
     import gymnasium as gym
 
-    from hmv_gym.baselines import PassiveDriver
-    from hmv_gym.evaluation import run_episode
+    from hmv_gym.policies.passive import PassiveDriver
+    from hmv_gym.protocol.evaluation import run_episode
 
     out = {}
     for name in ("passive", "agent"):
@@ -53,8 +53,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--agent", default="ppo", help="ppo (the committed agent) or a PPO run folder")
     parser.add_argument("cycles", nargs="*", default=list(CYCLES))
     args = parser.parse_args(argv)
-    from hmv_gym.leaderboard import PPO_AGENT, ROOT
-    from hmv_gym.rl.policy import PPOPolicy
+    from hmv_gym.policies.ppo import PPOPolicy
+    from hmv_gym.protocol.leaderboard import PPO_AGENT, ROOT
 
     agent = PPOPolicy(ROOT / PPO_AGENT if args.agent == "ppo" else args.agent)
     print("| cycle | driver | seconds | fuel g | share of the drive's fuel | mean throttle |")

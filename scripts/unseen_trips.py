@@ -153,8 +153,8 @@ def main(argv: list[str] | None = None) -> int:
     from hmv_gym import cycles
     from hmv_gym.cli import _agent
     from hmv_gym.fileio import write_atomic
-    from hmv_gym.leaderboard import Agent, _episode, feasible
-    from hmv_gym.rl.train import git_commit
+    from hmv_gym.protocol.leaderboard import Agent, _episode, feasible
+    from hmv_gym.protocol.versioning import git_commit
 
     agent = _agent(args.agent)
     passive = Agent("passive", "passive")

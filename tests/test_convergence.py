@@ -6,8 +6,8 @@ import gymnasium as gym
 import pytest
 
 import hmv_gym  # noqa: F401
-from hmv_gym.baselines import PassiveDriver
-from hmv_gym.evaluation import run_episode
+from hmv_gym.policies.passive import PassiveDriver
+from hmv_gym.protocol.evaluation import run_episode
 
 
 @pytest.mark.parametrize("cycle", ["udds", "wltc_3b"])
@@ -27,7 +27,7 @@ def test_the_reference_drivetrains_converge_in_the_substep_too(drivetrain: str) 
     """Every standard cycle within 0.2 % of the quarter-substep result (scripts/convergence_study.py)."""
     import dataclasses
 
-    from hmv_gym.drivetrains import drive, with_drivetrain
+    from hmv_gym.protocol.drivetrains import drive, with_drivetrain
 
     cycles = ["wltc_3b", "udds", "hwfet", "us06"]
     base = with_drivetrain(None, drivetrain)

@@ -13,9 +13,9 @@ import pytest
 
 from hmv_gym import cycles
 from hmv_gym.cycles import Cycle
-from hmv_gym.drivetrains import drive, with_drivetrain
-from hmv_gym.leaderboard import feasible
 from hmv_gym.oracle import OracleGrid, oracle, solve
+from hmv_gym.protocol.drivetrains import drive, with_drivetrain
+from hmv_gym.protocol.gate import feasible
 
 CYCLE = "wltc_low_3"  # 589 s, stops and launches: the short cycle of these tests
 

@@ -57,8 +57,8 @@ def test_cycles_that_start_and_end_moving(tmp_path: Path) -> None:
     import gymnasium as gym
 
     import hmv_gym  # noqa: F401
-    from hmv_gym.baselines import PassiveDriver
-    from hmv_gym.evaluation import run_episode
+    from hmv_gym.policies.passive import PassiveDriver
+    from hmv_gym.protocol.evaluation import run_episode
 
     c = cycles.load("wltc_3b")
     part = tmp_path / "mid.csv"  # from 1320 s (moving at 90 km/h) to 1500 s (moving)
@@ -81,8 +81,8 @@ DETERMINISM = textwrap.dedent(
     import hashlib, json, sys
     import numpy as np, gymnasium as gym
     import hmv_gym
-    from hmv_gym.baselines import PassiveDriver
-    from hmv_gym.evaluation import run_episode
+    from hmv_gym.policies.passive import PassiveDriver
+    from hmv_gym.protocol.evaluation import run_episode
     from hmv_gym.envs import HMVariatorVectorEnv
     from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
     out = {}

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from hmv_gym import cycles, synthetic
-from hmv_gym.leaderboard import PROTOCOL_CYCLES, TRAIN_CYCLES
+from hmv_gym.protocol.leaderboard import PROTOCOL_CYCLES, TRAIN_CYCLES
 
 
 def _stats(v: np.ndarray) -> dict[str, float]:
@@ -75,7 +75,7 @@ def test_bad_arguments_are_named(call, message: str) -> None:
 def test_the_passive_driver_holds_the_engine_at_idle_at_a_stop_on_a_grade() -> None:
     import gymnasium as gym
 
-    from hmv_gym.baselines import PassiveDriver
+    from hmv_gym.policies.passive import PassiveDriver
 
     t = np.arange(0.0, 41.0)
     v = np.where((t > 5) & (t < 25), 8.0 * np.sin(np.pi * (t - 5) / 20), 0.0)

@@ -95,9 +95,9 @@ def _simulate(args: argparse.Namespace) -> int:
     import gymnasium as gym
 
     import hmv_gym  # noqa: F401  (registers the env)
-    from hmv_gym.drivetrains import with_drivetrain
-    from hmv_gym.evaluation import policy_by_name, run_episode
     from hmv_gym.plots import episode_figure
+    from hmv_gym.protocol.drivetrains import with_drivetrain
+    from hmv_gym.protocol.evaluation import policy_by_name, run_episode
 
     params = with_drivetrain(args.config, args.drivetrain)
     if params.drivetrain != "variator":
@@ -141,7 +141,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
 def _simulate_reference(args: argparse.Namespace, params: Any) -> int:
     """``simulate`` with a reference drivetrain: the passive driver, one compiled drive (stepped if plotting)."""
-    from hmv_gym.drivetrains import drive, trace
+    from hmv_gym.protocol.drivetrains import drive, trace
 
     if args.policy != "passive":
         raise ValueError(
@@ -211,7 +211,7 @@ def _runs(path: str) -> str | tuple[str, ...]:
 
 def _agent(spec: str, whole_row: bool = False) -> Any:
     """The agent ``spec`` names; ``whole_row``: a default row over training seeds as the whole row (the leaderboard)."""
-    from hmv_gym.leaderboard import DEFAULT_AGENTS, SINGLE_AGENTS, Agent
+    from hmv_gym.protocol.leaderboard import DEFAULT_AGENTS, SINGLE_AGENTS, Agent
 
     if "=" in spec:
         name, source = spec.split("=", 1)
@@ -226,7 +226,7 @@ def _agent(spec: str, whole_row: bool = False) -> Any:
 
 
 def _evaluate(args: argparse.Namespace) -> int:
-    from hmv_gym.leaderboard import PROTOCOL_CYCLES, evaluate, feasible
+    from hmv_gym.protocol.leaderboard import PROTOCOL_CYCLES, evaluate, feasible
 
     agent = _agent(args.agent)
     cycles = args.cycle or list(PROTOCOL_CYCLES)
@@ -248,7 +248,7 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 
 def _leaderboard(args: argparse.Namespace) -> int:
-    from hmv_gym.leaderboard import DEFAULT_AGENTS, PROTOCOL_CYCLES, Agent, run_leaderboard
+    from hmv_gym.protocol.leaderboard import DEFAULT_AGENTS, PROTOCOL_CYCLES, Agent, run_leaderboard
 
     agents = (
         [_agent(a, whole_row=True) for a in args.agent]
@@ -271,8 +271,8 @@ def _leaderboard(args: argparse.Namespace) -> int:
 
 
 def _oracle(args: argparse.Namespace) -> int:
-    from hmv_gym.leaderboard import feasible
     from hmv_gym.oracle import OracleGrid, oracle
+    from hmv_gym.protocol.gate import feasible
 
     grid = OracleGrid(dv_m_s=args.dv, dt_s=args.dt_step)
     bar = None

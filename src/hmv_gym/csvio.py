@@ -27,7 +27,7 @@ PARSED_CACHE_MAX_BYTES = 1024 * 1024
 """Files up to 1 MiB (every shipped cycle and engine map: 70 kB at most) are parsed once per content and kept, the
 last 32 of them (the first kept, the first dropped; the shipped files' arrays take under 1 MB): each env, batch and
 whole-drive call reads its cycles and engine map again, and parsing them took a third of a call driving the seven
-standard cycles (``hmv_gym.evaluation.passive_drives``: 120 ms; 79 ms with the cache and the engine map's grid
+standard cycles (``hmv_gym.protocol.evaluation.passive_drives``: 120 ms; 79 ms with the cache and the engine map's grid
 built by numpy)."""
 
 _PARSED: OrderedDict[tuple[bytes, str, str], tuple[dict[str, np.ndarray], np.ndarray]] = OrderedDict()

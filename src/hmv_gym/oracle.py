@@ -540,7 +540,7 @@ class PlanTracker:
         below, it drives at full throttle, which the gate does not count as outside (on US06 the plan's
         torque alone left the car behind the band at part throttle in its hardest launches: 36.6 s).
         """
-        from hmv_gym.baselines import PassiveDriver
+        from hmv_gym.policies.passive import PassiveDriver
 
         if plan.engine_rad_s is None or plan.engine_torque_nm is None:
             raise ValueError("PlanTracker: the plan has no engine points; make it with oracle.solve")
@@ -640,7 +640,7 @@ def replay(result: OracleResult, cycle: str | Cycle, config: Any = None) -> dict
     import gymnasium as gym
 
     import hmv_gym  # noqa: F401
-    from hmv_gym.evaluation import run_episode
+    from hmv_gym.protocol.evaluation import run_episode
 
     params = load_params(config)
     cyc = cycles_mod.load(cycle)
@@ -691,7 +691,7 @@ def oracle(
     # The plan replayed: inside the band by a margin, launching with a torque reserve; if its replay
     # overheats the oil (the DP has no oil state), its heat is priced and its pressure capped, more each time.
     price = 1.0 / (0.3 * GASOLINE_LHV_J_KG)  # a joule of heat at the price of a joule of work at 30 %
-    from hmv_gym.leaderboard import feasible
+    from hmv_gym.protocol.gate import feasible
 
     plan_grid = dataclasses.replace(grid, dv_m_s=grid.plan_dv_m_s)
     tries = []
@@ -744,8 +744,8 @@ def recorded_drives(data: dict[str, Any], cycle: str | Cycle, config: Any = None
     import gymnasium as gym
 
     import hmv_gym  # noqa: F401
-    from hmv_gym.baselines import PassiveDriver
-    from hmv_gym.evaluation import run_episode
+    from hmv_gym.policies.passive import PassiveDriver
+    from hmv_gym.protocol.evaluation import run_episode
 
     params = load_params(config)
     cyc = cycles_mod.load(cycle)

@@ -32,7 +32,7 @@ def episode_figure(
     title: str,
     path: str | Path,
 ) -> Path:
-    """Compare recorded episodes (label -> trace of :func:`hmv_gym.evaluation.run_episode`) in one PNG."""
+    """Compare recorded episodes (label -> trace of :func:`hmv_gym.protocol.evaluation.run_episode`) in one PNG."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -78,7 +78,7 @@ def drivetrain_figure(
     title: str,
     path: str | Path,
 ) -> Path:
-    """Drives with different drivetrains (label -> trace of :func:`hmv_gym.drivetrains.trace`) in one PNG.
+    """Drives with different drivetrains (label -> trace of :func:`hmv_gym.protocol.drivetrains.trace`) in one PNG.
 
     Left: speed, throttle, overall ratio and cumulative fuel against time; right: one BSFC map per
     drivetrain with its engine's operating points (each point one control step).

@@ -41,7 +41,7 @@ from hmv_gym.traces import Cycle, shipped
 
 SPEED_STEP_M_S = 1.0  # speed grid of the chain's state (3.6 km/h)
 ACCEL_STEP_M_S2 = 0.1  # acceleration grid of the chain's state
-FIT_CYCLES = ("wltc_3b", "udds")  # the training cycles (hmv_gym.leaderboard.TRAIN_CYCLES)
+FIT_CYCLES = ("wltc_3b", "udds")  # the training cycles (hmv_gym.protocol.cycle_sets.TRAIN_CYCLES)
 TRAIN_MAX_GRADE = 0.03
 GRADE_SEGMENT_M = (200.0, 800.0)
 EVAL_DURATION_S = 1800.0

@@ -10,14 +10,15 @@ import pytest
 
 import hmv_gym  # noqa: F401
 from hmv_gym import cycles
-from hmv_gym.baselines import PassiveDriver
 from hmv_gym.envs import spec
 from hmv_gym.envs.batch import DriveBatch
 from hmv_gym.envs.hmvariator import HMVariatorEnv
 from hmv_gym.envs.spec import OBSERVATION, EpisodeParams, Obs
-from hmv_gym.evaluation import run_episode
 from hmv_gym.metrics import J2951_TOTALS, j2951, j2951_ratings
 from hmv_gym.physics.params import PowertrainParams
+from hmv_gym.policies import passive
+from hmv_gym.policies.passive import PassiveDriver
+from hmv_gym.protocol.evaluation import run_episode
 from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
 from hmv_gym.units import RAD_S_TO_RPM, ZERO_CELSIUS_K
 
@@ -142,10 +143,10 @@ def test_whole_drive_kernel_equals_stepping_with_the_python_driver(cycle: str) -
 def test_one_call_drives_a_batch_of_cycles_like_single_drives() -> None:
     names = ["udds", "hwfet", "us06"]
     batch = DriveBatch(len(names), names)
-    batch.drive_passive()
+    passive.drive(batch)
     for i, name in enumerate(names):
         single = DriveBatch(1, name)
-        single.drive_passive()
+        passive.drive(single)
         assert batch.summary(i) == single.summary(0)
 
 
@@ -156,7 +157,7 @@ def test_summary_reads_every_number_from_the_episode_record() -> None:
     active = np.ones(3, dtype=np.bool_)
     for _ in range(700):  # random commands: some of the envs stall, the others drive on
         batch.step(rng.uniform(0.0, 1.0, 3), rng.uniform(0.0, 1.0, 3), active & ~batch.episodes["done"])
-    batch.drive_passive(mask=np.array([False, False, True]))  # and one drives its whole cycle
+    passive.drive(batch, mask=np.array([False, False, True]))  # and one drives its whole cycle
     assert batch.episodes["done"][2] and batch.episodes["steps"].min() > 0
     for i in range(3):
         ep = batch.episodes[i]

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from hmv_gym.envs.batch import DriveBatch
-from hmv_gym.evaluation import passive_drives
+from hmv_gym.policies import passive
+from hmv_gym.protocol.evaluation import passive_drives
 
 HEAVY = {"vehicle": {"mass_kg": 1900.0}}
 SHORT_K = {"variator": {"i78": 1.1}}  # K 2.0 -> 1.76
@@ -14,7 +15,7 @@ SHORT_K = {"variator": {"i78": 1.1}}  # K 2.0 -> 1.76
 
 def _alone(design, cycle) -> dict:
     batch = DriveBatch(1, cycle, config=design)
-    batch.drive_passive()
+    passive.drive(batch)
     return batch.summary(0)
 
 
@@ -83,6 +84,6 @@ def test_bad_designs_and_assignments_are_refused_whole() -> None:
     with pytest.raises(ValueError, match="pairs is empty"):
         passive_drives([])
     with pytest.raises(ValueError, match=r"2 driver\(s\), expected one per design \(1\)"):
-        from hmv_gym.baselines import PassiveDriver
+        from hmv_gym.policies.passive import PassiveDriver
 
-        batch.drive_passive([PassiveDriver(), PassiveDriver()])
+        passive.drive(batch, [PassiveDriver(), PassiveDriver()])

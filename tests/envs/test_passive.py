@@ -6,8 +6,8 @@ import gymnasium as gym
 import pytest
 
 import hmv_gym  # noqa: F401
-from hmv_gym.baselines import PassiveDriver
-from hmv_gym.evaluation import run_episode
+from hmv_gym.policies.passive import PassiveDriver
+from hmv_gym.protocol.evaluation import run_episode
 
 # Measured with `hmv-gym simulate --policy passive --cycle wltc_3b` (docs/baselines.md). The env is
 # deterministic and gives bit-identical results run to run on one machine; the tolerance of 0.1 %

@@ -11,14 +11,14 @@ import pytest
 
 import hmv_gym  # noqa: F401  (registers the env)
 from hmv_gym import cycles
-from hmv_gym.drivetrains import drive, performance, shift_count_bound, trace, with_drivetrain
-from hmv_gym.leaderboard import feasible
 from hmv_gym.physics.automatic import AutomaticParams
 from hmv_gym.physics.converter import ConverterParams, converter_coeff, converter_kernel
 from hmv_gym.physics.cvt import CvtParams
 from hmv_gym.physics.energy import SINK_TERMS
 from hmv_gym.physics.model import Powertrain
 from hmv_gym.physics.params import load_params
+from hmv_gym.protocol.drivetrains import drive, performance, shift_count_bound, trace, with_drivetrain
+from hmv_gym.protocol.gate import feasible
 from hmv_gym.units import RAD_S_TO_RPM, RPM_TO_RAD_S
 
 GEARED = ("automatic", "cvt")

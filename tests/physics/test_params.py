@@ -116,7 +116,7 @@ def test_compiled_kernels_are_cached_under_a_hash_of_every_source_file() -> None
 
 def test_results_hash_covers_the_sections_the_drivetrain_reads() -> None:
     from hmv_gym.envs.spec import EpisodeParams
-    from hmv_gym.versioning import results_hash
+    from hmv_gym.protocol.versioning import results_hash
 
     ep = EpisodeParams()
     base = results_hash(ep, load_params(None))

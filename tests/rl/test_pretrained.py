@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from hmv_gym.leaderboard import DEFAULT_AGENTS, PPO_AGENT, PPO_RUNS, Agent, evaluate
+from hmv_gym.protocol.leaderboard import DEFAULT_AGENTS, PPO_AGENT, PPO_RUNS, Agent, evaluate
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -28,7 +28,7 @@ def test_the_pretrained_agents_are_committed_with_their_config(run: str) -> None
 
 @pytest.mark.parametrize("run", PPO_RUNS)
 def test_the_pretrained_agents_are_evaluated_with_the_crawl_guard_their_evaluation_yaml_adds(run: str) -> None:
-    from hmv_gym.rl.policy import PPOPolicy
+    from hmv_gym.policies.ppo import PPOPolicy
 
     policy = PPOPolicy(ROOT / run)
     assert policy.record["config"]["residual"].get("crawl_guard_kmh") is None  # not trained with it

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import hmv_gym  # noqa: F401
-from hmv_gym.leaderboard import Agent, evaluate, feasible, run_leaderboard
+from hmv_gym.protocol.leaderboard import Agent, evaluate, feasible, run_leaderboard
 from hmv_gym.rl.config import PPOConfig, load_ppo_config, ppo_config
 from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
 from tests.conftest import load_module
@@ -36,7 +36,7 @@ def smoke_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_smoke_training_writes_a_loadable_run(smoke_run: Path) -> None:
     import yaml
 
-    from hmv_gym.rl.policy import load_policy
+    from hmv_gym.policies.ppo import load_policy
 
     for name in ("model.zip", "vecnormalize.pkl", "run.yaml"):
         assert (smoke_run / name).is_file(), name
@@ -212,7 +212,7 @@ def test_time_scales_add_compressed_copies_of_the_training_pieces() -> None:
 def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_when_behind() -> None:
     from hmv_gym.envs import spec
     from hmv_gym.envs.batch import DriveBatch
-    from hmv_gym.rl.residual import Residual
+    from hmv_gym.policies.residual import Residual
 
     batch = DriveBatch(3)
     w_max = batch.params.engine.max_speed_rad_s
@@ -324,7 +324,7 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
 
 
 def test_the_departure_cost_charges_the_training_reward_for_what_the_residual_changes() -> None:
-    from hmv_gym.rl.residual import Residual
+    from hmv_gym.policies.residual import Residual
 
     kw = dict(throttle_scale=0.3, valve_scale=0.5, stall_guard_rpm=600.0, catch_up_kmh=2.0)
     plain = HMVariatorSB3VecEnv(3, "wltc_low_3", residual=Residual(**kw))
@@ -346,7 +346,7 @@ def test_the_departure_cost_charges_the_training_reward_for_what_the_residual_ch
 
 
 def test_payloads_are_drawn_per_episode_and_the_residual_driver_keeps_the_configured_car() -> None:
-    from hmv_gym.rl.residual import Residual
+    from hmv_gym.policies.residual import Residual
 
     env = HMVariatorSB3VecEnv(16, "wltc_low_3", residual=Residual(0.3, 0.5), payload_kg=[0.0, 400.0])
     env.seed(1)
@@ -390,7 +390,7 @@ def test_the_oil_cost_charges_the_training_reward_above_its_temperature_only() -
 def test_the_shortfall_cost_adds_up_to_the_price_of_the_final_shortfall() -> None:
     """Charged as the shortfall changes, an episode pays its price times the distance it ends behind the trace."""
     from hmv_gym import cycles
-    from hmv_gym.evaluation import passive_drives
+    from hmv_gym.protocol.evaluation import passive_drives
     from hmv_gym.rl.train import shortfall_prices
 
     trip = cycles.micro_trips(cycles.load("udds"))[1]
@@ -399,7 +399,7 @@ def test_the_shortfall_cost_adds_up_to_the_price_of_the_final_shortfall() -> Non
     assert price[0] == pytest.approx(passive[0]["fuel_g"] / (1e3 * passive[0]["distance_km"]))
     plain = HMVariatorSB3VecEnv(1, trip)
     costly = HMVariatorSB3VecEnv(1, trip, shortfall_price_g_per_m=[0.5])
-    from hmv_gym.baselines import PassiveDriver
+    from hmv_gym.policies.passive import PassiveDriver
 
     driver = PassiveDriver.for_env(plain)
     obs = plain.reset()
@@ -513,7 +513,7 @@ def test_checkpoint_selection_keeps_the_least_worst_change_and_the_final_model(s
 
     import yaml
 
-    from hmv_gym.rl.policy import PPOPolicy
+    from hmv_gym.policies.ppo import PPOPolicy
     from hmv_gym.rl.select import FINAL, select_checkpoint
 
     run = tmp_path / "run"
@@ -559,7 +559,7 @@ def test_the_default_validation_cycles_are_ones_the_passive_baseline_drives_vali
 
 
 def test_the_policy_calls_the_modules_predict_calls_and_gets_the_same_actions(smoke_run: Path) -> None:
-    from hmv_gym.rl.policy import PPOPolicy
+    from hmv_gym.policies.ppo import PPOPolicy
 
     policy = PPOPolicy(smoke_run)
     rng = np.random.default_rng(5)
@@ -574,8 +574,8 @@ def test_make_up_drives_the_residual_back_to_the_trace_distance_after_the_agent_
 
     from hmv_gym.envs import spec
     from hmv_gym.envs.batch import DriveBatch
-    from hmv_gym.evaluation import run_episode
-    from hmv_gym.rl.residual import Residual
+    from hmv_gym.policies.residual import Residual
+    from hmv_gym.protocol.evaluation import run_episode
 
     # the bookkeeping: (ref - speed) dt a step, per env; reset(mask) forgets it; a standing trace is not raised
     obs = np.zeros((2, spec.OBS_DIM), dtype=np.float32)
@@ -622,7 +622,7 @@ def test_make_up_drives_the_residual_back_to_the_trace_distance_after_the_agent_
 def test_the_crawl_guard_keeps_the_passive_throttle_behind_a_slow_trace() -> None:
     from hmv_gym.envs import spec
     from hmv_gym.envs.batch import DriveBatch
-    from hmv_gym.rl.residual import Residual
+    from hmv_gym.policies.residual import Residual
 
     w_max = DriveBatch(1).params.engine.max_speed_rad_s
     obs = np.zeros((4, spec.OBS_DIM), dtype=np.float32)
@@ -649,7 +649,7 @@ def test_the_crawl_guard_keeps_the_passive_throttle_behind_a_slow_trace() -> Non
 def test_evaluation_yaml_adds_residual_guards_to_a_trained_run_and_rejects_what_it_cannot(tmp_path: Path) -> None:
     import shutil
 
-    from hmv_gym.rl.policy import PPOPolicy
+    from hmv_gym.policies.ppo import PPOPolicy
 
     run = tmp_path / "run"
     shutil.copytree(Path(__file__).resolve().parents[2] / "agents/pretrained/ppo_hmvariator_seed0", run)

@@ -1,7 +1,7 @@
 # An experiment of docs/agents.md ("What was tried"); the default is configs/ppo/hmvariator.yaml.
 # Train: python agents/train_ppo.py --config configs/ppo/experiments/departure_cost.yaml --run runs/departure_cost --seed 0
 # Then:  hmv-gym evaluate --agent runs/departure_cost
-# The default config with a training cost on departures from the passive driver (hmv_gym.rl.residual):
+# The default config with a training cost on departures from the passive driver (hmv_gym.policies.residual):
 # 0.05 g of fuel per second per unit of departure at the residual's full scale, so that a habit that
 # saves nothing (throttle jitter, valve 17 a little open at cruise) costs something in training.
 HMVariator-v0:
@@ -46,10 +46,10 @@ HMVariator-v0:
   # test cycle takes part in model selection.
   eval_freq: 1.0e6
   checkpoint_freq: 1.0e6
-  # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
+  # The agent's action corrects the passive driver's (hmv_gym.policies.residual); null for direct control.
   # Up to +-0.3 on the throttle and +-0.5 on valve 17 (the full range, 1.0 / 1.0, was worse: the
   # experiment full_residual.yaml in docs/agents.md).
-  # Its two guards (hmv_gym.rl.residual): valve 17 fully open below 600 rpm (the 0.2.0 agents without
+  # Its two guards (hmv_gym.policies.residual): valve 17 fully open below 600 rpm (the 0.2.0 agents without
   # it stalled in steep generated launches, shutting the valve too early), and full throttle when
   # 2 km/h behind the trace (what the gate excuses; without it one seed of three was invalid on US06).
   residual:

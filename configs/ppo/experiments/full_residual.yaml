@@ -45,7 +45,7 @@ HMVariator-v0:
   # test cycle takes part in model selection.
   eval_freq: 1.0e6
   checkpoint_freq: 1.0e6
-  # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
+  # The agent's action corrects the passive driver's (hmv_gym.policies.residual); null for direct control.
   # The full range on both (a = 0 is the passive driver, a = +-1 reaches any throttle and valve
   # opening): the oracle pulses at high load and glides with valve 17 open, which a narrow residual
   # (0.3 / 0.5, the 0.1.0 agents) cannot reach.

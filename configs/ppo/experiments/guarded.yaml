@@ -44,10 +44,10 @@ HMVariator-v0:
   # test cycle takes part in model selection.
   eval_freq: 1.0e6
   checkpoint_freq: 1.0e6
-  # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
+  # The agent's action corrects the passive driver's (hmv_gym.policies.residual); null for direct control.
   # Up to +-0.3 on the throttle and +-0.5 on valve 17 (the full range, 1.0 / 1.0, was worse: the
   # experiment full_residual.yaml in docs/agents.md).
-  # Its two guards (hmv_gym.rl.residual): valve 17 fully open below 600 rpm (the 0.2.0 agents without
+  # Its two guards (hmv_gym.policies.residual): valve 17 fully open below 600 rpm (the 0.2.0 agents without
   # it stalled in steep generated launches, shutting the valve too early), and full throttle when
   # 2 km/h behind the trace (what the gate excuses; without it one seed of three was invalid on US06).
   residual:

@@ -2,7 +2,7 @@
 # Train: python agents/train_ppo.py --config configs/ppo/experiments/mid_lug.yaml --run runs/mid_lug --seed 0
 # Then:  hmv-gym evaluate --agent runs/mid_lug
 # experiments/oil_cost.yaml (the default then) with a throttle residual of +-0.5, between its 0.3 and wide_throttle's 0.7, and the lug guard
-# (hmv_gym.rl.residual): below 1000 rpm valve 17 is at least as open as the passive driver opens it, so
+# (hmv_gym.policies.residual): below 1000 rpm valve 17 is at least as open as the passive driver opens it, so
 # that the agent cannot lug the engine in a launch (a wide_throttle agent stalled so on WLTC 3a).
 HMVariator-v0:
   policy: MlpPolicy
@@ -46,10 +46,10 @@ HMVariator-v0:
   # cycles, so no test cycle takes part in model selection.
   eval_freq: 1.0e6
   checkpoint_freq: 1.0e6
-  # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
+  # The agent's action corrects the passive driver's (hmv_gym.policies.residual); null for direct control.
   # Up to +-0.3 on the throttle and +-0.5 on valve 17 (the full range, 1.0 / 1.0, was worse: the
   # experiment full_residual.yaml in docs/agents.md).
-  # Its guards (hmv_gym.rl.residual): valve 17 fully open below 700 rpm (agents without it stalled in
+  # Its guards (hmv_gym.policies.residual): valve 17 fully open below 700 rpm (agents without it stalled in
   # steep generated launches, shutting the valve too early), full throttle when 2 km/h behind the trace
   # (what the gate excuses; without it one seed of three was invalid on US06), and the passive controls
   # while the car and the trace stand still (agents without it raced the idling engine at every stop,

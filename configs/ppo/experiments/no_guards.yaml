@@ -44,7 +44,7 @@ HMVariator-v0:
   # test cycle takes part in model selection.
   eval_freq: 1.0e6
   checkpoint_freq: 1.0e6
-  # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
+  # The agent's action corrects the passive driver's (hmv_gym.policies.residual); null for direct control.
   # Up to +-0.3 on the throttle and +-0.5 on valve 17 (the full range, 1.0 / 1.0, was worse: the
   # experiment full_residual.yaml in docs/agents.md).
   residual:

@@ -54,12 +54,12 @@ HMVariator-v0:
   # cycles, so no test cycle takes part in model selection.
   eval_freq: 1.0e6
   checkpoint_freq: 1.0e6
-  # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
+  # The agent's action corrects the passive driver's (hmv_gym.policies.residual); null for direct control.
   # Up to +-0.7 on the throttle and +-0.5 on valve 17 (the full range, 1.0 / 1.0, was worse: the experiment
   # full_residual.yaml in docs/agents.md; +-0.3 on the throttle, experiments/oil_cost.yaml, cannot reach the
   # oracle's pulses and glides on HWFET; +-0.7 without the held-carrier guard, experiments/wide_lug.yaml,
   # stalled one seed).
-  # Its guards (hmv_gym.rl.residual): valve 17 no more shut than the passive driver's below 1000 rpm of the
+  # Its guards (hmv_gym.policies.residual): valve 17 no more shut than the passive driver's below 1000 rpm of the
   # engine or of the held carrier, K w8 (a wider throttle residual stalled in launches without the first, and
   # shut the valve over creeping wheels with the engine at 1970 rpm without the second), fully open below
   # 700 rpm (agents without it stalled in steep generated launches, shutting the valve too early), full throttle

@@ -35,7 +35,7 @@ HMVariator-v0:
   # test cycle takes part in model selection.
   eval_freq: 1.0e6
   checkpoint_freq: 1.0e6
-  # The agent's action corrects the passive driver's (hmv_gym.rl.residual); null for direct control.
+  # The agent's action corrects the passive driver's (hmv_gym.policies.residual); null for direct control.
   residual:
     throttle_scale: 0.3
     valve_scale: 0.5

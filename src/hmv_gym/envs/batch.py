@@ -26,7 +26,6 @@ from hmv_gym.envs.kernel import (
     BatchState,
     VectorIO,
     cycle_table,
-    drive_kernel,
     episode_kernel,
     episode_step_kernel,
     episode_step_kernel_parallel,
@@ -74,7 +73,7 @@ class DriveBatch:
 
     By default there is one design (``config``) and env ``i`` drives ``cycles[i % len(cycles)]``;
     :meth:`set_cycles` and :meth:`set_designs` take any assignment, so one batch can drive a set of
-    (design, cycle) pairs in one compiled call (:func:`hmv_gym.evaluation.passive_drives`).
+    (design, cycle) pairs in one compiled call (:func:`hmv_gym.protocol.evaluation.passive_drives`).
     """
 
     def __init__(
@@ -280,31 +279,17 @@ class DriveBatch:
             self._step_all = self._kernel.compile(tuple(numba.typeof(a) for a in self._step_all_args))
         self._step_all(*self._step_all_args)
 
-    def drive_passive(self, driver: Any = None, mask: np.ndarray | None = None) -> None:
-        """Reset the envs in ``mask`` (all by default) and drive each whole episode with the passive driver.
+    def drive_whole(self, kernel: Any, args: tuple[Any, ...] = (), mask: np.ndarray | None = None) -> None:
+        """Reset the envs in ``mask`` (all by default) and drive each whole episode in one compiled call.
 
-        One compiled call; the episodes are those that stepping with
-        :class:`~hmv_gym.baselines.PassiveDriver` ``driver`` gives. ``driver``: one driver, or one per
-        design; by default each design's driver matched to it.
+        ``kernel(mask, state, setup, *args)`` is a policy's whole-drive loop over the batch's records
+        (:class:`~hmv_gym.envs.kernel.BatchState`, :class:`~hmv_gym.envs.kernel.BatchParams`), which
+        steps each env with :func:`~hmv_gym.envs.kernel.episode_env_step` to the end of its episode;
+        :func:`hmv_gym.policies.passive.drive` is the passive driver's.
         """
-        from hmv_gym.baselines import PassiveDriver
-
-        if driver is None:
-            drivers = [PassiveDriver(params=d, dt=self.dt, engine_map=m)
-                       for d, m in zip(self.pt.designs, self.pt.engine_maps, strict=True)]  # fmt: skip
-        else:
-            drivers = list(driver) if isinstance(driver, Sequence) else [driver]
-        if len(drivers) != len(self.pt.designs):
-            raise ValueError(
-                f"drive_passive: {len(drivers)} driver(s), expected one per design ({len(self.pt.designs)})"
-            )
-        for d in drivers:
-            if d.dt != self.dt:
-                raise ValueError(f"drive_passive: driver.dt = {d.dt!r}, expected the batch's dt = {self.dt!r}")
         mask = np.ones(self.n_envs, dtype=np.bool_) if mask is None else np.asarray(mask, dtype=np.bool_)
         self.reset(mask)
-        records = np.concatenate([d.kernel() for d in drivers])
-        drive_kernel(mask, self.state, self.setup, records)
+        kernel(mask, self.state, self.setup, *args)
 
     def overall_ratio(self) -> np.ndarray:
         """Every env's engine speed per wheel speed now: the held ratio K i_fd, or the gear's or belt's."""

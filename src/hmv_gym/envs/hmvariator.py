@@ -138,7 +138,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
     ## Version History
 
     The id stays `HMVariator-v0` (the id users call); a change of the rules
-    is listed here and changes the results hash (`hmv_gym.versioning`) that
+    is listed here and changes the results hash (`hmv_gym.protocol.versioning`) that
     every PPO run folder and leaderboard row carries, so results under other
     rules are never ranked together.
 
@@ -244,14 +244,13 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
                 self.render()
         return self._obs_row.copy(), values[REWARD_AT], terminated, False, info
 
-    def drive_passive(self, driver: Any = None) -> dict[str, Any]:
-        """Reset and drive the whole episode with the passive driver in one compiled call; returns its summary.
+    def drive_whole(self, kernel: Any, args: tuple[Any, ...] = ()) -> dict[str, Any]:
+        """Reset and drive the whole episode in one compiled call (:meth:`DriveBatch.drive_whole`); its summary.
 
-        The episode is the one ``reset()`` and stepping with ``driver`` (a
-        :class:`~hmv_gym.baselines.PassiveDriver`, by default one matched to this env) would give;
-        afterwards the env needs a ``reset()`` like after any last step.
+        Afterwards the env needs a ``reset()`` like after any last step; :func:`hmv_gym.policies.passive.drive`
+        drives it with the passive driver.
         """
-        self.batch.drive_passive(driver)
+        self.batch.drive_whole(kernel, args)
         self._needs_reset = True
         self._clipped = 0
         self._history.clear()

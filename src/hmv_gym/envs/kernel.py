@@ -27,7 +27,6 @@ import numba
 import numpy as np
 from numba import literal_unroll
 
-from hmv_gym.envs.driver import passive_action
 from hmv_gym.envs.info import gather
 from hmv_gym.envs.spec import (
     GRADE_SCALE,
@@ -84,7 +83,6 @@ SUMMARY_FIELDS = ("t_s", "fuel_kg", "distance_m", "outside_s", "outside_counted_
                   "stalled", "overheated", "steps", "shifts", *J2951_TOTALS)  # fmt: skip
 """The episode record's fields an episode summary reads, in the order :func:`summary_values` copies them (and
 :meth:`~hmv_gym.envs.batch.DriveBatch.summary` unpacks them): eleven scalars, then the J2951 totals."""
-_CVT = 2  # the drivetrain code of the CVT, whose accelerator demands a power
 
 EpisodeKernel = base.kernel_type(
     EpisodeParams,
@@ -132,15 +130,15 @@ class BatchState(NamedTuple):
 class BatchParams(NamedTuple):
     """What the batch's episodes are driven with: the one parameter record every compiled episode function takes.
 
-    ``designs``: the physics parameter records, one per design; ``table``, ``index``: the cycle table
-    (:func:`cycle_table`); ``rules``: the episode rules and the car they act on, one
-    :func:`episode_kernel` record per design. Env ``i`` reads ``designs[rows[i].design]`` and
-    ``rules[rows[i].design]``.
+    ``designs``: the physics parameter records, one per design; ``table``, ``cycle_rows``: the cycle
+    table and each cycle's first row and row count (:func:`cycle_table`'s ``table`` and ``index``);
+    ``rules``: the episode rules and the car they act on, one :func:`episode_kernel` record per design.
+    Env ``i`` reads ``designs[rows[i].design]`` and ``rules[rows[i].design]``.
     """
 
     designs: np.ndarray
     table: np.ndarray
-    index: np.ndarray
+    cycle_rows: np.ndarray
     rules: np.ndarray
 
 
@@ -175,7 +173,7 @@ def borrow_state(st: BatchState) -> BatchState:
 @jit_inline
 def borrow_params(pr: BatchParams) -> BatchParams:
     """``pr`` with every array :func:`~hmv_gym.physics.numerics.borrowed` (for the loops over the envs)."""
-    return BatchParams(borrowed(pr.designs), borrowed(pr.table), borrowed(pr.index), borrowed(pr.rules))
+    return BatchParams(borrowed(pr.designs), borrowed(pr.table), borrowed(pr.cycle_rows), borrowed(pr.rules))
 
 
 @jit_inline
@@ -432,8 +430,8 @@ def restart_env(i: int, c: int, d: int, st: BatchState, pr: BatchParams) -> None
     st.raw[i, :] = 0  # every field zero, as np.zeros makes them
     st.episodes[i].cycle = c
     st.rows[i].design = d
-    reset_row(st.rows[i], pr.table[pr.index[c, 0], 1], pr.designs[d])
-    start_env(st.episodes[i], st.rows[i], pr.table, pr.index, pr.rules[d], st.obs, i)
+    reset_row(st.rows[i], pr.table[pr.cycle_rows[c, 0], 1], pr.designs[d])
+    start_env(st.episodes[i], st.rows[i], pr.table, pr.cycle_rows, pr.rules[d], st.obs, i)
 
 
 @jit
@@ -445,7 +443,7 @@ def restart_kernel(
     Returns -1, or the first env in ``mask`` whose cycle or design index is out of range, and then
     changes nothing (:func:`restart_refused`); each env by :func:`restart_env`.
     """
-    bad = restart_refused(mask, env_cycle, env_design, pr.index, pr.designs)
+    bad = restart_refused(mask, env_cycle, env_design, pr.cycle_rows, pr.designs)
     if bad >= 0:
         return bad
     for i in range(mask.shape[0]):
@@ -517,7 +515,7 @@ def _step_env_i(i: int, controls: np.ndarray, info: np.ndarray, st: BatchState, 
     """
     rows, episodes = st.rows, st.episodes
     d = rows[i].design
-    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], pr.designs[d], pr.table, pr.index,
+    episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], pr.designs[d], pr.table, pr.cycle_rows,
                      pr.rules[d], st.obs, i)  # fmt: skip
     if info.shape[0] > 0:
         gather(rows[i], episodes[i], pr.rules[d].r_over_i, info[i])
@@ -568,7 +566,7 @@ def vector_refused(io: VectorIO, pr: BatchParams) -> int:
     bad = first_non_finite(io.actions)
     if bad >= 0:
         return bad
-    bad = restart_refused(io.resetting, io.env_cycle, io.env_design, pr.index, pr.designs)
+    bad = restart_refused(io.resetting, io.env_cycle, io.env_design, pr.cycle_rows, pr.designs)
     return -1 if bad < 0 else 2 * n + bad
 
 
@@ -595,7 +593,7 @@ def _vector_env_i(i: int, io: VectorIO, st: BatchState, pr: BatchParams) -> None
     else:
         io.clipped[i] += c0 + c1
         d = rows[i].design
-        episode_env_step(rows[i], ep, thr, valve, pr.designs[d], pr.table, pr.index, pr.rules[d], st.obs, i)
+        episode_env_step(rows[i], ep, thr, valve, pr.designs[d], pr.table, pr.cycle_rows, pr.rules[d], st.obs, i)
         out[_REWARD, i] = ep.reward
         out[_FUEL_G, i] = rows[i].book.fuel_kg * 1.0e3
         out[_RESIDUAL, i] = rows[i].book.residual_j
@@ -634,38 +632,3 @@ def vector_step_kernel_parallel(io: VectorIO, st: BatchState, pr: BatchParams) -
     for i in numba.prange(io.actions.shape[0]):
         _vector_env_i(i, borrow_io(io), borrow_state(st), borrow_params(pr))
     return -1
-
-
-@jit
-def _drive_env_i(i: int, st: BatchState, pr: BatchParams, driver: np.ndarray) -> None:
-    """Drive env ``i`` to the end of its episode with the passive driver."""
-    rows, obs = st.rows, st.obs
-    ep = st.episodes[i]
-    d = rows[i].design
-    drv = driver[d]
-    p = pr.designs[d]
-    k = pr.rules[d]
-    ep.driver_integral = 0.0
-    s = rows[i].state
-    curves = p.engine_map.curves[:, : p.engine_map.n_curve]
-    while not ep.done:
-        ratio = drv.overall_ratio if p.drivetrain == 0 else s.ratio * p.vehicle.final_drive_ratio
-        pedal_w = p.cvt.max_power_w if p.drivetrain == _CVT else 0.0
-        a0, a1, ep.driver_integral = passive_action(obs[i], ep.driver_integral, drv, curves, ratio, pedal_w)
-        throttle, _ = action_to_control(a0)
-        valve, _ = action_to_control(a1)
-        episode_env_step(rows[i], ep, throttle, valve, p, pr.table, pr.index, k, obs, i)
-
-
-@jit_parallel
-def drive_kernel(mask: np.ndarray, st: BatchState, pr: BatchParams, driver: np.ndarray) -> None:
-    """Drive the envs in ``mask`` to the end of their episodes with the passive driver, all in one call.
-
-    ``driver`` is the driver's record (:meth:`~hmv_gym.baselines.PassiveDriver.kernel`): exactly
-    the actions :class:`~hmv_gym.baselines.PassiveDriver` gives, through the same float32 action
-    and the same mapping onto [0, 1], so the episode is the one stepping the env would give.
-    The envs are spread over the cores.
-    """
-    for i in numba.prange(mask.shape[0]):
-        if mask[i]:
-            _drive_env_i(i, borrow_state(st), borrow_params(pr), borrowed(driver))

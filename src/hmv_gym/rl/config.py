@@ -84,7 +84,7 @@ class PPOConfig:
         if unknown:
             raise ValueError(f"ppo config: normalize has unknown key(s) {sorted(unknown)}")
         if self.residual is not None:
-            from hmv_gym.rl.residual import Residual, check_residual_keys
+            from hmv_gym.policies.residual import Residual, check_residual_keys
 
             check_residual_keys(self.residual, "ppo config")
             Residual(**self.residual)  # validates the scales and guards here, not deep inside a run
@@ -111,7 +111,7 @@ class PPOConfig:
                     or step < 0 or not isinstance(cyc, list) or not all(isinstance(c, str) for c in cyc)):  # fmt: skip
                 raise ValueError(
                     f"ppo config: selection = {self.selection!r}; expected {{from_step: steps >= 0, cycles: [names]}} "
-                    "(cycles empty or left out: hmv_gym.rl.select.VALIDATION_CYCLES)"
+                    "(cycles empty or left out: hmv_gym.protocol.cycle_sets.VALIDATION_CYCLES)"
                 )
         f = self.shortfall_price_factor
         if isinstance(f, bool) or not isinstance(f, (int, float)) or not 0.0 < f <= 20.0:

@@ -26,28 +26,12 @@ from typing import Any
 import gymnasium as gym
 import yaml
 
-from hmv_gym.baselines import PassiveDriver
-from hmv_gym.evaluation import run_episode
 from hmv_gym.fileio import write_atomic
-from hmv_gym.leaderboard import feasible
-from hmv_gym.rl.policy import PPOPolicy
-
-VALIDATION_CYCLES = (
-    *(f"markov_{n}" for n in range(500, 505)), "markov_507/2", "markov_508/2", "markov_509*0.3", "markov_510*0.3",
-)  # fmt: skip
-"""Generated cycles (the evaluation's chain, other seeds) that neither training nor the protocol uses; two
-driven twice as fast (every acceleration doubled, as training's ``time_scales``), so that a checkpoint that
-stalls or falls behind in hard launches, as US06 has them, is not chosen; and, since 0.3.0, two in slow
-traffic (every speed times 0.3, up to 39 km/h, as training's ``speed_scales`` in items 15 and 16 of
-docs/agents.md), so that the choice weighs what crawling costs too: no validation cycle crawled before,
-and the agents retrained under 0.3.0 were dearer than passive in the crawling traffic jam of
-``scripts/unseen_trips.py`` (every checkpoint of every seed trained since is dearer than passive on these two,
-by 1.4-4.2 %: the least dear is chosen; item 20).
-
-The doubled two are the first after ``markov_504`` on which the passive baseline is valid. The 0.2.0 agents
-were chosen on ``markov_505/2`` and ``markov_506/2``, where the passive car's oil passes its limit (120 C)
-and the drive ends early: the passive fuel there was of a shorter drive than the agents', and one seed's
-checkpoints, all over the limit there too, were all "invalid", so the gate screened none of them."""
+from hmv_gym.policies.passive import PassiveDriver
+from hmv_gym.policies.ppo import PPOPolicy
+from hmv_gym.protocol.cycle_sets import VALIDATION_CYCLES
+from hmv_gym.protocol.evaluation import run_episode
+from hmv_gym.protocol.gate import feasible
 
 FINAL = "final"
 

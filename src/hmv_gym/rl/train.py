@@ -16,7 +16,6 @@ A run folder holds everything a run is and did:
 from __future__ import annotations
 
 import os
-import subprocess
 import sys
 import time
 from collections.abc import Sequence
@@ -30,28 +29,11 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from hmv_gym import cycles as cycles_mod
 from hmv_gym.fileio import write_atomic
+from hmv_gym.policies.residual import Residual
+from hmv_gym.protocol.cycle_sets import VALIDATION_CYCLES
+from hmv_gym.protocol.versioning import git_commit, stamp
 from hmv_gym.rl.config import PPOConfig, lr_schedule
-from hmv_gym.rl.residual import Residual
 from hmv_gym.rl.vecenv import HMVariatorSB3VecEnv
-from hmv_gym.versioning import stamp
-
-
-def git_commit() -> str:
-    """The commit of the source checkout hmv_gym runs from (``+dirty`` if changed), or ``unknown``.
-
-    An installed (non-editable) package has no checkout: ``unknown``; the package version and the
-    reproducibility hash (``hmv_gym.versioning``) still identify what produced a run.
-    """
-    here = Path(__file__).resolve().parent
-    try:
-        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10)
-        if head.returncode != 0:
-            return "unknown"
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here, capture_output=True,
-                               text=True, timeout=10).stdout.strip()  # fmt: skip
-        return head.stdout.strip() + ("+dirty" if dirty else "")
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
 
 
 class TimedVecEnv(HMVariatorSB3VecEnv):
@@ -91,7 +73,7 @@ def shortfall_prices(cycles: list[Any], env_kwargs: dict[str, Any], factor: floa
 
     ``factor`` (``shortfall_price_factor``) times the passive car's fuel per metre on the cycle.
     """
-    from hmv_gym.evaluation import passive_drives
+    from hmv_gym.protocol.evaluation import passive_drives
 
     drives = passive_drives([(env_kwargs.get("config"), c) for c in cycles], dt=env_kwargs.get("dt", 0.1),
                             episode=env_kwargs.get("episode_params"))  # fmt: skip
@@ -287,11 +269,11 @@ def train(
     record["env_share_of_wall_time"] = record["env_time_s"] / max(record["wall_time_s"], 1e-9)
     _write_run(run, record)
     if cfg.selection is not None:
-        from hmv_gym.rl.select import VALIDATION_CYCLES, select_checkpoint
+        from hmv_gym.rl.select import select_checkpoint
 
         cycles = cfg.selection.get("cycles") or list(VALIDATION_CYCLES)
         select_checkpoint(run, cycles, int(cfg.selection.get("from_step", 0)))
     return run
 
 
-__all__ = ["train", "save_checkpoint", "save_model", "last_checkpoint", "git_commit", "np"]
+__all__ = ["train", "save_checkpoint", "save_model", "last_checkpoint", "np"]

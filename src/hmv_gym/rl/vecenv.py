@@ -25,7 +25,7 @@ charges for ending a trip short of the trace inside the band, and nothing for la
 Inside the band a car can end every micro-trip short, and where fuel is paid per second (crawling, valve 17
 slipping) that shortfall only raises the fuel per km (docs/agents.md, item 20).
 
-With a :class:`~hmv_gym.rl.residual.Residual`, the agent's action is a
+With a :class:`~hmv_gym.policies.residual.Residual`, the agent's action is a
 correction added to the passive driver's (see that module); its ``departure_cost_g_per_s``, if
 any, is charged to the rewards this adapter returns for training (the batch's own rewards, what the
 env gives, are unchanged).
@@ -45,7 +45,7 @@ from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
 from hmv_gym.envs.spec import EpisodeParams
 from hmv_gym.physics.numerics import jit
 from hmv_gym.physics.params import load_params
-from hmv_gym.rl.residual import Residual
+from hmv_gym.policies.residual import Residual
 from hmv_gym.units import ZERO_CELSIUS_K
 
 PAYLOAD_STEPS = 9

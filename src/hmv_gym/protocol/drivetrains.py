@@ -13,11 +13,12 @@ from typing import Any
 
 import numpy as np
 
-from hmv_gym.baselines import PassiveDriver
 from hmv_gym.envs.batch import CycleLike, DriveBatch
 from hmv_gym.envs.spec import actions_to_controls
 from hmv_gym.physics.model import Powertrain
 from hmv_gym.physics.params import DRIVETRAINS, PowertrainParams, load_params
+from hmv_gym.policies import passive
+from hmv_gym.policies.passive import PassiveDriver
 from hmv_gym.units import fuel_l_per_100km
 
 TRACE_FIELDS = ("time_s", "speed_mps", "ref_speed_mps", "throttle", "engine_speed_rad_s", "engine_torque_nm",
@@ -38,7 +39,7 @@ def drive(params: PowertrainParams, cycles: CycleLike | list[CycleLike], dt: flo
     """Passive drives of every cycle in one compiled call; the episode summaries, in order."""
     items = cycles if isinstance(cycles, list) else [cycles]
     batch = DriveBatch(len(items), items, dt=dt, config=params)
-    batch.drive_passive()
+    passive.drive(batch)
     return [batch.summary(i) for i in range(batch.n_envs)]
 
 

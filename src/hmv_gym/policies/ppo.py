@@ -21,7 +21,7 @@ import numpy as np
 import yaml
 
 from hmv_gym.envs import spec
-from hmv_gym.rl.residual import Residual, check_residual_keys
+from hmv_gym.policies.residual import Residual, check_residual_keys
 
 
 class PPOPolicy:

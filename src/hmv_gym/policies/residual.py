@@ -87,11 +87,10 @@ from typing import Any
 
 import numpy as np
 
-from hmv_gym.baselines import PassiveDriver
 from hmv_gym.envs import spec
-from hmv_gym.envs.driver import passive_action
 from hmv_gym.envs.spec import SPEED_SCALE_M_S, Obs, action_to_control
 from hmv_gym.physics.numerics import jit
+from hmv_gym.policies.passive import PassiveDriver, passive_action
 from hmv_gym.units import KMH_TO_M_S, RAD_S_TO_RPM
 
 REST_M_S = 0.1
@@ -119,7 +118,7 @@ def _combine(
     ``obs``: the observations (n, OBS_DIM), float64; ``driver_obs``: what the passive driver sees, float32
     (the same observations, or with ``make_up_kmh`` the trace raised); ``agent``: the agent's actions (n, 2),
     clipped to the box; ``integral``: the passive driver's integral term per env, updated; ``driver`` and
-    ``curves``: the driver's record and the engine's curves (:class:`~hmv_gym.baselines.PassiveDriver`);
+    ``curves``: the driver's record and the engine's curves (:class:`~hmv_gym.policies.passive.PassiveDriver`);
     ``guards``: the scales and guards, one :data:`GUARDS_DTYPE` record. Its ``guard_rpm`` = ``lug_rpm`` =
     ``lug_held_rpm`` = -inf and ``catch_up_m_s`` = +inf switch the guards off; ``held_braking``: the
     held-carrier guard only while the car is faster than the trace ``dt`` ahead; ``crawl_m_s`` = -inf

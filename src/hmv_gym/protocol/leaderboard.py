@@ -42,16 +42,13 @@ import numpy as np
 
 import hmv_gym  # noqa: F401  (registers the env)
 from hmv_gym import __version__
-from hmv_gym.evaluation import run_episode
 from hmv_gym.fileio import json_default, write_atomic
-from hmv_gym.synthetic import EVAL_CYCLES
-from hmv_gym.versioning import stamp
+from hmv_gym.protocol.cycle_sets import EVAL_CYCLES, PROTOCOL_CYCLES, STANDARD_CYCLES, TRAIN_CYCLES  # noqa: F401
+from hmv_gym.protocol.evaluation import policy_by_name, run_episode
+from hmv_gym.protocol.gate import FEASIBILITY_LIMIT, feasible
+from hmv_gym.protocol.versioning import git_commit, stamp
 
-STANDARD_CYCLES = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a")
-PROTOCOL_CYCLES = (*STANDARD_CYCLES, *EVAL_CYCLES)
-TRAIN_CYCLES = ("wltc_3b", "udds")
 RANDOM_SEEDS = (0, 1, 2)
-FEASIBILITY_LIMIT = 0.01
 REFERENCE = "passive"
 PROTOCOL = {
     "dt_s": 0.1,
@@ -65,7 +62,7 @@ PPO_RUNS = tuple(f"agents/pretrained/ppo_hmvariator_seed{s}" for s in (0, 1, 2))
 the crawl guard its ``evaluation.yaml`` adds (docs/agents.md, items 21 and 24): the ``ppo`` row."""
 PPO_AGENT = PPO_RUNS[1]
 """The committed ``ppo`` agent (``hmv-gym evaluate --agent ppo``): of the three seeds, the one with the least worst
-fuel change against passive on the validation cycles (``hmv_gym.rl.select.VALIDATION_CYCLES``, which neither
+fuel change against passive on the validation cycles (``hmv_gym.protocol.cycle_sets.VALIDATION_CYCLES``, which neither
 training nor the protocol uses) among those valid on all of them: seed 1, -0.49 % (seed 0 -0.17 %, seed 2
 -0.37 %; every seed's worst is the slow-traffic cycle ``markov_509*0.3``); no protocol cycle took part in the
 choice (docs/agents.md, item 24)."""
@@ -107,12 +104,12 @@ class Agent:
             runs = [m.describe() for m in self.members()]
             return {"kind": f"{runs[0]['kind']}, one row over {len(runs)} training seeds", "runs": runs}
         if self.source == "passive":
-            return {"kind": "passive torque-balance baseline (hmv_gym.baselines.PassiveDriver)"}
+            return {"kind": "passive torque-balance baseline (hmv_gym.policies.passive.PassiveDriver)"}
         if self.source == "random":
-            return {"kind": "uniform random actions (hmv_gym.baselines.RandomPolicy)"}
+            return {"kind": "uniform random actions (hmv_gym.policies.passive.RandomPolicy)"}
         if callable(self.source):
             return {"kind": f"user callable {getattr(self.source, '__name__', repr(self.source))}"}
-        from hmv_gym.rl.policy import load_policy
+        from hmv_gym.policies.ppo import load_policy
 
         pol = load_policy(self._path())
         rec = pol.record
@@ -147,8 +144,6 @@ class Agent:
 
     def policy(self, env: Any, seed: int) -> tuple[Any, dict[str, Any]]:
         """The policy for ``env`` and the env arguments the agent needs."""
-        from hmv_gym.evaluation import policy_by_name
-
         if isinstance(self.source, tuple):
             raise ValueError(f"agent {self.name!r} is a row over training seeds; evaluate its members()")
         if callable(self.source):
@@ -181,20 +176,6 @@ def _episode(agent: Agent, cycle: str, seed: int) -> dict[str, Any]:
     summary = run_episode(env, policy, seed=seed).summary
     b = env.batch
     return {"agent": agent.name, "seed": seed, **stamp(b.episode_params, b.params, PROTOCOL), **summary}
-
-
-def feasible(summary: Mapping[str, Any]) -> tuple[bool, str]:
-    """The feasibility gate: (valid, reason if not)."""
-    if summary["stalled"]:
-        return False, "engine stalled"
-    if summary["overheated"]:
-        return False, "oil over its limit"
-    if not summary["completed"]:
-        return False, "cycle not completed"
-    limit = FEASIBILITY_LIMIT * summary["duration_s"]
-    if summary["time_outside_band_s"] > limit:
-        return False, f"{summary['time_outside_band_s']:.1f} s outside the band > {limit:.1f} s"
-    return True, ""
 
 
 def _stat(values: Sequence[float]) -> dict[str, float]:
@@ -245,8 +226,6 @@ def run_leaderboard(
 
     ``with_oracle``: add the oracle's non-causal reference and every row's share of its saving.
     """
-    from hmv_gym.rl.train import git_commit
-
     names = [a.name for a in agents]
     if REFERENCE not in names:
         raise ValueError(f"leaderboard: the agents must include {REFERENCE!r}, the reference; got {names}")
@@ -302,7 +281,7 @@ def run_leaderboard(
     if differ:
         raise ValueError(
             f"leaderboard: refusing to rank rows with results hashes {differ} against the reference's {ref_hash}: "
-            "they were evaluated under other episode rules, physics or protocol (hmv_gym.versioning)"
+            "they were evaluated under other episode rules, physics or protocol (hmv_gym.protocol.versioning)"
         )
 
     def cells(res: Mapping[str, Any]) -> list[tuple[str, dict[str, Any]]]:  # every cell, and each run's own

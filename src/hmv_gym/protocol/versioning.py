@@ -1,4 +1,4 @@
-"""What makes two results comparable: the package version and a hash of the rules and the physics.
+"""What makes two results comparable: the package version, a hash of the rules and the physics, the commit.
 
 A fuel figure depends on the episode rules (``EpisodeParams``: the band, the
 reward, the brake), the evaluation protocol (cycles, seeds, gate) and the
@@ -13,7 +13,9 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import subprocess
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 from hmv_gym import __version__
@@ -49,3 +51,21 @@ def active_params(params: Any) -> dict[str, Any]:
 def stamp(episode_params: Any, params: Any, protocol: Mapping[str, Any] | None = None) -> dict[str, str]:
     """``{"package_version", "results_hash"}`` for a run folder or a leaderboard row."""
     return {"package_version": __version__, "results_hash": results_hash(episode_params, params, protocol)}
+
+
+def git_commit() -> str:
+    """The commit of the source checkout hmv_gym runs from (``+dirty`` if changed), or ``unknown``.
+
+    An installed (non-editable) package has no checkout: ``unknown``; the package version and the
+    reproducibility hash (:func:`results_hash`) still identify what produced a run.
+    """
+    here = Path(__file__).resolve().parent
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10)
+        if head.returncode != 0:
+            return "unknown"
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here, capture_output=True,
+                               text=True, timeout=10).stdout.strip()  # fmt: skip
+        return head.stdout.strip() + ("+dirty" if dirty else "")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
