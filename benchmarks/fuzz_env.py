@@ -33,7 +33,7 @@ import hmv_gym  # noqa: F401
 from hmv_gym import cycles
 from hmv_gym.cli import replace_section
 from hmv_gym.envs import HMVariatorVectorEnv
-from hmv_gym.envs.spec import OBS_HIGH, OBS_LOW
+from hmv_gym.envs.contract import OBS_HIGH, OBS_LOW
 from hmv_gym.policies.passive import PassiveDriver
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -19,7 +19,7 @@ import gymnasium as gym
 import numpy as np
 
 import hmv_gym  # noqa: F401
-from hmv_gym.envs.kernel import cycle_table, trace_range
+from hmv_gym.envs.table import cycle_table, trace_range
 from hmv_gym.protocol.evaluation import policy_by_name, run_episode
 from hmv_gym.units import RAD_S_TO_RPM
 

@@ -20,7 +20,7 @@ import argparse
 import numpy as np
 
 from hmv_gym import cycles
-from hmv_gym.envs.kernel import EFFECTIVE_MASS_FACTOR
+from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR
 from hmv_gym.metrics import j2951
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.protocol.evaluation import passive_drives

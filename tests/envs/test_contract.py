@@ -1,4 +1,4 @@
-"""One env contract: spec.py against the env docstring, EpisodeParams and the defaults; the compiled paths."""
+"""One env contract: contract.py against the env docstring, EpisodeParams and the defaults; the compiled paths."""
 
 from __future__ import annotations
 
@@ -10,10 +10,11 @@ import pytest
 
 import hmv_gym  # noqa: F401
 from hmv_gym import cycles
-from hmv_gym.envs import spec
+from hmv_gym.envs import contract
 from hmv_gym.envs.batch import DriveBatch
+from hmv_gym.envs.contract import OBSERVATION, Obs
 from hmv_gym.envs.hmvariator import HMVariatorEnv
-from hmv_gym.envs.spec import OBSERVATION, EpisodeParams, Obs
+from hmv_gym.envs.rules import EpisodeParams
 from hmv_gym.metrics import J2951_TOTALS, j2951, j2951_ratings
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.policies import passive
@@ -47,7 +48,7 @@ def test_docstring_observation_table_is_the_spec() -> None:
             assert (unit, _num(low), _num(high)) == (spec_unit, spec_low, spec_high), (num, name)
     assert covered == list(range(len(OBSERVATION)))
     assert f"({len(OBSERVATION)},)" in DOC
-    previews = ", ".join(f"+{p:g}" for p in spec.PREVIEW_S)
+    previews = ", ".join(f"+{p:g}" for p in contract.PREVIEW_S)
     assert f"trace speed in {previews} s" in DOC
 
 
@@ -90,13 +91,13 @@ def test_obs_indices_follow_the_table() -> None:
 
 
 def test_action_mapping_counts_clipped_entries() -> None:
-    thr, valve, clipped = spec.actions_to_controls(np.array([[2.0, -1.0], [0.0, 0.5], [-3.0, 7.0]]))
+    thr, valve, clipped = contract.actions_to_controls(np.array([[2.0, -1.0], [0.0, 0.5], [-3.0, 7.0]]))
     np.testing.assert_array_equal(thr, [1.0, 0.5, 0.0])
     np.testing.assert_array_equal(valve, [0.0, 0.75, 1.0])
     np.testing.assert_array_equal(clipped, [1, 0, 2])
-    assert spec.parse_action(np.array([2.0, 0.0], dtype=np.float32)) == (1.0, 0.5, 1)
+    assert contract.parse_action(np.array([2.0, 0.0], dtype=np.float32)) == (1.0, 0.5, 1)
     for dtype in (np.float32, np.float64, np.int64, np.float16):  # the same controls from every numeric type
-        thr, valve, _ = spec.actions_to_controls(np.array([[1, 0], [-1, 0]], dtype=dtype))
+        thr, valve, _ = contract.actions_to_controls(np.array([[1, 0], [-1, 0]], dtype=dtype))
         np.testing.assert_array_equal(thr, [1.0, 0.0])
         np.testing.assert_array_equal(valve, [0.5, 0.5])
 
@@ -106,12 +107,12 @@ def test_action_mapping_refuses_non_finite_entries_and_writes_nothing() -> None:
         actions = np.array([[0.0, 0.5], [2.0, bad], [np.nan, 0.0]], dtype=np.float32)
         out = np.full((3, 3), 7.0)
         clipped = np.full(3, 7, dtype=np.int64)
-        assert spec.map_actions(actions, out[:, 0], out[:, 1], clipped) == 3  # flat index: row 1, column 1
+        assert contract.map_actions(actions, out[:, 0], out[:, 1], clipped) == 3  # flat index: row 1, column 1
         assert np.all(out == 7.0) and np.all(clipped == 7)
         with pytest.raises(ValueError, match=re.escape(f"adapter: actions{where} = {float(bad)}; expected finite")):
-            spec.actions_to_controls(actions, "adapter")
+            contract.actions_to_controls(actions, "adapter")
     with pytest.raises(ValueError, match=r"shape \(3,\) and dtype float64; expected finite numbers of shape \(n, 2\)"):
-        spec.actions_to_controls(np.zeros(3))
+        contract.actions_to_controls(np.zeros(3))
 
 
 def test_sb3_adapter_counts_clipped_actions_like_the_env() -> None:
@@ -196,7 +197,7 @@ def test_streaming_j2951_equals_the_offline_one_on_a_recorded_trace() -> None:
 
 def test_trace_lookups_from_a_hint_equal_the_searched_ones() -> None:
     """trace_near from any interval hint gives trace_at's value bit for bit, and its interval; the band window too."""
-    from hmv_gym.envs.kernel import cycle_table, trace_at, trace_near, trace_range
+    from hmv_gym.envs.table import cycle_table, trace_at, trace_near, trace_range
 
     rng = np.random.default_rng(3)
     uneven = np.concatenate([[0.0], np.cumsum(rng.uniform(0.05, 3.0, 200))])  # an irregular time column

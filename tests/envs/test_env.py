@@ -14,7 +14,7 @@ from gymnasium.utils.env_checker import check_env
 import hmv_gym  # noqa: F401
 from hmv_gym.envs import HMVariatorEnv, HMVariatorVectorEnv
 from hmv_gym.envs.info import INFO_WIDTH, SCALARS, info_from_values
-from hmv_gym.envs.spec import REWARD_PARTS
+from hmv_gym.envs.rules import REWARD_PARTS
 from hmv_gym.physics.energy import BOOK_NAMES
 from hmv_gym.policies.passive import PassiveDriver
 

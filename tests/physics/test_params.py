@@ -115,7 +115,7 @@ def test_compiled_kernels_are_cached_under_a_hash_of_every_source_file() -> None
 
 
 def test_results_hash_covers_the_sections_the_drivetrain_reads() -> None:
-    from hmv_gym.envs.spec import EpisodeParams
+    from hmv_gym.envs.rules import EpisodeParams
     from hmv_gym.protocol.versioning import results_hash
 
     ep = EpisodeParams()

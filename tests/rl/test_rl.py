@@ -210,17 +210,17 @@ def test_time_scales_add_compressed_copies_of_the_training_pieces() -> None:
 
 
 def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_when_behind() -> None:
-    from hmv_gym.envs import spec
+    from hmv_gym.envs import contract
     from hmv_gym.envs.batch import DriveBatch
     from hmv_gym.policies.residual import Residual
 
     batch = DriveBatch(3)
     w_max = batch.params.engine.max_speed_rad_s
-    obs = np.zeros((3, spec.OBS_DIM), dtype=np.float32)
-    obs[:, spec.Obs.speed] = 5.0 / spec.SPEED_SCALE_M_S
-    obs[:, spec.Obs.ref_speed_now] = np.array([5.0, 5.0, 6.0]) / spec.SPEED_SCALE_M_S  # env 2: 3.6 km/h behind
-    obs[:, spec.Obs.ref_speed_plus_1s] = obs[:, spec.Obs.ref_speed_now]
-    obs[:, spec.Obs.engine_speed] = np.array([1500.0, 550.0, 1500.0]) * np.pi / 30.0 / w_max  # env 1: lugged
+    obs = np.zeros((3, contract.OBS_DIM), dtype=np.float32)
+    obs[:, contract.Obs.speed] = 5.0 / contract.SPEED_SCALE_M_S
+    obs[:, contract.Obs.ref_speed_now] = np.array([5.0, 5.0, 6.0]) / contract.SPEED_SCALE_M_S  # env 2: 3.6 km/h behind
+    obs[:, contract.Obs.ref_speed_plus_1s] = obs[:, contract.Obs.ref_speed_now]
+    obs[:, contract.Obs.engine_speed] = np.array([1500.0, 550.0, 1500.0]) * np.pi / 30.0 / w_max  # env 1: lugged
     shut = np.array([[0.0, -1.0]] * 3)  # the agent shuts valve 17
     plain = Residual(0.3, 0.5).bind(batch)
     guarded = Residual(0.3, 0.5, stall_guard_rpm=600.0, catch_up_kmh=2.0).bind(batch)
@@ -230,9 +230,9 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
     assert v1[1] == 1.0 and v0[1] < 1.0 and v1[0] == v0[0] and v1[2] == v0[2]
     assert u1[2] == 1.0 and u0[2] < 1.0 and u1[0] == u0[0]
     # standing (the car and the trace at rest), hold_at_rest passes the passive controls
-    rest = np.zeros((2, spec.OBS_DIM), dtype=np.float32)
-    rest[:, spec.Obs.engine_speed] = 800.0 * np.pi / 30.0 / w_max
-    rest[1, spec.Obs.ref_speed_now] = 0.5 / spec.SPEED_SCALE_M_S  # env 1: the trace has started
+    rest = np.zeros((2, contract.OBS_DIM), dtype=np.float32)
+    rest[:, contract.Obs.engine_speed] = 800.0 * np.pi / 30.0 / w_max
+    rest[1, contract.Obs.ref_speed_now] = 0.5 / contract.SPEED_SCALE_M_S  # env 1: the trace has started
     push = np.array([[1.0, -1.0]] * 2)
     held = Residual(0.3, 0.5, hold_at_rest=True).bind(DriveBatch(2))
     free = Residual(0.3, 0.5).bind(DriveBatch(2))
@@ -245,12 +245,12 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
     assert uh[1] == uf[1] and vh[1] == vf[1]  # launching: the agent acts
     # at rest the residual's passive driver forgets the integral the agent's driving wound up, so the
     # controls hold_at_rest passes are the passive driver's own (fresh_integral_at_rest, the default)
-    behind = np.zeros((1, spec.OBS_DIM), dtype=np.float32)
-    behind[0, spec.Obs.speed] = 4.0 / spec.SPEED_SCALE_M_S
-    behind[0, spec.Obs.ref_speed_now] = behind[0, spec.Obs.ref_speed_plus_1s] = 5.0 / spec.SPEED_SCALE_M_S
-    behind[0, spec.Obs.engine_speed] = 1500.0 * np.pi / 30.0 / w_max
+    behind = np.zeros((1, contract.OBS_DIM), dtype=np.float32)
+    behind[0, contract.Obs.speed] = 4.0 / contract.SPEED_SCALE_M_S
+    behind[0, contract.Obs.ref_speed_now] = behind[0, contract.Obs.ref_speed_plus_1s] = 5.0 / contract.SPEED_SCALE_M_S
+    behind[0, contract.Obs.engine_speed] = 1500.0 * np.pi / 30.0 / w_max
     launch = rest[:1].copy()
-    launch[0, spec.Obs.ref_speed_plus_1s] = 0.3 / spec.SPEED_SCALE_M_S  # the trace starts within a second
+    launch[0, contract.Obs.ref_speed_plus_1s] = 0.3 / contract.SPEED_SCALE_M_S  # the trace starts within a second
     fresh = Residual(0.3, 0.5, hold_at_rest=True).bind(DriveBatch(1))
     wound = Residual(0.3, 0.5, hold_at_rest=True, fresh_integral_at_rest=False).bind(DriveBatch(1))
     clean = Residual(0.3, 0.5, hold_at_rest=True).bind(DriveBatch(1))
@@ -263,9 +263,9 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
     assert u_clean[0] > 0.0 and u_fresh[0] == u_clean[0]  # the passive driver's own pre-launch throttle
     assert u_wound[0] > u_clean[0] + 0.15  # wound up: the hold passes a throttle the passive driver would not give
     # the lug guard: below its speed the agent cannot shut valve 17 further than the passive driver, only open it
-    lugged = np.zeros((2, spec.OBS_DIM), dtype=np.float32)
-    lugged[:, spec.Obs.speed] = lugged[:, spec.Obs.ref_speed_now] = 1.0 / spec.SPEED_SCALE_M_S  # a launch
-    lugged[:, spec.Obs.engine_speed] = np.array([900.0, 1200.0]) * np.pi / 30.0 / w_max  # env 0 below 1000 rpm
+    lugged = np.zeros((2, contract.OBS_DIM), dtype=np.float32)
+    lugged[:, contract.Obs.speed] = lugged[:, contract.Obs.ref_speed_now] = 1.0 / contract.SPEED_SCALE_M_S  # a launch
+    lugged[:, contract.Obs.engine_speed] = np.array([900.0, 1200.0]) * np.pi / 30.0 / w_max  # env 0 below 1000 rpm
     lug = Residual(0.3, 0.5, lug_guard_rpm=1000.0).bind(DriveBatch(2))
     free2 = Residual(0.3, 0.5).bind(DriveBatch(2))
     for r in (lug, free2):
@@ -281,8 +281,8 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
     assert v_open[0] > v_pass[0]  # opening further is allowed
     # the held-carrier lug guard reads K w8 (output_speed), not the engine: a fast engine over slow wheels
     creep = lugged.copy()
-    creep[:, spec.Obs.engine_speed] = 1970.0 * np.pi / 30.0 / w_max  # valve 17 slipping, the engine fast
-    creep[:, spec.Obs.output_speed] = np.array([300.0, 1500.0]) * np.pi / 30.0 / w_max  # env 0: wheels nearly still
+    creep[:, contract.Obs.engine_speed] = 1970.0 * np.pi / 30.0 / w_max  # valve 17 slipping, the engine fast
+    creep[:, contract.Obs.output_speed] = np.array([300.0, 1500.0]) * np.pi / 30.0 / w_max  # env 0: wheels nearly still
     held_lug = Residual(0.3, 0.5, lug_guard_rpm=1000.0, lug_guard_held_rpm=1000.0).bind(DriveBatch(2))
     held_lug.reset()
     free2.reset()
@@ -299,8 +299,10 @@ def test_the_residual_guards_open_valve_17_near_a_stall_and_go_full_throttle_whe
     slow = Residual(0.3, 0.5, lug_guard_rpm=1000.0, lug_guard_held_rpm=1000.0, held_guard_braking=True)
     slow.bind(DriveBatch(2)).reset()
     launch = creep.copy()
-    launch[:, spec.Obs.output_speed] = 300.0 * np.pi / 30.0 / w_max  # both: wheels nearly still
-    launch[:, spec.Obs.ref_speed_plus_1s] = np.array([0.5, 2.0]) / spec.SPEED_SCALE_M_S  # env 0 braking, 1 launching
+    launch[:, contract.Obs.output_speed] = 300.0 * np.pi / 30.0 / w_max  # both: wheels nearly still
+    launch[:, contract.Obs.ref_speed_plus_1s] = (
+        np.array([0.5, 2.0]) / contract.SPEED_SCALE_M_S
+    )  # env 0 braking, 1 launching
     free2.reset()
     (_, v_pass) = free2.combine(launch, np.zeros((2, 2)))
     (_, v_slow), (_, v_free) = (
@@ -572,17 +574,17 @@ def test_the_policy_calls_the_modules_predict_calls_and_gets_the_same_actions(sm
 def test_make_up_drives_the_residual_back_to_the_trace_distance_after_the_agent_lags() -> None:
     import gymnasium as gym
 
-    from hmv_gym.envs import spec
+    from hmv_gym.envs import contract
     from hmv_gym.envs.batch import DriveBatch
     from hmv_gym.policies.residual import Residual
     from hmv_gym.protocol.evaluation import run_episode
 
     # the bookkeeping: (ref - speed) dt a step, per env; reset(mask) forgets it; a standing trace is not raised
-    obs = np.zeros((2, spec.OBS_DIM), dtype=np.float32)
-    obs[:, spec.Obs.speed] = 4.0 / spec.SPEED_SCALE_M_S
-    obs[:, spec.Obs.ref_speed_now : spec.Obs.ref_speed_plus_10s + 1] = 5.0 / spec.SPEED_SCALE_M_S
-    obs[1, spec.Obs.ref_speed_plus_10s] = 0.0  # env 1: the trace stops within 10 s
-    obs[:, spec.Obs.engine_speed] = 1500.0 * np.pi / 30.0 / DriveBatch(1).params.engine.max_speed_rad_s
+    obs = np.zeros((2, contract.OBS_DIM), dtype=np.float32)
+    obs[:, contract.Obs.speed] = 4.0 / contract.SPEED_SCALE_M_S
+    obs[:, contract.Obs.ref_speed_now : contract.Obs.ref_speed_plus_10s + 1] = 5.0 / contract.SPEED_SCALE_M_S
+    obs[1, contract.Obs.ref_speed_plus_10s] = 0.0  # env 1: the trace stops within 10 s
+    obs[:, contract.Obs.engine_speed] = 1500.0 * np.pi / 30.0 / DriveBatch(1).params.engine.max_speed_rad_s
     r = Residual(0.3, 0.5, make_up_kmh=1.0, make_up_s=10.0).bind(DriveBatch(2))
     plain = Residual(0.3, 0.5).bind(DriveBatch(2))
     r.reset()
@@ -592,8 +594,8 @@ def test_make_up_drives_the_residual_back_to_the_trace_distance_after_the_agent_
     assert np.allclose(r.behind_m, 30 * 1.0 * 0.1, rtol=1e-6)  # 1 m/s behind for 3 s
     assert np.all(u > u_plain)  # the driver aims above the trace
     seen = r._driver_obs(obs)
-    assert np.allclose(seen[:, spec.Obs.ref_speed_now] * spec.SPEED_SCALE_M_S, 5.0 + 1.0 / 3.6, rtol=1e-5)
-    assert seen[1, spec.Obs.ref_speed_plus_10s] == 0.0  # where the trace stands it stays standing
+    assert np.allclose(seen[:, contract.Obs.ref_speed_now] * contract.SPEED_SCALE_M_S, 5.0 + 1.0 / 3.6, rtol=1e-5)
+    assert seen[1, contract.Obs.ref_speed_plus_10s] == 0.0  # where the trace stands it stays standing
     r.reset(np.array([True, False]))
     assert r.behind_m[0] == 0.0 and r.behind_m[1] > 3.0
     with pytest.raises(ValueError, match=r"residual.make_up_kmh = 5.0: expected null or a number in \[0.1, 2\]"):
@@ -610,7 +612,7 @@ def test_make_up_drives_the_residual_back_to_the_trace_distance_after_the_agent_
         def policy(o: np.ndarray) -> np.ndarray:
             lift = -0.15 if env.batch.episodes["t_s"][0] < 200.0 else 0.0
             controls = res.combine(o.reshape(1, -1), np.array([[lift, 0.0]]))
-            return spec.controls_to_actions(*controls)[0].astype(np.float32)
+            return contract.controls_to_actions(*controls)[0].astype(np.float32)
 
         s = run_episode(env, policy, seed=0).summary
         return 1e3 * (s["target_distance_km"] - s["distance_km"])
@@ -620,17 +622,17 @@ def test_make_up_drives_the_residual_back_to_the_trace_distance_after_the_agent_
 
 
 def test_the_crawl_guard_keeps_the_passive_throttle_behind_a_slow_trace() -> None:
-    from hmv_gym.envs import spec
+    from hmv_gym.envs import contract
     from hmv_gym.envs.batch import DriveBatch
     from hmv_gym.policies.residual import Residual
 
     w_max = DriveBatch(1).params.engine.max_speed_rad_s
-    obs = np.zeros((4, spec.OBS_DIM), dtype=np.float32)
+    obs = np.zeros((4, contract.OBS_DIM), dtype=np.float32)
     ref = np.array([5.0, 5.0, 20.0, 5.0])  # m/s; env 2 above the guard's 50 km/h
     car = np.array([4.5, 5.02, 19.5, 4.5])  # env 1 just ahead of the trace
-    obs[:, spec.Obs.speed] = car / spec.SPEED_SCALE_M_S
-    obs[:, spec.Obs.ref_speed_now : spec.Obs.ref_speed_plus_10s + 1] = (ref / spec.SPEED_SCALE_M_S)[:, None]
-    obs[:, spec.Obs.engine_speed] = 1500.0 * np.pi / 30.0 / w_max
+    obs[:, contract.Obs.speed] = car / contract.SPEED_SCALE_M_S
+    obs[:, contract.Obs.ref_speed_now : contract.Obs.ref_speed_plus_10s + 1] = (ref / contract.SPEED_SCALE_M_S)[:, None]
+    obs[:, contract.Obs.engine_speed] = 1500.0 * np.pi / 30.0 / w_max
     agent = np.array([[-1.0, 0.0], [-1.0, 0.0], [-1.0, 0.0], [1.0, 0.0]])  # lift, lift, lift, press
     guarded = Residual(0.7, 0.5, crawl_guard_kmh=50.0).bind(DriveBatch(4))
     free = Residual(0.7, 0.5).bind(DriveBatch(4))

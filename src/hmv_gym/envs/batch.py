@@ -17,16 +17,14 @@ import numba
 import numpy as np
 
 from hmv_gym import cycles as cycles_mod
+from hmv_gym.envs.contract import OBS_DIM, VECTOR_OUTPUTS
 from hmv_gym.envs.info import INFO_WIDTH, info_from_values
 from hmv_gym.envs.kernel import (
     EPISODE_DTYPE,
     SUMMARY_FIELDS,
-    VECTOR_OUTPUTS,
     BatchParams,
     BatchState,
     VectorIO,
-    cycle_table,
-    episode_kernel,
     episode_step_kernel,
     episode_step_kernel_parallel,
     restart_kernel,
@@ -34,9 +32,9 @@ from hmv_gym.envs.kernel import (
     vector_step_kernel,
     vector_step_kernel_parallel,
 )
-from hmv_gym.envs.spec import OBS_DIM, EpisodeParams
+from hmv_gym.envs.rules import EpisodeParams, episode_kernel, episode_params, standing_cost
+from hmv_gym.envs.table import cycle_table
 from hmv_gym.metrics import j2951_ratings
-from hmv_gym.physics import base
 from hmv_gym.physics.base import FieldView
 from hmv_gym.physics.energy import BOOK_NAMES, shares
 from hmv_gym.physics.model import Powertrain, check_assignment
@@ -46,17 +44,6 @@ from hmv_gym.traces import Cycle
 from hmv_gym.units import ZERO_CELSIUS_K, co2_g_per_km, fuel_l_per_100km
 
 CycleLike = str | Cycle
-
-
-def episode_params(value: EpisodeParams | Mapping[str, Any] | None) -> EpisodeParams:
-    """Build :class:`EpisodeParams` from a mapping (unknown keys are an error) or pass it through."""
-    if value is None:
-        return EpisodeParams()
-    if isinstance(value, EpisodeParams):
-        return value
-    if not isinstance(value, Mapping):
-        raise ValueError(f"episode_params = {value!r}: expected a mapping of {sorted(EpisodeParams.__annotations__)}")
-    return base.from_mapping(EpisodeParams, value, "episode_params")
 
 
 def require_variator(batch: DriveBatch, who: str) -> None:
@@ -146,7 +133,9 @@ class DriveBatch:
         env_cycle = _assignment("set_cycles", assignment, self.n_envs, len(items))
         self.cycles = [cycles_mod.load(c) for c in items]
         self.env_cycle = env_cycle
-        self._table, self._index = cycle_table(self.cycles, [self._standing_cost(c) for c in self.cycles])
+        self._table, self._index = cycle_table(
+            self.cycles, [standing_cost(c, self.episode_params) for c in self.cycles]
+        )
         self._bind()
 
     def set_designs(self, designs: Sequence[Any], assignment: Sequence[int] | np.ndarray | None = None) -> None:
@@ -166,15 +155,6 @@ class DriveBatch:
         self._ratios = np.array([d.overall_ratio for d in self.pt.designs])
         self._bind()
         self.reset()
-
-    def _standing_cost(self, cycle: Cycle) -> np.ndarray:
-        """Band penalty a car standing still would collect from each point of ``cycle`` to its end."""
-        e = self.episode_params
-        excess_kmh = np.maximum(cycle.speed_mps * 3.6 - e.band_speed_kmh, 0.0)
-        rate = e.band_weight_per_kmh_s * excess_kmh + e.outside_weight_per_s * (excess_kmh > 0.0)
-        dt = np.diff(cycle.time_s)
-        seg = 0.5 * (rate[1:] + rate[:-1]) * dt
-        return np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])
 
     def cycle_of(self, i: int) -> Cycle:
         """The cycle env ``i`` is driving."""

@@ -7,17 +7,17 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from hmv_gym.envs import spec
+from hmv_gym.envs import contract
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
 from hmv_gym.envs.info import REWARD_AT, TERMINATED_AT, info_from_values
-from hmv_gym.envs.spec import EpisodeParams
+from hmv_gym.envs.rules import EpisodeParams
 
 ENV_ID = "HMVariator-v0"
 
 
 def parse_action(action: Any) -> tuple[float, float, int]:
-    """Validate one action of HMVariator-v0 (see :func:`hmv_gym.envs.spec.parse_action`)."""
-    return spec.parse_action(action, ENV_ID)
+    """Validate one action of HMVariator-v0 (see :func:`hmv_gym.envs.contract.parse_action`)."""
+    return contract.parse_action(action, ENV_ID)
 
 
 class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
@@ -179,8 +179,9 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         self.render_mode = render_mode
         self.batch = DriveBatch(1, cycle, dt=dt, config=config, episode=episode_params, keep_info=True)
         require_variator(self.batch, "HMVariator-v0")
-        self.action_space = spec.action_space()
-        self.observation_space = spec.observation_space()
+        self.action_space = contract.action_space()
+        self.observation_space = contract.observation_space()
+        self.observation_names = contract.OBS_NAMES  # the observation's fields, in order (contract.OBSERVATION)
         self._bind_rows()
         self._clipped = 0
         self._needs_reset = True
@@ -222,7 +223,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
 
     def step(self, action: Any):
         """Advance 0.1 s (``dt``); see the class docstring."""
-        throttle, valve, clipped = spec.parse_action(action, ENV_ID)
+        throttle, valve, clipped = contract.parse_action(action, ENV_ID)
         if self._needs_reset:
             raise RuntimeError(f"{ENV_ID}: step() called before reset() or after the episode ended; call reset()")
         self._clipped += clipped

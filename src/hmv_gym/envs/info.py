@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 from numba import literal_unroll
 
-from hmv_gym.envs.spec import REWARD_PARTS
+from hmv_gym.envs.rules import REWARD_PARTS
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_NAMES
 from hmv_gym.physics.numerics import jit

@@ -27,25 +27,28 @@ import numba
 import numpy as np
 from numba import literal_unroll
 
-from hmv_gym.envs.info import gather
-from hmv_gym.envs.spec import (
+from hmv_gym.envs.contract import (
     GRADE_SCALE,
     OBS_HIGH,
     OBS_LOW,
     PREVIEW_S,
-    REWARD_PARTS,
     SPEED_SCALE_M_S,
-    EpisodeParams,
+    VECTOR_FUEL_G,
+    VECTOR_REF_SPEED,
+    VECTOR_RESIDUAL,
+    VECTOR_REWARD,
+    VECTOR_SPEED,
     Obs,
     action_to_control,
     first_non_finite,
 )
-from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, J2951_TOTALS, j2951_flush, j2951_push
-from hmv_gym.physics import base
+from hmv_gym.envs.info import gather
+from hmv_gym.envs.rules import REWARD_PARTS, auto_brake, band_check, episode_end, reward_parts
+from hmv_gym.envs.table import cycle_duration, trace_at, trace_near, trace_range
+from hmv_gym.metrics import J2951_DTYPE, J2951_TOTALS, j2951_flush, j2951_push
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_DTYPE, BOOK_NAMES, add_book
-from hmv_gym.physics.numerics import borrowed, interp_in, jit, jit_inline, jit_parallel
-from hmv_gym.physics.params import PowertrainParams
+from hmv_gym.physics.numerics import borrowed, jit, jit_inline, jit_parallel
 from hmv_gym.physics.powertrain import reset_row, step_env
 
 EPISODE_DTYPE = np.dtype(
@@ -77,40 +80,10 @@ EPISODE_DTYPE = np.dtype(
     ]
 )
 
-_FUEL, _BAND, _STALL, _OIL, _OVERSPEED = range(len(REWARD_PARTS))
-
 SUMMARY_FIELDS = ("t_s", "fuel_kg", "distance_m", "outside_s", "outside_counted_s", "max_oil_k", "max_engine_rad_s",
                   "stalled", "overheated", "steps", "shifts", *J2951_TOTALS)  # fmt: skip
 """The episode record's fields an episode summary reads, in the order :func:`summary_values` copies them (and
 :meth:`~hmv_gym.envs.batch.DriveBatch.summary` unpacks them): eleven scalars, then the J2951 totals."""
-
-EpisodeKernel = base.kernel_type(
-    EpisodeParams,
-    ("mass_kg", "me_kg", "r_over_i", "coast_a", "coast_b", "coast_c", "max_brake_n", "w_max", "k", "p_max",
-     "t_amb", "t_max", "dt", "n_sub"),
-)  # fmt: skip
-
-
-def episode_kernel(ep: EpisodeParams, p: PowertrainParams, dt: float, n_sub: int) -> Kernel:
-    """The compiled kernel's view of the episode rules, the car they act on and the control step."""
-    v = p.vehicle
-    derived = {
-        "mass_kg": v.mass_kg,
-        "me_kg": EFFECTIVE_MASS_FACTOR * v.mass_kg,
-        "r_over_i": v.speed_per_output_rad_s,
-        "coast_a": v.coast_a_n,
-        "coast_b": v.coast_b_n_s_m,
-        "coast_c": v.coast_c_n_s2_m2,
-        "max_brake_n": v.max_brake_force_n,
-        "w_max": p.engine.max_speed_rad_s,
-        "k": p.variator.k,
-        "p_max": p.hydraulics.relief_pressure_pa,
-        "t_amb": p.thermal.ambient_temp_k,
-        "t_max": p.thermal.max_temp_k,
-        "dt": dt,
-        "n_sub": float(n_sub),
-    }
-    return base.to_kernel(ep, EpisodeKernel, derived)
 
 
 class BatchState(NamedTuple):
@@ -182,164 +155,6 @@ def borrow_io(io: VectorIO) -> VectorIO:
     return VectorIO(borrowed(io.actions), borrowed(io.resetting), borrowed(io.env_cycle), borrowed(io.env_design),
                     borrowed(io.clipped), borrowed(io.controls), borrowed(io.out), borrowed(io.done),
                     borrowed(io.counts), borrowed(io.obs_out))  # fmt: skip
-
-
-def cycle_table(cycles: list, rest: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """The kernels' cycle table: ``table`` (points, 4) [time, speed, grade, rest] and ``index`` (cycles, 2).
-
-    ``rest[c]`` is the band penalty a car standing still collects from each point of cycle ``c``
-    to its end.
-    """
-    table = np.concatenate(
-        [np.stack([c.time_s, c.speed_mps, c.grade, r], axis=1) for c, r in zip(cycles, rest, strict=True)]
-    )
-    lengths = np.array([c.time_s.size for c in cycles], dtype=np.int64)
-    offsets = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
-    return np.ascontiguousarray(table), np.ascontiguousarray(np.stack([offsets, lengths], axis=1))
-
-
-# --- the cycle trace ---------------------------------------------------------------------------
-
-
-@jit
-def trace_at(table: np.ndarray, index: np.ndarray, c: int, col: int, t: float) -> float:
-    """Column ``col`` of cycle ``c`` at time ``t`` (linear, held at the ends)."""
-    off, n = index[c, 0], index[c, 1]
-    return interp_in(table, off, 0, False, n, off, col, t)
-
-
-@jit
-def cycle_duration(table: np.ndarray, index: np.ndarray, c: int) -> float:
-    """Time from the first to the last point of cycle ``c``."""
-    off, n = index[c, 0], index[c, 1]
-    return table[off + n - 1, 0] - table[off, 0]
-
-
-@jit_inline
-def trace_seek(table: np.ndarray, off: int, n: int, t: float, k: int) -> int:
-    """The interval ``k`` of a cycle's time column with ``time[k] < t <= time[k + 1]``, searched from ``k``.
-
-    For ``t`` strictly after the cycle's first point and at most its last: the one interval
-    :func:`~hmv_gym.physics.numerics.locate_in` finds, so values interpolated in it are
-    bit-identical. A drive moves forward a fraction of a point per step, so a search from the
-    last step's interval takes a comparison or two.
-    """
-    k = min(max(k, 0), n - 2)
-    while k > 0 and t <= table[off + k, 0]:
-        k -= 1
-    while t > table[off + k + 1, 0]:
-        k += 1
-    return k
-
-
-@jit_inline
-def trace_near(table: np.ndarray, index: np.ndarray, c: int, col: int, t: float, k: int) -> tuple[float, int]:
-    """:func:`trace_at` (bit-identical) searched from the interval ``k``; returns the value and ``t``'s interval."""
-    off, n = index[c, 0], index[c, 1]
-    if t <= table[off, 0]:
-        return table[off, col], 0
-    if t >= table[off + n - 1, 0]:
-        return table[off + n - 1, col], n - 2
-    k = trace_seek(table, off, n, t, k)
-    lo = table[off + k, 0]
-    f = (t - lo) / (table[off + k + 1, 0] - lo)
-    v = table[off + k, col]
-    return v + f * (table[off + k + 1, col] - v), k
-
-
-@jit
-def trace_range(
-    table: np.ndarray, index: np.ndarray, c: int, t0: float, t1: float, k: int = 0
-) -> tuple[float, float]:  # fmt: skip
-    """Lowest and highest trace speed of cycle ``c`` over the time window [t0, t1] (lookups from interval ``k``)."""
-    a, k0 = trace_near(table, index, c, 1, t0, k)
-    b, _ = trace_near(table, index, c, 1, t1, k0)
-    lo = min(a, b)
-    hi = max(a, b)
-    off, n = index[c, 0], index[c, 1]
-    if t0 <= table[off, 0]:
-        j = 0
-    elif t0 > table[off + n - 1, 0]:
-        j = n
-    else:
-        j = k0 + 1  # the first point at or after t0: trace_near's interval of t0 ends there
-    while j < n and table[off + j, 0] <= t1:
-        lo = min(lo, table[off + j, 1])
-        hi = max(hi, table[off + j, 1])
-        j += 1
-    return lo, hi
-
-
-# --- the pieces of one control step -------------------------------------------------------------
-
-
-@jit
-def auto_brake(k: Kernel, v0: float, v_now: float, v_next: float, throttle: float) -> float:
-    """Friction brake force (N) of the automatic brake.
-
-    Holds the car while the trace stands still, unless the throttle is pressed (with
-    ``hold_yields_to_throttle``: the driver's foot is on the accelerator, not on the brake);
-    when the car is faster than the next trace point, closes the gap in ``brake_time_constant_s``
-    and follows the trace's deceleration beyond what the road load gives.
-    """
-    brake = 0.0
-    if v_next <= 0.0 and v0 < 0.5:
-        if throttle <= 0.0 or not k.hold_yields_to_throttle:
-            brake = k.hold_brake_n
-    elif v0 > v_next:
-        road = k.coast_a + k.coast_b * v0 + k.coast_c * v0 * v0
-        decel = k.mass_kg * (v_now - v_next) / k.dt - road
-        brake = k.mass_kg * (v0 - v_next) / k.brake_time_constant_s + max(decel, 0.0)
-    return min(brake, k.max_brake_n)
-
-
-@jit
-def band_check(k: Kernel, v: float, lo: float, hi: float, throttle: float) -> tuple[float, bool, bool]:
-    """``(violation_m_s, outside, excused)`` of speed ``v`` against the band around [lo, hi].
-
-    Excused: behind the trace with the throttle at its stop (the regulations do not count it).
-    """
-    band_v = k.band_speed_kmh / 3.6
-    below = lo - band_v - v
-    above = v - hi - band_v
-    violation = max(below, above, 0.0)
-    return violation, violation > 0.0, below > 0.0 and throttle >= k.full_throttle
-
-
-@jit
-def reward_parts(
-    k: Kernel, parts: np.ndarray, fuel_kg: float, violation: float, charged: bool, stall_event: bool,
-    oil_k: float, w1: float,
-) -> float:  # fmt: skip
-    """Write the step's reward parts (REWARD_PARTS order) into ``parts``; returns their sum."""
-    dt = k.dt
-    parts[_FUEL] = -k.fuel_weight_per_g * fuel_kg * 1.0e3
-    parts[_BAND] = -(k.band_weight_per_kmh_s * violation * 3.6 + k.outside_weight_per_s) * dt if charged else 0.0
-    parts[_STALL] = -k.stall_penalty if stall_event else 0.0
-    parts[_OIL] = -k.oil_weight_per_k_s * max(oil_k - k.t_max, 0.0) * dt
-    parts[_OVERSPEED] = -k.overspeed_weight_per_s * dt if w1 > k.w_max else 0.0
-    return parts[_FUEL] + parts[_BAND] + parts[_STALL] + parts[_OIL] + parts[_OVERSPEED]
-
-
-@jit
-def episode_end(k: Kernel, ep: Kernel, s: Kernel, table: np.ndarray, index: np.ndarray) -> bool:
-    """Whether the episode ends now; an early end is charged the rest of the cycle's band penalty.
-
-    Ending early must not pay: a stall or overheating adds the penalty a car standing still would
-    collect over the rest of the cycle (column 3 of the cycle table) to the stall or oil part.
-    """
-    finished = ep.t_s >= cycle_duration(table, index, ep.cycle) - 1.0e-9
-    failed_stall = k.terminate_on_stall and s.stalled
-    failed_oil = k.terminate_on_overheat and s.oil_temp_k > k.t_max
-    done = finished or failed_stall or failed_oil
-    if done and not finished:
-        rest = trace_at(table, index, ep.cycle, 3, ep.t_s)
-        if failed_stall:
-            ep.parts[_STALL] -= rest
-        else:
-            ep.parts[_OIL] -= rest
-        ep.reward -= rest
-    return done
 
 
 @jit
@@ -550,11 +365,6 @@ def episode_step_kernel_parallel(
             _step_env_i(i, borrowed(controls), borrowed(info), borrow_state(st), borrow_params(pr))
 
 
-VECTOR_OUTPUTS = ("reward", "fuel_g", "speed_mps", "ref_speed_mps", "residual_j")
-"""The rows of the vector step's float output ``out`` (:func:`vector_step_kernel`), in this order."""
-_REWARD, _FUEL_G, _SPEED, _REF_SPEED, _RESIDUAL = range(len(VECTOR_OUTPUTS))
-
-
 @jit
 def vector_refused(io: VectorIO, pr: BatchParams) -> int:
     """-1, or why the vector step must refuse (:func:`vector_step_kernel`).
@@ -586,20 +396,20 @@ def _vector_env_i(i: int, io: VectorIO, st: BatchState, pr: BatchParams) -> None
     if io.resetting[i]:
         restart_env(i, io.env_cycle[i], io.env_design[i], st, pr)
         io.clipped[i] = 0
-        out[_REWARD, i] = 0.0
-        out[_FUEL_G, i] = 0.0
-        out[_RESIDUAL, i] = 0.0
+        out[VECTOR_REWARD, i] = 0.0
+        out[VECTOR_FUEL_G, i] = 0.0
+        out[VECTOR_RESIDUAL, i] = 0.0
         io.done[i] = False
     else:
         io.clipped[i] += c0 + c1
         d = rows[i].design
         episode_env_step(rows[i], ep, thr, valve, pr.designs[d], pr.table, pr.cycle_rows, pr.rules[d], st.obs, i)
-        out[_REWARD, i] = ep.reward
-        out[_FUEL_G, i] = rows[i].book.fuel_kg * 1.0e3
-        out[_RESIDUAL, i] = rows[i].book.residual_j
+        out[VECTOR_REWARD, i] = ep.reward
+        out[VECTOR_FUEL_G, i] = rows[i].book.fuel_kg * 1.0e3
+        out[VECTOR_RESIDUAL, i] = rows[i].book.residual_j
         io.done[i] = ep.terminated
-    out[_SPEED, i] = rows[i].state.w8 * pr.rules[rows[i].design].r_over_i
-    out[_REF_SPEED, i] = ep.ref_mps
+    out[VECTOR_SPEED, i] = rows[i].state.w8 * pr.rules[rows[i].design].r_over_i
+    out[VECTOR_REF_SPEED, i] = ep.ref_mps
     io.counts[i] = io.clipped[i]
     for m in range(st.obs.shape[1]):
         io.obs_out[i, m] = st.obs[i, m]

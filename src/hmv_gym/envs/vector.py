@@ -9,11 +9,11 @@ import numpy as np
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from hmv_gym.envs import spec
+from hmv_gym.envs import contract
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
+from hmv_gym.envs.contract import OBS_DIM, OBS_NAMES, VECTOR_OUTPUTS, VECTOR_REWARD
 from hmv_gym.envs.hmvariator import ENV_ID, HMVariatorEnv
-from hmv_gym.envs.kernel import VECTOR_OUTPUTS
-from hmv_gym.envs.spec import OBS_DIM, EpisodeParams
+from hmv_gym.envs.rules import EpisodeParams
 
 
 class HMVariatorVectorEnv(VectorEnv):
@@ -49,10 +49,11 @@ class HMVariatorVectorEnv(VectorEnv):
         self.num_envs = int(num_envs)
         self.batch = DriveBatch(self.num_envs, cycle, dt=dt, config=config, episode=episode_params)
         require_variator(self.batch, "HMVariator-v0 (vector)")
-        self.single_action_space = spec.action_space()
-        self.single_observation_space = spec.observation_space()
+        self.single_action_space = contract.action_space()
+        self.single_observation_space = contract.observation_space()
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.observation_names = OBS_NAMES  # each env's observation fields, in order (contract.OBSERVATION)
         self.render_mode = None
         self.spec = None
         self._autoreset = np.zeros(self.num_envs, dtype=np.bool_)
@@ -87,7 +88,7 @@ class HMVariatorVectorEnv(VectorEnv):
         if not self._started:
             raise RuntimeError(f"{ENV_ID} vector env: step() called before reset()")
         who = f"{ENV_ID} vector env"
-        arr = spec.check_actions(who, actions, self.num_envs)
+        arr = contract.check_actions(who, actions, self.num_envs)
         b = self.batch
         n = self.num_envs
         out = np.empty((len(VECTOR_OUTPUTS), n))
@@ -97,16 +98,11 @@ class HMVariatorVectorEnv(VectorEnv):
         bad = b.step_autoreset(arr, self._autoreset, self._clipped, out, terminated, clipped, obs)
         if bad >= 2 * n:
             b.refuse_restart(bad - 2 * n)
-        spec.raise_if_not_finite(who, arr, bad)
-        rewards, fuel_g, speed, ref_speed, residual = out
+        contract.raise_if_not_finite(who, arr, bad)
+        rewards = out[VECTOR_REWARD]
         truncated = np.zeros(n, dtype=np.bool_)
-        infos: dict[str, Any] = {
-            "fuel_g": fuel_g,
-            "speed_mps": speed,
-            "ref_speed_mps": ref_speed,
-            "residual_j": residual,
-            "clipped_actions": clipped,
-        }
+        infos: dict[str, Any] = {name: out[k] for k, name in enumerate(VECTOR_OUTPUTS) if k != VECTOR_REWARD}
+        infos["clipped_actions"] = clipped
         if terminated.any():
             summaries = np.full(self.num_envs, None, dtype=object)
             for i in np.flatnonzero(terminated):

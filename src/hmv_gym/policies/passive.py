@@ -33,8 +33,8 @@ from typing import Any
 import numba
 import numpy as np
 
+from hmv_gym.envs.contract import ACTION_DIM, GRADE_SCALE, SPEED_SCALE_M_S, Obs, action_to_control, control_to_action
 from hmv_gym.envs.kernel import BatchParams, BatchState, borrow_params, borrow_state, episode_env_step
-from hmv_gym.envs.spec import GRADE_SCALE, SPEED_SCALE_M_S, Obs, action_to_control
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.engine import EngineMap, load_engine_map
 from hmv_gym.physics.numerics import borrowed, jit, jit_parallel, locate
@@ -137,7 +137,7 @@ def passive_action(
         valve = 1.0
     else:
         valve = d.launch_opening * min(max(1.0 - v / d.shut_speed_m_s, 0.0), 1.0)
-    return np.float32(2.0 * throttle - 1.0), np.float32(2.0 * valve - 1.0), integral
+    return control_to_action(throttle), control_to_action(valve), integral
 
 
 @jit
@@ -238,10 +238,10 @@ class PassiveDriver:
         batch = o.reshape(-1, o.shape[-1])
         if self._integral is None or self._integral.shape != (batch.shape[0],):
             self._integral = np.zeros(batch.shape[0])
-        action = np.empty((batch.shape[0], 2), dtype=np.float32)
+        action = np.empty((batch.shape[0], ACTION_DIM), dtype=np.float32)
         ratios = _NO_RATIOS if overall_ratio is None else np.ascontiguousarray(overall_ratio, dtype=np.float64)
         passive_actions(batch, self._integral, self._kernel, self._curves, ratios.reshape(-1), pedal_power_w, action)
-        return action.reshape(o.shape[:-1] + (2,))
+        return action.reshape(o.shape[:-1] + (ACTION_DIM,))
 
 
 @dataclass
@@ -260,7 +260,7 @@ class RandomPolicy:
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         """Random action(s) of the shape the observation implies."""
         o = np.asarray(obs)
-        return self._rng.uniform(-1.0, 1.0, size=o.shape[:-1] + (2,)).astype(np.float32)
+        return self._rng.uniform(-1.0, 1.0, size=o.shape[:-1] + (ACTION_DIM,)).astype(np.float32)
 
 
 # --- whole drives in one compiled call ------------------------------------------------------------

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from hmv_gym.envs import spec
+from hmv_gym.envs import contract
 from hmv_gym.policies.residual import Residual, check_residual_keys
 
 
@@ -116,9 +116,11 @@ class PPOPolicy:
             self._bound = True
         o = np.asarray(obs, dtype=np.float32)
         batch = o.reshape(-1, o.shape[-1])
-        action = np.clip(self.mean_action(self._normalize(batch)).astype(np.float64), spec.ACTION_LOW, spec.ACTION_HIGH)
+        action = np.clip(
+            self.mean_action(self._normalize(batch)).astype(np.float64), contract.ACTION_LOW, contract.ACTION_HIGH
+        )
         if self.residual is not None:
-            action = spec.controls_to_actions(*self.residual.combine(batch, action))
+            action = contract.controls_to_actions(*self.residual.combine(batch, action))
         return action.astype(np.float32).reshape(o.shape[:-1] + (2,))
 
 

@@ -3,7 +3,7 @@
 ``throttle = clip(u_passive + throttle_scale * a0, 0, 1)`` and
 ``valve = clip(v_passive + valve_scale * a1, 0, 1)``, where ``a`` is the
 agent's action clipped to the action box and ``u_passive``, ``v_passive``
-the passive driver's action mapped onto [0, 1] (``hmv_gym.envs.spec``). With ``a = 0`` the car drives exactly as
+the passive driver's action mapped onto [0, 1] (``hmv_gym.envs.contract``). With ``a = 0`` the car drives exactly as
 the passive baseline; the agent learns only where to depart from it (for
 instance opening valve 17 to glide, or pulsing the engine at better load).
 
@@ -87,8 +87,8 @@ from typing import Any
 
 import numpy as np
 
-from hmv_gym.envs import spec
-from hmv_gym.envs.spec import SPEED_SCALE_M_S, Obs, action_to_control
+from hmv_gym.envs import contract
+from hmv_gym.envs.contract import SPEED_SCALE_M_S, Obs, action_to_control
 from hmv_gym.physics.numerics import jit
 from hmv_gym.policies.passive import PassiveDriver, passive_action
 from hmv_gym.units import KMH_TO_M_S, RAD_S_TO_RPM
@@ -239,8 +239,8 @@ class Residual:
     def _driver_obs(self, obs: np.ndarray) -> np.ndarray:
         """What the residual's passive driver sees, float32: ``obs``, or with ``make_up_kmh`` the trace raised."""
         if self.make_up_kmh is None:
-            return np.ascontiguousarray(obs, dtype=np.float32).reshape(-1, spec.OBS_DIM)
-        o = np.asarray(obs, dtype=np.float64).reshape(-1, spec.OBS_DIM)
+            return np.ascontiguousarray(obs, dtype=np.float32).reshape(-1, contract.OBS_DIM)
+        o = np.asarray(obs, dtype=np.float64).reshape(-1, contract.OBS_DIM)
         if self.behind_m.shape != (o.shape[0],):
             self.behind_m = np.zeros(o.shape[0])
         self.behind_m += (o[:, Obs.ref_speed_now] - o[:, Obs.speed]) * SPEED_SCALE_M_S * self._dt
@@ -258,11 +258,11 @@ class Residual:
         ``agent_action`` (n, 2) is the agent's action already clipped to the action box.
         """
         assert self._driver is not None, "Residual.bind() first"
-        o = np.ascontiguousarray(obs, dtype=np.float64).reshape(-1, spec.OBS_DIM)
+        o = np.ascontiguousarray(obs, dtype=np.float64).reshape(-1, contract.OBS_DIM)
         n = o.shape[0]
         if self._integral.shape != (n,):
             self._integral = np.zeros(n)
-        a = np.ascontiguousarray(agent_action, dtype=np.float64).reshape(-1, 2)
+        a = np.ascontiguousarray(agent_action, dtype=np.float64).reshape(-1, contract.ACTION_DIM)
         throttle = np.empty(n)
         valve = np.empty(n)
         self.departure = np.empty(n)

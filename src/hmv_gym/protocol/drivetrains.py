@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from hmv_gym.envs.batch import CycleLike, DriveBatch
-from hmv_gym.envs.spec import actions_to_controls
+from hmv_gym.envs.contract import actions_to_controls
 from hmv_gym.physics.model import Powertrain
 from hmv_gym.physics.params import DRIVETRAINS, PowertrainParams, load_params
 from hmv_gym.policies import passive

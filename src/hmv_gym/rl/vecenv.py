@@ -40,9 +40,9 @@ from typing import Any, NamedTuple
 import numpy as np
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 
-from hmv_gym.envs import spec
+from hmv_gym.envs import contract
 from hmv_gym.envs.batch import CycleLike, DriveBatch, require_variator
-from hmv_gym.envs.spec import EpisodeParams
+from hmv_gym.envs.rules import EpisodeParams
 from hmv_gym.physics.numerics import jit
 from hmv_gym.physics.params import load_params
 from hmv_gym.policies.residual import Residual
@@ -169,8 +169,8 @@ class HMVariatorSB3VecEnv(VecEnv):
         self.shuffle = shuffle
         self.render_mode = None
         self._rng = np.random.default_rng(0)
-        super().__init__(num_envs, spec.observation_space(), spec.action_space())
-        self._actions = np.zeros((num_envs, 2), dtype=np.float32)
+        super().__init__(num_envs, contract.observation_space(), contract.action_space())
+        self._actions = np.zeros((num_envs, contract.ACTION_DIM), dtype=np.float32)
         self._active = np.ones(num_envs, dtype=np.bool_)
         self._returns = np.zeros(num_envs)
         self._lengths = np.zeros(num_envs, dtype=np.int64)
@@ -202,15 +202,17 @@ class HMVariatorSB3VecEnv(VecEnv):
 
     def step_async(self, actions: np.ndarray) -> None:
         """Store the actions of the next step (shape (num_envs, 2), in the action box)."""
-        self._actions = np.asarray(actions, dtype=np.float32).reshape(self.num_envs, 2)
+        self._actions = np.asarray(actions, dtype=np.float32).reshape(self.num_envs, contract.ACTION_DIM)
 
     def step_wait(self):
         """Step every env; ended episodes are reset in the same step, as SB3 expects."""
         b = self.batch
-        throttle, valve, clipped = spec.actions_to_controls(self._actions, "HMVariatorSB3VecEnv", self.num_envs)
+        throttle, valve, clipped = contract.actions_to_controls(self._actions, "HMVariatorSB3VecEnv", self.num_envs)
         self.clipped_actions += clipped
         if self.residual is not None:
-            throttle, valve = self.residual.combine(b.obs, np.clip(self._actions, spec.ACTION_LOW, spec.ACTION_HIGH))
+            throttle, valve = self.residual.combine(
+                b.obs, np.clip(self._actions, contract.ACTION_LOW, contract.ACTION_HIGH)
+            )
         ep = b.episodes
         priced = self.shortfall_price.size > 0
         car0, ref0 = (ep["distance_m"].copy(), ep["ref_mps"].copy()) if priced else (_NONE, _NONE)
