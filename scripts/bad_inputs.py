@@ -19,7 +19,7 @@ import numpy as np
 
 import hmv_gym  # noqa: F401
 from hmv_gym import cycles
-from hmv_gym.cli import replace_section
+from hmv_gym.docgen import replace_section
 from hmv_gym.logs import from_log
 from hmv_gym.physics import load_engine_map, load_params
 from hmv_gym.rl.config import load_ppo_config
@@ -144,7 +144,7 @@ def main(argv: list[str] | None = None) -> int:
         ]
     )
     print(text)
-    replace_section(args.out, "## Bad input (generated)", text)
+    replace_section(args.out, "## Bad input (generated)", text, new="# Reliability\n\n")
     return 1 if failures else 0
 
 

@@ -15,6 +15,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from hmv_gym.docgen import replace_section
 from hmv_gym.fileio import write_atomic
 from hmv_gym.physics.energy import OIL_LOSS_TERMS
 from hmv_gym.physics.engine import load_engine_map
@@ -318,21 +319,8 @@ def main(argv: list[str] | None = None) -> int:
         f = {s["cycle"]: s["fuel_l_per_100km"] for s in fuel[d]}
         table.append(f"| {LABEL[d]} | {f['wltc_3b']:.2f} | {f['udds']:.2f} | {f['hwfet']:.2f} | {f['us06']:.2f} |")
     table.append("")
-    _replace_readme_section(args.readme, "\n".join(table) + "\n")
+    replace_section(args.readme, README_HEADING, "\n".join(table) + "\n", before="## Use\n")
     return 0 if all(math.isfinite(v) for v in w.values()) else 1
-
-
-def _replace_readme_section(path: Path, text: str) -> None:
-    """Put ``text`` in place of the README's section, or before its "## Use" section."""
-    body = path.read_text(encoding="utf-8")
-    if README_HEADING in body:
-        head, _, rest = body.partition(README_HEADING)
-        tail = rest.split("\n## ", 1)
-        body = head + text + ("\n## " + tail[1] if len(tail) > 1 else "")
-    else:
-        head, _, rest = body.partition("## Use\n")
-        body = head + text + "\n## Use\n" + rest
-    write_atomic(path, body)
 
 
 if __name__ == "__main__":

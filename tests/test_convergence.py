@@ -24,7 +24,7 @@ def test_halving_the_substep_changes_the_cycle_fuel_by_less_than_half_a_percent(
 
 @pytest.mark.parametrize("drivetrain", ["automatic", "cvt"])
 def test_the_reference_drivetrains_converge_in_the_substep_too(drivetrain: str) -> None:
-    """Every standard cycle within 0.2 % of the quarter-substep result (scripts/convergence_study.py)."""
+    """Every standard cycle within 0.2 % of the quarter-substep result (research/convergence_study.py)."""
     import dataclasses
 
     from hmv_gym.protocol.drivetrains import drive, with_drivetrain

@@ -44,21 +44,6 @@ ENERGY_LABELS = {
 }
 
 
-def replace_section(path: Path, heading: str, text: str) -> None:
-    """Put ``text`` (which starts with the line ``heading``) in place of that section of a Markdown file.
-
-    The section runs from ``heading`` to the next ``## `` heading; it is appended if absent.
-    """
-    body = path.read_text(encoding="utf-8") if path.exists() else "# Reliability\n\n"
-    if heading in body:
-        head, _, rest = body.partition(heading)
-        tail = rest.split("\n## ", 1)
-        body = head + text + ("\n## " + tail[1] if len(tail) > 1 else "")
-    else:
-        body = body.rstrip("\n") + "\n\n" + text
-    write_atomic(path, body)
-
-
 def format_summary(s: dict[str, Any]) -> str:
     """The table ``hmv-gym simulate`` prints."""
     j = s["j2951"]
@@ -373,7 +358,21 @@ def build_parser() -> argparse.ArgumentParser:
                      help="smooth the speed (GPS noise) by a centred moving average over this many seconds, odd, "
                           "3 to 31; stops kept (default 0: the log's speed)")  # fmt: skip
     imp.set_defaults(func=_cycles_import)
+    docs = sub.add_parser(
+        "docs",
+        help="regenerate the generated docs (all, or the named ones), or --check which are stale (a source checkout)",
+    )
+    docs.add_argument("names", nargs="*", metavar="NAME", help="docs to make (default: all; --list names them)")
+    docs.add_argument("--check", action="store_true", help="only say which docs are stale; exit 1 if any is")
+    docs.add_argument("--list", action="store_true", help="name every generated doc, what it is and when it was made")
+    docs.set_defaults(func=_docs)
     return parser
+
+
+def _docs(args: argparse.Namespace) -> int:
+    from hmv_gym import docgen
+
+    return docgen.main(args.names, check=args.check, list_only=args.list)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -151,7 +151,7 @@ def micro_trips(cycle: Cycle, min_duration_s: float = 20.0, lead_s: float = 2.0)
 def repeat(cycle: Cycle, repeats: int, gap_s: float = 1.0) -> Cycle:
     """The cycle driven ``repeats`` times in a row, each pass starting ``gap_s`` after the last one ends.
 
-    Makes long trips for memory and drift checks (``benchmarks/long_trip.py``).
+    Makes long trips for memory and drift checks (``scripts/long_trip.py``).
     """
     if isinstance(repeats, bool) or not isinstance(repeats, int) or repeats < 1:
         raise ValueError(f"repeat: repeats = {repeats!r}, expected an integer >= 1")

@@ -1,6 +1,6 @@
 """The substep convergence study of docs/physics.md §6: every cycle's fuel at h, h/2 and h/4, per drivetrain.
 
-Usage:  python scripts/convergence_study.py [--substep 0.025] [--replays]
+Usage:  python research/convergence_study.py [--substep 0.025] [--replays]
 
 Prints a Markdown table: the passive drive's fuel at the chosen substep and its difference from the
 results at half and a quarter of it. The criterion: within 0.2 % of the quarter-substep result.

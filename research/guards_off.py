@@ -1,6 +1,6 @@
 """A residual PPO agent driven with its guards switched off: what the guards cost and what they buy.
 
-Usage:  python scripts/guards_off.py [--agent agents/pretrained/ppo_hmvariator_seed1] [--cycle NAME ...]
+Usage:  python research/guards_off.py [--agent agents/pretrained/ppo_hmvariator_seed1] [--cycle NAME ...]
 
 Loads the agent, sets its residual's ``stall_guard_rpm`` and ``catch_up_kmh`` to None (the same
 policy, no guards) and drives the protocol's cycles, printing fuel, time outside the band and the

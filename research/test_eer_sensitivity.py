@@ -1,13 +1,14 @@
-"""``scripts/eer_sensitivity.py``: a slowed trace rates below the cycle's energy, and passive burns less on it."""
+"""``research/eer_sensitivity.py``: a slowed trace rates below the cycle's energy, and passive burns less on it."""
 
 from __future__ import annotations
 
-from hmv_gym import cycles
 from tests.conftest import load_module
+
+from hmv_gym import cycles
 
 
 def _script():
-    return load_module("scripts/eer_sensitivity.py")
+    return load_module("research/eer_sensitivity.py")
 
 
 def test_a_slowed_trace_needs_less_energy_per_km_and_less_fuel() -> None:

@@ -8,7 +8,7 @@ energy, and the share of steps at full throttle with how often the throttle jump
 items 21-24). ``--from-s`` / ``--to-s`` limit the lag and throttle figures to a time window;
 ``--residual KEY=VALUE`` overrides a residual setting of every PPO agent (``null`` switches a guard off).
 
-    python scripts/lag_diagnosis.py --cycle CYCLE --agent RUN [--agent RUN ...] [--from-s S] [--to-s S]
+    python research/lag_diagnosis.py --cycle CYCLE --agent RUN [--agent RUN ...] [--from-s S] [--to-s S]
                                     [--residual crawl_guard_kmh=null]
 """
 

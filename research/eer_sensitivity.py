@@ -10,7 +10,7 @@ by driving less alone. Slowing the whole trace is one way to drive less; an agen
 pulses is another, so the ratio is an estimate, not a correction. On a slow cycle it can be negative:
 the same time at idle over fewer km (wltc_low_3 at 0.97: EER -2.7 %, fuel +0.3 %).
 
-    python scripts/eer_sensitivity.py [--cycle NAME ...] [--factors 0.99 0.98 0.97]
+    python research/eer_sensitivity.py [--cycle NAME ...] [--factors 0.99 0.98 0.97]
 """
 
 from __future__ import annotations
@@ -20,8 +20,7 @@ import argparse
 import numpy as np
 
 from hmv_gym import cycles
-from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR
-from hmv_gym.metrics import j2951
+from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, j2951
 from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.protocol.evaluation import passive_drives
 

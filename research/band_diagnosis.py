@@ -1,6 +1,6 @@
 """Why a policy leaves the trace band on a cycle: behind or ahead, and at what throttle.
 
-Usage:  python scripts/band_diagnosis.py --policy agents/pretrained/ppo_hmvariator_seed1 --cycle us06
+Usage:  python research/band_diagnosis.py --policy agents/pretrained/ppo_hmvariator_seed1 --cycle us06
 
 Drives the cycle once (as ``hmv-gym simulate`` does) and splits the time outside the
 regulations' band (the trace's lowest and highest speed within +-1 s, widened by +-2 km/h) into

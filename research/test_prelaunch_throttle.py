@@ -1,14 +1,13 @@
-"""``scripts/prelaunch_throttle.py``: the window before a launch, where the throttle meets the hold brake."""
+"""``research/prelaunch_throttle.py``: the window before a launch, where the throttle meets the hold brake."""
 
 from __future__ import annotations
 
 import numpy as np
-
 from tests.conftest import load_module
 
 
 def test_the_window_is_the_pressed_throttle_while_the_car_and_the_trace_stand() -> None:
-    m = load_module("scripts/prelaunch_throttle.py")
+    m = load_module("research/prelaunch_throttle.py")
     trace = {  # standing idle, pressing before the launch, then rolling with the trace
         "speed_mps": np.array([0.0, 0.0, 0.001, 0.004, 0.3, 1.0]),
         "ref_speed_mps": np.array([0.0, 0.0, 0.0, 0.0, 0.2, 0.9]),

@@ -1,14 +1,13 @@
-"""``scripts/band_diagnosis.py`` splits the time outside the band the way the env counts it."""
+"""``research/band_diagnosis.py`` splits the time outside the band the way the env counts it."""
 
 from __future__ import annotations
 
 import pytest
-
 from tests.conftest import load_module
 
 
 def _script():
-    return load_module("scripts/band_diagnosis.py")
+    return load_module("research/band_diagnosis.py")
 
 
 def test_the_split_adds_up_to_the_env_counts_on_us06() -> None:

@@ -7,7 +7,7 @@ switched off, whatever the run's ``evaluation.yaml`` adds), and prints a markdow
 seed's worst fuel change against passive and the mean change, every drive checked by the
 leaderboard's gate. About 1.5 min per speed on two cores.
 
-    python scripts/crawl_guard_sweep.py [--speeds none 30 50 80 130] [--runs RUN ...]
+    python research/crawl_guard_sweep.py [--speeds none 30 50 80 130] [--runs RUN ...]
 """
 
 from __future__ import annotations

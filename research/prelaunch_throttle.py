@@ -1,6 +1,6 @@
 """The throttle pressed against the hold brake in the second before each launch, passive and an agent.
 
-Usage:  python scripts/prelaunch_throttle.py [--agent ppo] [CYCLE ...]   (default: udds ftp75 nedc wltc_3a)
+Usage:  python research/prelaunch_throttle.py [--agent ppo] [CYCLE ...]   (default: udds ftp75 nedc wltc_3a)
 
 While the trace still stands (the car below 0.05 m/s, the trace at 0), the passive driver's
 feedforward already aims at the trace one second ahead and presses the throttle. Under the rules
