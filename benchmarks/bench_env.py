@@ -29,7 +29,6 @@ import argparse
 import math
 import os
 import platform
-import subprocess
 import sys
 import time
 from collections.abc import Callable
@@ -46,6 +45,7 @@ from hmv_gym.envs.vector import HMVariatorVectorEnv
 from hmv_gym.fileio import write_atomic
 from hmv_gym.policies.passive import PassiveDriver
 from hmv_gym.protocol.evaluation import passive_drives, run_episode
+from hmv_gym.protocol.versioning import git_commit
 
 ROOT = Path(__file__).resolve().parents[1]
 VECTOR_SIZES = (1, 64, 1024, 4096)
@@ -403,15 +403,8 @@ def profile(ours_rate_1024: float, cart_rate_1024: float) -> list[str]:
 
 
 def commit(out: Path) -> str:
-    """The short commit measured, ``+dirty`` if a tracked file other than ``out`` (this script's own output) differs."""
-    try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True)
-        exclude = f":(exclude){out.resolve().relative_to(ROOT)}" if out.resolve().is_relative_to(ROOT) else "."
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", exclude], cwd=ROOT,
-                               capture_output=True, text=True).stdout.strip()  # fmt: skip
-        return head.stdout.strip() + ("+dirty" if dirty else "")
-    except OSError:
-        return "unknown"
+    """The short commit measured (``+dirty`` if a tracked file differs; under ``hmv-gym docs``, its start)."""
+    return git_commit(short=True)
 
 
 def main(argv: list[str] | None = None) -> int:

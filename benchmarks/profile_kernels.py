@@ -39,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from hmv_gym.fileio import write_atomic
+from hmv_gym.protocol.versioning import git_commit
 
 LIBM = {"__tanh": "tanh", "__expm1_fma": "tanh", "__ieee754_exp_fma": "exp", "exp@GLIBC_2.2.5": "exp",
         "__atan_fma": "atan", "__sin_fma": "sin", "__ieee754_log_fma": "log", "__ieee754_pow_fma": "pow",
@@ -237,8 +238,7 @@ def main(argv: list[str] | None = None) -> int:
     body = [line for section in sections for line in [*section, ""]]
     print("\n".join(body))
     if args.doc is not None:
-        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                                cwd=Path(__file__).parent).stdout.strip()  # fmt: skip
+        commit = git_commit(short=True)
         head = [
             "# Where the compiled kernels spend their time",
             "",

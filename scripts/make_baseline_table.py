@@ -8,7 +8,6 @@ Each row is what ``hmv-gym simulate --policy passive --cycle NAME`` prints.
 from __future__ import annotations
 
 import argparse
-import subprocess
 import sys
 from pathlib import Path
 
@@ -19,6 +18,7 @@ from hmv_gym.cli import ENERGY_LABELS
 from hmv_gym.fileio import write_atomic
 from hmv_gym.policies.passive import PassiveDriver
 from hmv_gym.protocol.evaluation import run_episode
+from hmv_gym.protocol.versioning import git_commit
 
 ROOT = Path(__file__).resolve().parents[1]
 CYCLES = ("wltc_3b", "wltc_3a", "udds", "ftp75", "hwfet", "nedc", "us06")
@@ -30,7 +30,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "baselines.md")
     args = parser.parse_args(argv)
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout
+    commit = git_commit(short=True)
     rows, shares = [], []
     for name in CYCLES:
         env = gym.make("HMVariator-v0", cycle=name).unwrapped

@@ -103,7 +103,7 @@ def main(argv: list[str] | None = None) -> int:
         "",
         "`hmv-gym oracle --cycle NAME|file.csv [--config F] [--json out.json] [--plot out.png]` runs a",
         "deterministic dynamic program over the whole cycle on a reduced model of the variator powertrain",
-        "(`hmv_gym/oracle.py`; the method in its docstring) and drives its plan through HMVariator-v0 with a",
+        "(`hmv_gym/oracle/`; the method in its package docstring) and drives its plan through HMVariator-v0 with a",
         "tracker that knows the plan. The *bound* is the DP's optimum; the *replay* is what the env gives.",
         "",
         "## Method and assumptions",

@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import Any
 
 from hmv_gym.fileio import write_atomic
+from hmv_gym.protocol.versioning import DOCS_COMMIT_ENV, git_commit
 
 MANIFEST = "docs/generated.json"
 """Where the inputs and outputs of every generated doc are recorded, relative to the checkout."""
@@ -68,7 +69,11 @@ DOCS: tuple[Doc, ...] = (
         "docs/reliability.md: bad inputs, fuzzing, long trips",
     ),  # fmt: skip
     Doc("performance", (("benchmarks/bench_env.py",),), "docs/performance.md: speed against the peers"),
-    Doc("kernel-profile", (("benchmarks/profile_kernels.py", "--doc"),), "docs/kernel_profile.md (needs perf)"),
+    Doc(
+        "kernel-profile",
+        (("benchmarks/profile_kernels.py", "--doc", "docs/kernel_profile.md"),),
+        "docs/kernel_profile.md: where the compiled kernels spend their time (needs Linux perf)",
+    ),
 )
 """Every generated doc, in the order ``hmv-gym docs`` makes them (data before the docs that read it)."""
 
@@ -207,28 +212,21 @@ def load_manifest(root: Path) -> dict[str, Any]:
     return json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
 
 
-def _git_commit(root: Path) -> str:
-    try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
-                               capture_output=True, text=True).stdout.strip()  # fmt: skip
-        return head.stdout.strip() + ("+dirty" if dirty else "") if head.returncode == 0 else "unknown"
-    except OSError:
-        return "unknown"
+def make(doc: Doc, root: Path, commit: str, log: Callable[[str], None] = print) -> dict[str, Any]:
+    """Run ``doc``'s commands under the trace; its manifest entry (inputs and outputs with their digests).
 
-
-def make(doc: Doc, root: Path, log: Callable[[str], None] = print) -> dict[str, Any]:
-    """Run ``doc``'s commands under the trace; its manifest entry (inputs and outputs with their digests)."""
+    ``commit`` is what the generators stamp (:data:`~hmv_gym.protocol.versioning.DOCS_COMMIT_ENV`): the
+    commit the run started from, since the docs written on the way leave the tree changed.
+    """
     read: set[str] = set()
     written: set[str] = set()
     sections: list[tuple[str, str]] = []
-    commit = _git_commit(root)
     started = time.perf_counter()
     for command in doc.commands:
         trace = root / "docs" / f".trace-{doc.name}.json"
         section_log = root / "docs" / f".sections-{doc.name}.jsonl"
         section_log.unlink(missing_ok=True)
-        env = {**os.environ, _SECTIONS_ENV: str(section_log), "MPLBACKEND": "Agg"}
+        env = {**os.environ, _SECTIONS_ENV: str(section_log), DOCS_COMMIT_ENV: commit, "MPLBACKEND": "Agg"}
         log(f"hmv-gym docs {doc.name}: python {' '.join(command)}")
         done = subprocess.run([sys.executable, "-m", "hmv_gym.docgen", str(trace), *command], cwd=root, env=env)
         if done.returncode != 0:
@@ -322,8 +320,11 @@ def main(names: Sequence[str], check: bool = False, list_only: bool = False) -> 
         print(f"all {len(docs)} generated docs current ({took:.1f} s)")
         return 0
     manifest = load_manifest(root)
+    commit = git_commit()
+    if commit.endswith("+dirty"):
+        print(f"hmv-gym docs: the tree has changes not committed ({commit}); the docs say so")
     for d in docs:
-        manifest[d.name] = make(d, root)
+        manifest[d.name] = make(d, root, commit)
         write_manifest(root, manifest)
     return 0
 

@@ -85,8 +85,7 @@ class DriveBatch:
         self.pt = Powertrain(self.params, n_envs)
         self.n_envs = self.pt.n_envs
         self.n_sub = self.pt.substeps(self.dt)
-        self._k_ep = episode_kernel(self.episode_params, self.params, self.dt, self.n_sub)  # one record per design
-        self._ratios = np.array([self.params.overall_ratio])  # the variator's held ratio K i_fd, per design
+        self._k_ep = episode_kernel(self.episode_params, self.dt, self.n_sub)  # the rules' record (one)
         self.episodes = np.zeros(self.n_envs, dtype=EPISODE_DTYPE)
         self.obs = np.zeros((self.n_envs, OBS_DIM), dtype=np.float32)
         self.controls = np.zeros((self.n_envs, 2))  # throttle, valve-17 command of the next step
@@ -150,9 +149,6 @@ class DriveBatch:
         self.pt.set_designs(designs, env_design)
         self.params = self.pt.params
         self.env_design = env_design
-        self._k_ep = np.concatenate([episode_kernel(self.episode_params, d, self.dt, self.n_sub)
-                                     for d in self.pt.designs])  # fmt: skip
-        self._ratios = np.array([d.overall_ratio for d in self.pt.designs])
         self._bind()
         self.reset()
 
@@ -245,7 +241,7 @@ class DriveBatch:
 
     @property
     def episode_kernel_records(self) -> np.ndarray:
-        """The episode kernels' parameter records, one per design (``r_over_i``, the band, the weights)."""
+        """The episode rules' record (one; the band, the weights, the brake, the control step)."""
         return self._k_ep
 
     def step_all(self) -> None:
@@ -275,7 +271,7 @@ class DriveBatch:
         """Every env's engine speed per wheel speed now: the held ratio K i_fd, or the gear's or belt's."""
         d = self.pt.rows["design"]
         if self.params.drivetrain == "variator":
-            return self._ratios[d]
+            return np.array([design.overall_ratio for design in self.pt.designs])[d]
         return self.pt.state["ratio"] * self.pt.kernel.params["vehicle"]["final_drive_ratio"][d]
 
     def pedal_power_w(self) -> float:

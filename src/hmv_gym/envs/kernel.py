@@ -45,7 +45,7 @@ from hmv_gym.envs.contract import (
 from hmv_gym.envs.info import gather
 from hmv_gym.envs.rules import REWARD_PARTS, auto_brake, band_check, episode_end, reward_parts
 from hmv_gym.envs.table import cycle_duration, trace_at, trace_near, trace_range
-from hmv_gym.metrics import J2951_DTYPE, J2951_TOTALS, j2951_flush, j2951_push
+from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, J2951_TOTALS, j2951_flush, j2951_push
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_DTYPE, BOOK_NAMES, add_book
 from hmv_gym.physics.numerics import borrowed, jit, jit_inline, jit_parallel
@@ -105,8 +105,8 @@ class BatchParams(NamedTuple):
 
     ``designs``: the physics parameter records, one per design; ``table``, ``cycle_rows``: the cycle
     table and each cycle's first row and row count (:func:`cycle_table`'s ``table`` and ``index``);
-    ``rules``: the episode rules and the car they act on, one :func:`episode_kernel` record per design.
-    Env ``i`` reads ``designs[rows[i].design]`` and ``rules[rows[i].design]``.
+    ``rules``: the episode rules and the control step, one :func:`episode_kernel` record (``rules[0]``).
+    Env ``i`` reads its car from ``designs[rows[i].design]``.
     """
 
     designs: np.ndarray
@@ -159,10 +159,12 @@ def borrow_io(io: VectorIO) -> VectorIO:
 
 @jit
 def observe(
-    obs: np.ndarray, i: int, ep: Kernel, s: Kernel, table: np.ndarray, index: np.ndarray, k: Kernel
+    obs: np.ndarray, i: int, ep: Kernel, s: Kernel, table: np.ndarray, index: np.ndarray, p: Kernel
 ) -> None:  # fmt: skip
-    """Write the normalised observation of one env into row ``i`` of the float32 ``obs`` (layout: ``spec.Obs``).
+    """Write the observation of one env into row ``i`` of the float32 ``obs`` (``contract.OBSERVATION``).
 
+    ``p`` is the design's parameter record: the scales are its engine's maximum speed, its relief
+    pressure, its oil's limits (``contract.observation_scales`` gives the same numbers).
     ``ep.ref_mps`` is the trace at ``ep.t_s`` and ``ep.trace_k`` its interval (both kept by the
     kernels); the row is written in place, no view of it made (a view costs two atomic
     reference-count updates, which the cores contend for).
@@ -171,18 +173,20 @@ def observe(
     t = ep.t_s
     kt = ep.trace_k
     duration = cycle_duration(table, index, c)
-    obs[i, Obs.speed] = s.w8 * k.r_over_i / SPEED_SCALE_M_S
+    w_max, p_max = p.engine.max_speed_rad_s, p.hydraulics.relief_pressure_pa
+    t_amb, t_max = p.thermal.ambient_temp_k, p.thermal.max_temp_k
+    obs[i, Obs.speed] = s.w8 * p.vehicle.r_over_i / SPEED_SCALE_M_S
     obs[i, Obs.ref_speed_now] = ep.ref_mps / SPEED_SCALE_M_S
     kp = kt
     for m in range(len(PREVIEW_S)):
         v, kp = trace_near(table, index, c, 1, t + PREVIEW_S[m], kp)
         obs[i, Obs.ref_speed_plus_1s + m] = v / SPEED_SCALE_M_S
-    obs[i, Obs.engine_speed] = s.w1 / k.w_max
-    obs[i, Obs.carrier_speed] = s.wc / k.w_max
-    obs[i, Obs.output_speed] = s.w8 * k.k / k.w_max
-    obs[i, Obs.p1] = s.p1 / k.p_max
-    obs[i, Obs.p2] = s.p2 / k.p_max
-    obs[i, Obs.oil_temp] = (s.oil_temp_k - k.t_amb) / (k.t_max - k.t_amb)
+    obs[i, Obs.engine_speed] = s.w1 / w_max
+    obs[i, Obs.carrier_speed] = s.wc / w_max
+    obs[i, Obs.output_speed] = s.w8 * p.variator.k / w_max
+    obs[i, Obs.p1] = s.p1 / p_max
+    obs[i, Obs.p2] = s.p2 / p_max
+    obs[i, Obs.oil_temp] = (s.oil_temp_k - t_amb) / (t_max - t_amb)
     obs[i, Obs.valve_position] = s.valve
     obs[i, Obs.last_throttle] = ep.last_throttle
     obs[i, Obs.grade] = trace_near(table, index, c, 2, t, kt)[0] / GRADE_SCALE
@@ -212,16 +216,20 @@ def summary_values(episodes: np.ndarray, i: int, out: np.ndarray) -> None:
 
 
 @jit
-def start_env(ep: Kernel, r: Kernel, table: np.ndarray, index: np.ndarray, k: Kernel, obs: np.ndarray, i: int) -> None:
+def start_env(
+    ep: Kernel, r: Kernel, table: np.ndarray, index: np.ndarray, k: Kernel, p: Kernel, obs: np.ndarray, i: int
+) -> None:  # fmt: skip
     """Finish the reset of one env (episode record ``ep``, physics row ``r``): first J2951 sample, observation ``i``."""
     s = r.state
-    v = s.w8 * k.r_over_i
+    vk = p.vehicle
+    v = s.w8 * vk.r_over_i
     ep.max_oil_k = s.oil_temp_k
     ep.max_engine_rad_s = s.w1
     ep.ref_mps = trace_at(table, index, ep.cycle, 1, ep.t_s)
     ep.trace_k = 0
-    j2951_push(ep, v, ep.ref_mps, k.dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
-    observe(obs, i, ep, s, table, index, k)
+    j2951_push(ep, v, ep.ref_mps, k.dt, vk.coast_a_n, vk.coast_b_n_s_m, vk.coast_c_n_s2_m2,
+               EFFECTIVE_MASS_FACTOR * vk.mass_kg)  # fmt: skip
+    observe(obs, i, ep, s, table, index, p)
 
 
 @jit
@@ -246,7 +254,7 @@ def restart_env(i: int, c: int, d: int, st: BatchState, pr: BatchParams) -> None
     st.episodes[i].cycle = c
     st.rows[i].design = d
     reset_row(st.rows[i], pr.table[pr.cycle_rows[c, 0], 1], pr.designs[d])
-    start_env(st.episodes[i], st.rows[i], pr.table, pr.cycle_rows, pr.rules[d], st.obs, i)
+    start_env(st.episodes[i], st.rows[i], pr.table, pr.cycle_rows, pr.rules[0], pr.designs[d], st.obs, i)
 
 
 @jit
@@ -279,9 +287,10 @@ def episode_env_step(
     t = ep.t_s
     t1 = t + dt
     kt = ep.trace_k
-    v0 = s.w8 * k.r_over_i
+    vk = p.vehicle
+    v0 = s.w8 * vk.r_over_i
     ref, k1 = trace_near(table, index, c, 1, t1, kt)  # the trace at the step's end
-    brake = auto_brake(k, v0, ep.ref_mps, ref, throttle)
+    brake = auto_brake(k, vk, v0, ep.ref_mps, ref, throttle)
     ep.brake_n = brake
     grade = trace_near(table, index, c, 2, t + 0.5 * dt, kt)[0]
     step_env(r, throttle, valve, brake, grade, dt, int(k.n_sub), p)
@@ -289,7 +298,7 @@ def episode_env_step(
     ep.t_s = t1
     ep.trace_k = k1
     ep.steps += 1
-    v1 = s.w8 * k.r_over_i
+    v1 = s.w8 * vk.r_over_i
     ep.ref_mps = ref
     lo, hi = trace_range(table, index, c, t1 - k.band_time_s, t1 + k.band_time_s, k1)
     violation, outside, excused = band_check(k, v1, lo, hi, throttle)
@@ -299,26 +308,27 @@ def episode_env_step(
             ep.outside_counted_s += dt
     charged = outside and not (excused and k.excuse_full_throttle)
     b = r.book
-    ep.reward = reward_parts(k, ep.parts, b.fuel_kg, violation, charged, r.out.stall_event, s.oil_temp_k, s.w1)
+    ep.reward = reward_parts(k, p, ep.parts, b.fuel_kg, violation, charged, r.out.stall_event, s.oil_temp_k, s.w1)
 
     ep.fuel_kg += b.fuel_kg
     ep.distance_m += 0.5 * (v0 + v1) * dt
     ep.max_oil_k = max(ep.max_oil_k, s.oil_temp_k)
     ep.max_engine_rad_s = max(ep.max_engine_rad_s, s.w1)
     ep.stalled = ep.stalled or s.stalled
-    ep.overheated = ep.overheated or s.oil_temp_k > k.t_max
+    ep.overheated = ep.overheated or s.oil_temp_k > p.thermal.max_temp_k
     ep.last_throttle = throttle
     ep.shifts += r.out.shifts
     add_book(ep.total, b)
-    j2951_push(ep, v1, ref, dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
+    me_kg = EFFECTIVE_MASS_FACTOR * vk.mass_kg
+    j2951_push(ep, v1, ref, dt, vk.coast_a_n, vk.coast_b_n_s_m, vk.coast_c_n_s2_m2, me_kg)
 
-    done = episode_end(k, ep, s, table, index)
+    done = episode_end(k, p, ep, s, table, index)
     ep.terminated = done
     ep.episode_return += ep.reward
     if done:
-        j2951_flush(ep, dt, k.coast_a, k.coast_b, k.coast_c, k.me_kg)
+        j2951_flush(ep, dt, vk.coast_a_n, vk.coast_b_n_s_m, vk.coast_c_n_s2_m2, me_kg)
         ep.done = True
-    observe(obs, i, ep, s, table, index, k)
+    observe(obs, i, ep, s, table, index, p)
 
 
 @jit
@@ -331,9 +341,9 @@ def _step_env_i(i: int, controls: np.ndarray, info: np.ndarray, st: BatchState, 
     rows, episodes = st.rows, st.episodes
     d = rows[i].design
     episode_env_step(rows[i], episodes[i], controls[i, 0], controls[i, 1], pr.designs[d], pr.table, pr.cycle_rows,
-                     pr.rules[d], st.obs, i)  # fmt: skip
+                     pr.rules[0], st.obs, i)  # fmt: skip
     if info.shape[0] > 0:
-        gather(rows[i], episodes[i], pr.rules[d].r_over_i, info[i])
+        gather(rows[i], episodes[i], pr.designs[d].vehicle.r_over_i, info[i])
 
 
 # The loops over the envs hand each env's step borrowed views of their arrays (numerics.borrowed): the
@@ -403,12 +413,12 @@ def _vector_env_i(i: int, io: VectorIO, st: BatchState, pr: BatchParams) -> None
     else:
         io.clipped[i] += c0 + c1
         d = rows[i].design
-        episode_env_step(rows[i], ep, thr, valve, pr.designs[d], pr.table, pr.cycle_rows, pr.rules[d], st.obs, i)
+        episode_env_step(rows[i], ep, thr, valve, pr.designs[d], pr.table, pr.cycle_rows, pr.rules[0], st.obs, i)
         out[VECTOR_REWARD, i] = ep.reward
         out[VECTOR_FUEL_G, i] = rows[i].book.fuel_kg * 1.0e3
         out[VECTOR_RESIDUAL, i] = rows[i].book.residual_j
         io.done[i] = ep.terminated
-    out[VECTOR_SPEED, i] = rows[i].state.w8 * pr.rules[rows[i].design].r_over_i
+    out[VECTOR_SPEED, i] = rows[i].state.w8 * pr.designs[rows[i].design].vehicle.r_over_i
     out[VECTOR_REF_SPEED, i] = ep.ref_mps
     io.counts[i] = io.clipped[i]
     for m in range(st.obs.shape[1]):

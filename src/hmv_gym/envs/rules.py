@@ -15,11 +15,9 @@ from typing import Any
 import numpy as np
 
 from hmv_gym.envs.table import cycle_duration, trace_at
-from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR
 from hmv_gym.physics import base
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.numerics import jit
-from hmv_gym.physics.params import PowertrainParams
 from hmv_gym.traces import Cycle
 
 REWARD_PARTS = ("fuel", "band", "stall", "oil", "overspeed")
@@ -76,33 +74,17 @@ def episode_params(value: EpisodeParams | Mapping[str, Any] | None) -> EpisodePa
     return base.from_mapping(EpisodeParams, value, "episode_params")
 
 
-EpisodeKernel = base.kernel_type(
-    EpisodeParams,
-    ("mass_kg", "me_kg", "r_over_i", "coast_a", "coast_b", "coast_c", "max_brake_n", "w_max", "k", "p_max",
-     "t_amb", "t_max", "dt", "n_sub"),
-)  # fmt: skip
+EpisodeKernel = base.kernel_type(EpisodeParams, ("dt", "n_sub"))
+"""The episode rules' record: every field of :class:`EpisodeParams`, the control step and its substep count."""
 
 
-def episode_kernel(ep: EpisodeParams, p: PowertrainParams, dt: float, n_sub: int) -> Kernel:
-    """The compiled kernel's view of the episode rules, the car they act on and the control step."""
-    v = p.vehicle
-    derived = {
-        "mass_kg": v.mass_kg,
-        "me_kg": EFFECTIVE_MASS_FACTOR * v.mass_kg,
-        "r_over_i": v.speed_per_output_rad_s,
-        "coast_a": v.coast_a_n,
-        "coast_b": v.coast_b_n_s_m,
-        "coast_c": v.coast_c_n_s2_m2,
-        "max_brake_n": v.max_brake_force_n,
-        "w_max": p.engine.max_speed_rad_s,
-        "k": p.variator.k,
-        "p_max": p.hydraulics.relief_pressure_pa,
-        "t_amb": p.thermal.ambient_temp_k,
-        "t_max": p.thermal.max_temp_k,
-        "dt": dt,
-        "n_sub": float(n_sub),
-    }
-    return base.to_kernel(ep, EpisodeKernel, derived)
+def episode_kernel(ep: EpisodeParams, dt: float, n_sub: int) -> Kernel:
+    """The compiled kernel's view of the episode rules and the control step (one record).
+
+    The car the rules act on (its mass, coast-down, brakes, engine and oil limits) is read from the
+    design's own parameter record, where each value is defined once.
+    """
+    return base.to_kernel(ep, EpisodeKernel, {"dt": dt, "n_sub": float(n_sub)})
 
 
 def standing_cost(cycle: Cycle, e: EpisodeParams) -> np.ndarray:
@@ -145,7 +127,7 @@ def band_limits(
 
 
 @jit
-def auto_brake(k: Kernel, v0: float, v_now: float, v_next: float, throttle: float) -> float:
+def auto_brake(k: Kernel, vk: Kernel, v0: float, v_now: float, v_next: float, throttle: float) -> float:
     """Friction brake force (N) of the automatic brake.
 
     Holds the car while the trace stands still, unless the throttle is pressed (with
@@ -158,10 +140,10 @@ def auto_brake(k: Kernel, v0: float, v_now: float, v_next: float, throttle: floa
         if throttle <= 0.0 or not k.hold_yields_to_throttle:
             brake = k.hold_brake_n
     elif v0 > v_next:
-        road = k.coast_a + k.coast_b * v0 + k.coast_c * v0 * v0
-        decel = k.mass_kg * (v_now - v_next) / k.dt - road
-        brake = k.mass_kg * (v0 - v_next) / k.brake_time_constant_s + max(decel, 0.0)
-    return min(brake, k.max_brake_n)
+        road = vk.coast_a_n + vk.coast_b_n_s_m * v0 + vk.coast_c_n_s2_m2 * v0 * v0
+        decel = vk.mass_kg * (v_now - v_next) / k.dt - road
+        brake = vk.mass_kg * (v0 - v_next) / k.brake_time_constant_s + max(decel, 0.0)
+    return min(brake, vk.max_brake_force_n)
 
 
 @jit
@@ -179,21 +161,21 @@ def band_check(k: Kernel, v: float, lo: float, hi: float, throttle: float) -> tu
 
 @jit
 def reward_parts(
-    k: Kernel, parts: np.ndarray, fuel_kg: float, violation: float, charged: bool, stall_event: bool,
+    k: Kernel, p: Kernel, parts: np.ndarray, fuel_kg: float, violation: float, charged: bool, stall_event: bool,
     oil_k: float, w1: float,
 ) -> float:  # fmt: skip
-    """Write the step's reward parts (REWARD_PARTS order) into ``parts``; returns their sum."""
+    """Write the step's reward parts (REWARD_PARTS order) into ``parts``; their sum (``p``: the car's record)."""
     dt = k.dt
     parts[_FUEL] = -k.fuel_weight_per_g * fuel_kg * 1.0e3
     parts[_BAND] = -(k.band_weight_per_kmh_s * violation * 3.6 + k.outside_weight_per_s) * dt if charged else 0.0
     parts[_STALL] = -k.stall_penalty if stall_event else 0.0
-    parts[_OIL] = -k.oil_weight_per_k_s * max(oil_k - k.t_max, 0.0) * dt
-    parts[_OVERSPEED] = -k.overspeed_weight_per_s * dt if w1 > k.w_max else 0.0
+    parts[_OIL] = -k.oil_weight_per_k_s * max(oil_k - p.thermal.max_temp_k, 0.0) * dt
+    parts[_OVERSPEED] = -k.overspeed_weight_per_s * dt if w1 > p.engine.max_speed_rad_s else 0.0
     return parts[_FUEL] + parts[_BAND] + parts[_STALL] + parts[_OIL] + parts[_OVERSPEED]
 
 
 @jit
-def episode_end(k: Kernel, ep: Kernel, s: Kernel, table: np.ndarray, index: np.ndarray) -> bool:
+def episode_end(k: Kernel, p: Kernel, ep: Kernel, s: Kernel, table: np.ndarray, index: np.ndarray) -> bool:
     """Whether the episode ends now; an early end is charged the rest of the cycle's band penalty.
 
     Ending early must not pay: a stall or overheating adds the penalty a car standing still would
@@ -201,7 +183,7 @@ def episode_end(k: Kernel, ep: Kernel, s: Kernel, table: np.ndarray, index: np.n
     """
     finished = ep.t_s >= cycle_duration(table, index, ep.cycle) - 1.0e-9
     failed_stall = k.terminate_on_stall and s.stalled
-    failed_oil = k.terminate_on_overheat and s.oil_temp_k > k.t_max
+    failed_oil = k.terminate_on_overheat and s.oil_temp_k > p.thermal.max_temp_k
     done = finished or failed_stall or failed_oil
     if done and not finished:
         rest = trace_at(table, index, ep.cycle, 3, ep.t_s)

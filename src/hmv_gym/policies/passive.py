@@ -274,7 +274,7 @@ def _drive_env_i(i: int, st: BatchState, pr: BatchParams, driver: np.ndarray) ->
     d = rows[i].design
     drv = driver[d]
     p = pr.designs[d]
-    k = pr.rules[d]
+    k = pr.rules[0]
     ep.driver_integral = 0.0
     s = rows[i].state
     curves = p.engine_map.curves[:, : p.engine_map.n_curve]

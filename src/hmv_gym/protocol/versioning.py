@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import os
 import subprocess
 from collections.abc import Mapping
 from pathlib import Path
@@ -53,12 +54,26 @@ def stamp(episode_params: Any, params: Any, protocol: Mapping[str, Any] | None =
     return {"package_version": __version__, "results_hash": results_hash(episode_params, params, protocol)}
 
 
-def git_commit() -> str:
+DOCS_COMMIT_ENV = "HMV_GYM_DOCS_COMMIT"
+"""Set by ``hmv-gym docs`` to the commit it started from, so that a generator run after another has written
+its doc still stamps that commit (and not ``+dirty`` for the docs written on the way)."""
+
+
+def git_commit(short: bool = False) -> str:
     """The commit of the source checkout hmv_gym runs from (``+dirty`` if changed), or ``unknown``.
 
-    An installed (non-editable) package has no checkout: ``unknown``; the package version and the
-    reproducibility hash (:func:`results_hash`) still identify what produced a run.
+    ``short``: the hash's first 7 digits. Under ``hmv-gym docs``, the commit the run started from
+    (:data:`DOCS_COMMIT_ENV`). An installed (non-editable) package has no checkout: ``unknown``; the
+    package version and the reproducibility hash (:func:`results_hash`) still identify what produced a run.
     """
+    full = os.environ.get(DOCS_COMMIT_ENV) or _checkout_commit()
+    if not short or full == "unknown":
+        return full
+    head, plus, rest = full.partition("+")
+    return head[:7] + plus + rest
+
+
+def _checkout_commit() -> str:
     here = Path(__file__).resolve().parent
     try:
         head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10)
