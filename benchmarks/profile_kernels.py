@@ -94,6 +94,7 @@ def child(args: argparse.Namespace) -> None:
     from hmv_gym.envs import kernel
     from hmv_gym.envs.vector import HMVariatorVectorEnv
     from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
+    from hmv_gym.policies import passive
     from hmv_gym.protocol.evaluation import passive_drives
 
     rng = np.random.default_rng(0)
@@ -118,7 +119,7 @@ def child(args: argparse.Namespace) -> None:
         what = f"{'parallel' if parallel else 'serial'} vector env step, {n} envs, random actions"
     else:
         passive_drives([(None, "udds")])  # compiles the whole-drive kernel
-        symbols = write_perf_map(kernel.drive_kernel)
+        symbols = write_perf_map(passive.drive_kernel)
         pairs = [(None, c) for c in CYCLES]
 
         def run() -> int:
