@@ -200,7 +200,8 @@ def profile(load: str, envs: int, serial: bool, seconds: float) -> list[str]:
     text += [
         "",
         f"By part, CPU ns per env-step: the physics (`hmv_gym.physics` and libm) {ns['physics']:,.0f}; the "
-        f"episode's pieces, the passive driver and the loop around them (`hmv_gym.envs`, `hmv_gym.metrics`, the "
+        f"episode's pieces, the passive driver and the loop around them (`hmv_gym.envs`, `hmv_gym.metrics`, "
+        f"`hmv_gym.policies`, the "
         f"prange loop, reference counts) {ns['episode']:,.0f}; outside the kernel {ns['outside']:,.0f}; threads "
         f"waiting {ns['waiting']:,.0f} (libm's atan and sin, the grade's, count as physics though the passive driver "
         "calls them too).",
