@@ -60,3 +60,17 @@ def test_never_made_and_unknown_docs(tmp_path: Path) -> None:
     assert docgen.stale(tmp_path, docgen.by_name(["oracle"])) == {"oracle": ["never made by hmv-gym docs"]}
     with pytest.raises(ValueError, match=r"unknown doc\(s\) \['oracel'\]; expected names from"):
         docgen.by_name(["oracel"])
+
+
+def test_no_doc_reads_what_a_later_doc_writes() -> None:
+    """In the committed manifest, every doc's inputs written by another doc come from one made before it."""
+    root = docgen.checkout_root()
+    manifest = docgen.load_manifest(root)
+    order = [d.name for d in docgen.DOCS]
+    writer = {out.partition("::")[0]: name for name, e in manifest.items() for out in e["outputs"]}
+    late = [
+        (name, path, writer[path])
+        for name, e in manifest.items() for path in e["inputs"]
+        if path in writer and writer[path] != name and order.index(writer[path]) > order.index(name)
+    ]  # fmt: skip
+    assert late == []

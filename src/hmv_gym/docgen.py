@@ -55,8 +55,8 @@ DOCS: tuple[Doc, ...] = (
     Doc("baselines", (("scripts/make_baseline_table.py",),), "docs/baselines.md: the passive baseline per cycle"),
     Doc("drivetrains", (("scripts/make_drivetrain_doc.py",),), "docs/drivetrains.md, its figure, the README table"),
     Doc("physics-figures", (("scripts/make_physics_plots.py",),), "docs/physics.md's figures"),
-    Doc("oracle", (("scripts/make_oracle_doc.py",),), "docs/oracle.md and its figures"),
     Doc("leaderboard", (("-m", "hmv_gym.cli", "leaderboard"),), "LEADERBOARD.md and leaderboard.json"),
+    Doc("oracle", (("scripts/make_oracle_doc.py",),), "docs/oracle.md and its figures (reads leaderboard.json)"),
     Doc("agent-figures", (("scripts/make_agent_figures.py",),), "docs/agents.md's figures"),
     Doc("unseen-trips", (("scripts/unseen_trips.py",),), "docs/unseen_trips.md: the agents on imported GPS logs"),
     Doc(
@@ -75,7 +75,8 @@ DOCS: tuple[Doc, ...] = (
         "docs/kernel_profile.md: where the compiled kernels spend their time (needs Linux perf)",
     ),
 )
-"""Every generated doc, in the order ``hmv-gym docs`` makes them (data before the docs that read it)."""
+"""Every generated doc, in the order ``hmv-gym docs`` makes them: a doc that reads another's output comes after it
+(the engine maps first; the oracle's doc after the leaderboard, whose PPO rows it quotes)."""
 
 SHARED = ("README.md", "docs/reliability.md")
 """Files written partly by hand: only their generated sections are outputs, and they are never inputs."""
@@ -194,7 +195,9 @@ def traced_main(argv: list[str]) -> int:
             runpy.run_path(argv[0], run_name="__main__")
     except SystemExit as stop:
         code = stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
-    modules = {getattr(m, "__file__", None) for m in list(sys.modules.values())}
+    # the modules the command imported; this runner itself (``__main__``) is not an input of the doc, though
+    # hmv_gym.docgen is where a generator imports it from (replace_section)
+    modules = {getattr(m, "__file__", None) for key, m in list(sys.modules.items()) if key != "__main__"}
     for name in modules:
         rel = _inside(root, name) if name else None
         if rel is not None and rel.endswith(".py"):
@@ -326,7 +329,10 @@ def main(names: Sequence[str], check: bool = False, list_only: bool = False) -> 
     for d in docs:
         manifest[d.name] = make(d, root, commit)
         write_manifest(root, manifest)
-    return 0
+    behind = stale(root, docs)  # a doc that read what a later one wrote in this run
+    for name, why in behind.items():
+        print(f"hmv-gym docs: {name} is stale already: {'; '.join(why)}; make it again (and fix the order of DOCS)")
+    return 1 if behind else 0
 
 
 if __name__ == "__main__":
