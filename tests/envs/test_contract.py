@@ -221,3 +221,32 @@ def test_trace_lookups_from_a_hint_equal_the_searched_ones() -> None:
             ends = [trace_at(table, index, c, 1, t0), trace_at(table, index, c, 1, t1)]
             lo, hi = trace_range(table, index, c, t0, t1, hint)
             assert (lo, hi) == (min(ends + inside.tolist()), max(ends + inside.tolist()))
+
+
+def test_decode_gives_the_state_back_in_si_units_by_name() -> None:
+    from hmv_gym.envs.contract import OBS_NAMES, decode, field_index
+
+    env = gym.make("HMVariator-v0", cycle="udds").unwrapped
+    assert env.observation_names == OBS_NAMES
+    from hmv_gym.policies.passive import PassiveDriver
+
+    driver = PassiveDriver.for_env(env)
+    obs, _ = env.reset(seed=0)
+    for _ in range(300):  # UDDS's first launch: the engine, the carrier and the pressures all move
+        obs, *_ = env.step(driver(obs))
+    b = env.batch
+    s = b.pt.state[0]
+    got = decode(obs, b.params, env.cycle.duration_s)
+    rel = 1e-6  # the observation is float32
+    assert got["speed"] == pytest.approx(s["w8"] * b.params.vehicle.speed_per_output_rad_s, rel=rel)
+    assert got["engine_speed"] == pytest.approx(s["w1"], rel=rel)
+    assert got["output_speed"] == pytest.approx(s["w8"], rel=rel)
+    assert got["p1"] == pytest.approx(s["p1"], rel=rel, abs=1.0)
+    assert got["oil_temp"] == pytest.approx(s["oil_temp_k"], rel=rel)
+    assert got["cycle_fraction"] == pytest.approx(b.episodes["t_s"][0], rel=rel)
+    assert got["ref_speed_now"] == pytest.approx(b.ref_speed(0), rel=rel)
+    assert obs[field_index("valve_position")] == np.float32(s["valve"])
+    with pytest.raises(ValueError, match="observation field 'speed_kmh': expected one of"):
+        field_index("speed_kmh")
+    with pytest.raises(ValueError, match=r"decode: observation with shape \(3,\)"):
+        decode(np.zeros(3), b.params, 1.0)
