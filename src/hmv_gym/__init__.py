@@ -7,7 +7,7 @@ entry points); the physics lives in :mod:`hmv_gym.physics`, the cycles in
 
 import gymnasium as _gym
 
-__version__ = "0.4.0"
+__version__ = "0.5.0"
 
 if "HMVariator-v0" not in _gym.registry:
     _gym.register(

@@ -85,6 +85,19 @@ def j2951(
     mass_kg: float,
 ) -> dict[str, float]:
     """The J2951 ratings of a driven trace against its target, both sampled every ``dt_s``."""
+    return j2951_ratings(j2951_totals(driven_mps, target_mps, dt_s, coast_a_n, coast_b_n_s_m, coast_c_n_s2_m2, mass_kg))
+
+
+def j2951_totals(
+    driven_mps: np.ndarray,
+    target_mps: np.ndarray,
+    dt_s: float,
+    coast_a_n: float,
+    coast_b_n_s_m: float,
+    coast_c_n_s2_m2: float,
+    mass_kg: float,
+) -> tuple[float, ...]:
+    """The totals :func:`j2951_ratings` takes (:data:`J2951_TOTALS`, in order) of a driven trace and its target."""
     vd = np.asarray(driven_mps, dtype=np.float64)
     vt = np.asarray(target_mps, dtype=np.float64)
     if vd.shape != vt.shape or vd.ndim != 1:
@@ -108,7 +121,8 @@ def j2951(
             )
         )
     (dd, iwd, ced, ascd, fd), (dt_, iwt, cet, asct, ft) = out
-    return j2951_ratings((dd, dt_, iwd, iwt, ced, cet, ascd, asct, float(np.sum((fd - ft) ** 2)), vd.size))
+    return (float(dd), float(dt_), float(iwd), float(iwt), float(ced), float(cet), float(ascd), float(asct),
+            float(np.sum((fd - ft) ** 2)), vd.size)  # fmt: skip
 
 
 @jit

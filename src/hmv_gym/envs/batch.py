@@ -302,7 +302,8 @@ class DriveBatch:
         self._summary_values(self.episodes, i, self._summary_out)
         values = self._summary_out.tolist()
         n = len(SUMMARY_FIELDS)
-        t_s, fuel, dist, outside, counted, max_oil_k, max_w1, stalled, overheated, steps, shifts = values[: n - 10]
+        (t_s, fuel, dist, outside, counted, max_oil_k, max_w1, stalled, overheated, steps, shifts, jerk_sq_s, moving_s,
+         valve_travel) = values[: n - 10]  # fmt: skip
         total = dict(zip(BOOK_NAMES, values[n:], strict=True))
         cyc = self.cycles[int(self.episodes["cycle"][i])]
         return {
@@ -328,6 +329,10 @@ class DriveBatch:
             "steps": int(steps),
             "drivetrain": self.params.drivetrain,
             "shifts": int(shifts),
+            "drivability": {
+                "rms_jerk_m_s3": math.sqrt(jerk_sq_s / moving_s) if moving_s > 0.0 else 0.0,
+                "valve_strokes_per_km": valve_travel / (dist / 1.0e3) if dist > 0.0 else 0.0,
+            },
         }
 
     def describe(self) -> dict[str, Any]:

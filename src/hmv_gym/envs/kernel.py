@@ -45,7 +45,7 @@ from hmv_gym.envs.contract import (
 from hmv_gym.envs.info import gather
 from hmv_gym.envs.rules import REWARD_PARTS, auto_brake, band_check, episode_end, reward_parts
 from hmv_gym.envs.table import cycle_duration, trace_at, trace_near, trace_range
-from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, J2951_TOTALS, j2951_flush, j2951_push
+from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR, J2951_DTYPE, J2951_TOTALS, STOP_M_S, j2951_flush, j2951_push
 from hmv_gym.physics.base import Kernel
 from hmv_gym.physics.energy import BOOK_DTYPE, BOOK_NAMES, add_book
 from hmv_gym.physics.numerics import borrowed, jit, jit_inline, jit_parallel
@@ -76,14 +76,21 @@ EPISODE_DTYPE = np.dtype(
         ("terminated", np.bool_),  # the last step ended the episode
         ("driver_integral", np.float64),  # the passive driver's integral term (whole-drive kernel)
         ("shifts", np.int64),  # gear changes of the automatic so far
+        # drivability: the car's jerk at the control rate, and the travel of the valve-17 command
+        ("last_accel", np.float64),  # the car's acceleration over the last step
+        ("jerk_sq_s", np.float64),  # sum of jerk**2 dt while moving
+        ("moving_s", np.float64),  # the time that sum is over
+        ("last_valve", np.float64),  # the valve-17 command of the last step
+        ("valve_travel", np.float64),  # sum of |change of the valve-17 command| (1 = one full stroke)
         *J2951_DTYPE,
     ]
 )
 
 SUMMARY_FIELDS = ("t_s", "fuel_kg", "distance_m", "outside_s", "outside_counted_s", "max_oil_k", "max_engine_rad_s",
-                  "stalled", "overheated", "steps", "shifts", *J2951_TOTALS)  # fmt: skip
+                  "stalled", "overheated", "steps", "shifts", "jerk_sq_s", "moving_s", "valve_travel",
+                  *J2951_TOTALS)  # fmt: skip
 """The episode record's fields an episode summary reads, in the order :func:`summary_values` copies them (and
-:meth:`~hmv_gym.envs.batch.DriveBatch.summary` unpacks them): eleven scalars, then the J2951 totals."""
+:meth:`~hmv_gym.envs.batch.DriveBatch.summary` unpacks them): fourteen scalars, then the J2951 totals."""
 
 
 class BatchState(NamedTuple):
@@ -227,6 +234,7 @@ def start_env(
     ep.max_engine_rad_s = s.w1
     ep.ref_mps = trace_at(table, index, ep.cycle, 1, ep.t_s)
     ep.trace_k = 0
+    ep.last_valve = s.valve
     j2951_push(ep, v, ep.ref_mps, k.dt, vk.coast_a_n, vk.coast_b_n_s_m, vk.coast_c_n_s2_m2,
                EFFECTIVE_MASS_FACTOR * vk.mass_kg)  # fmt: skip
     observe(obs, i, ep, s, table, index, p)
@@ -319,8 +327,19 @@ def episode_env_step(
     ep.last_throttle = throttle
     ep.shifts += r.out.shifts
     add_book(ep.total, b)
+    accel = (v1 - v0) / dt
+    if ep.steps >= 2 and max(v0, v1) > STOP_M_S:  # jerk from the second step on, while the car moves
+        ep.jerk_sq_s += ((accel - ep.last_accel) / dt) ** 2 * dt
+        ep.moving_s += dt
+    ep.last_accel = accel
+    ep.valve_travel += abs(valve - ep.last_valve)
+    ep.last_valve = valve
     me_kg = EFFECTIVE_MASS_FACTOR * vk.mass_kg
-    j2951_push(ep, v1, ref, dt, vk.coast_a_n, vk.coast_b_n_s_m, vk.coast_c_n_s2_m2, me_kg)
+    # SAE J2951 as WLTP applies it: while the car is slower than the trace at full throttle, the prescribed
+    # speed stands in for the actual one (UN GTR No. 15, Annex B7 §7.1; docs/protocol.md)
+    full_out = throttle >= k.full_throttle and v1 < ref
+    v_rated = ref if (full_out and k.excuse_full_throttle) else v1
+    j2951_push(ep, v_rated, ref, dt, vk.coast_a_n, vk.coast_b_n_s_m, vk.coast_c_n_s2_m2, me_kg)
 
     done = episode_end(k, p, ep, s, table, index)
     ep.terminated = done

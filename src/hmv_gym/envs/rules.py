@@ -42,6 +42,7 @@ class EpisodeParams:
     brake_time_constant_s: float = 0.5  # automatic brake: closes the overspeed in this time
     hold_brake_n: float = 3000.0  # holds the car while the trace stands still ...
     hold_yields_to_throttle: bool = True  # ... and lets go while the throttle is pressed (one foot: brake or pedal)
+    brake_yields_to_throttle: bool = True  # the brake that follows the trace down acts only with the throttle released
     terminate_on_stall: bool = True
     terminate_on_overheat: bool = True
 
@@ -59,7 +60,8 @@ class EpisodeParams:
         )
         base.positive(self, "band_speed_kmh", "band_time_s", "brake_time_constant_s")
         base.in_range(self, "full_throttle", 0.5, 1.0)
-        for name in ("terminate_on_stall", "terminate_on_overheat", "excuse_full_throttle", "hold_yields_to_throttle"):
+        for name in ("terminate_on_stall", "terminate_on_overheat", "excuse_full_throttle", "hold_yields_to_throttle",
+                     "brake_yields_to_throttle"):
             base.require(self, isinstance(getattr(self, name), bool), name, "true or false")
 
 
@@ -133,13 +135,16 @@ def auto_brake(k: Kernel, vk: Kernel, v0: float, v_now: float, v_next: float, th
     Holds the car while the trace stands still, unless the throttle is pressed (with
     ``hold_yields_to_throttle``: the driver's foot is on the accelerator, not on the brake);
     when the car is faster than the next trace point, closes the gap in ``brake_time_constant_s``
-    and follows the trace's deceleration beyond what the road load gives.
+    and follows the trace's deceleration beyond what the road load gives; with
+    ``brake_yields_to_throttle`` only while the throttle is released (one foot: before 0.5.0 it also
+    braked under a pressed throttle whenever the car was a hair above the trace, which burned fuel into
+    the brakes and let any policy that drove a hair below the trace save 3-6 %: docs/protocol.md).
     """
     brake = 0.0
     if v_next <= 0.0 and v0 < 0.5:
         if throttle <= 0.0 or not k.hold_yields_to_throttle:
             brake = k.hold_brake_n
-    elif v0 > v_next:
+    elif v0 > v_next and (throttle <= 0.0 or not k.brake_yields_to_throttle):
         road = vk.coast_a_n + vk.coast_b_n_s_m * v0 + vk.coast_c_n_s2_m2 * v0 * v0
         decel = vk.mass_kg * (v_now - v_next) / k.dt - road
         brake = vk.mass_kg * (v0 - v_next) / k.brake_time_constant_s + max(decel, 0.0)

@@ -63,6 +63,10 @@ class PPOConfig:
     shortfall_cost: bool = False  # training reward charged for distance behind the trace (HMVariatorSB3VecEnv)
     shortfall_price_factor: float = 1.0  # shortfall_cost's price: this times the passive car's fuel per metre
     torch_threads: int = 1
+    track: str | None = None  # regulatory | eco: the protocol track the run is trained for (hmv_gym.protocol.tracks)
+    fair_cost: bool = False  # training reward charged what the energy-fair score charges (HMVariatorSB3VecEnv)
+    quality_cost: list[float] | None = None  # [% fuel per % IWR, % fuel per (km/h)^2 of RMSSE^2]: regulatory shaping
+    init_from: str | None = None  # a run folder the run starts from (its policy, observation statistics); {seed}: the seed
 
     def __post_init__(self) -> None:
         """Check the values that SB3 would only reject deep inside a run."""
@@ -120,6 +124,20 @@ class PPOConfig:
             raise ValueError(f"ppo config: shortfall_price_factor = {f!r} without shortfall_cost: true prices nothing")
         if not self.train_cycles:
             raise ValueError("ppo config: train_cycles is empty")
+        if self.track is not None:
+            from hmv_gym.protocol.tracks import track
+
+            track(self.track)  # validates the name
+        q = self.quality_cost
+        if q is not None and not (len(q) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                                      and 0.0 <= x <= 100.0 for x in q)):  # fmt: skip
+            raise ValueError(f"ppo config: quality_cost = {q!r}, expected [% fuel per % IWR, % fuel per (km/h)^2], "
+                             "each in [0, 100]")  # fmt: skip
+        if (q is not None or self.fair_cost) and self.shortfall_cost:
+            raise ValueError("ppo config: fair_cost / quality_cost with shortfall_cost: the fair cost charges the "
+                             "distance behind already; expected one of them")  # fmt: skip
+        if q is not None and not self.fair_cost:
+            raise ValueError(f"ppo config: quality_cost = {q!r} without fair_cost: true; expected both")
         if not self.time_scales or not all(cycles.is_time_scale(f) for f in self.time_scales):
             lo, hi = cycles.TIME_SCALE_RANGE
             raise ValueError(
@@ -177,10 +195,14 @@ _FIELD_TYPES: dict[str, tuple[type, ...]] = {
     "payload_kg": (list, type(None)),
     "selection": (dict, type(None)),
     "oil_cost": (list, type(None)),
+    "track": (str, type(None)),
+    "fair_cost": (bool,),
+    "quality_cost": (list, type(None)),
+    "init_from": (str, type(None)),
 }
 _INT_FIELDS = {"n_envs", "n_timesteps", "n_steps", "batch_size", "n_epochs", "eval_freq", "checkpoint_freq",
                "torch_threads"}  # fmt: skip
-_BOOL_FIELDS = {"micro_trips", "shortfall_cost"}
+_BOOL_FIELDS = {"micro_trips", "shortfall_cost", "fair_cost"}
 _FLOAT_FIELDS = {"gamma", "gae_lambda", "clip_range", "ent_coef", "vf_coef", "max_grad_norm", "shortfall_price_factor"}
 
 

@@ -6,7 +6,10 @@ drives every checkpoint of a run (from ``from_step`` on, and the final model) ov
 validation cycles (:data:`VALIDATION_CYCLES`: ``markov_500`` to ``markov_504``, ``markov_507`` and
 ``markov_508`` twice as fast, and ``markov_509`` and ``markov_510`` in slow traffic), which neither training nor the
 leaderboard's protocol uses, and keeps the one whose worst change in fuel against the passive
-baseline is least, among those the leaderboard's gate passes on every validation cycle. A
+baseline is least, among those the leaderboard's gate passes on every validation cycle. With a
+``track`` (the run's), the change is the energy-fair one (:mod:`hmv_gym.protocol.fair`) and the gate the
+track's (:mod:`hmv_gym.protocol.tracks`; its drive-quality gates only where the passive baseline itself
+passes them). A
 validation cycle must be one the passive baseline itself drives validly (the gate passes it):
 elsewhere its fuel is of a drive cut short, and no change against it means anything.
 
@@ -76,6 +79,7 @@ def select_checkpoint(
     cycles: Sequence[str] = VALIDATION_CYCLES,
     from_step: int = 0,
     progress: Callable[[str], None] | None = None,
+    track: str | None = None,
 ) -> dict[str, Any]:
     """Choose the run's model among its checkpoints (see the module docstring); returns the ``selection`` entry."""
     run = Path(run_dir)
@@ -83,6 +87,17 @@ def select_checkpoint(
         raise ValueError("select_checkpoint: cycles is empty, expected validation cycles")
     # a complete run folder (or a one-line error naming what is missing) and valid cycles, before any file moves
     passive = passive_references(cycles, PPOPolicy(run).env_kwargs)
+    gates: dict[str, Any] = {c: feasible for c in cycles}
+    fair_of: dict[str, Any] = {}
+    if track is not None:
+        from hmv_gym.protocol import fair
+        from hmv_gym.protocol.tracks import track as track_named
+
+        t = track_named(track)
+        fair_of = fair.corrections(list(cycles))
+        for c in cycles:
+            if t.gate(fair_of[c]["base"])[0]:
+                gates[c] = t.gate
     final_zip, final_stats = run / "final_model.zip", run / "final_vecnormalize.pkl"
     if not final_zip.is_file():
         shutil.copy2(run / "model.zip", final_zip)
@@ -94,9 +109,12 @@ def select_checkpoint(
         per_cycle = {}
         for c in cycles:
             s = _drive(policy, c)
-            ok, why = feasible(s)
+            ok, why = gates[c](s)
+            change = s["fuel_l_per_100km"] / passive[c] - 1.0
+            if c in fair_of:
+                change = fair.score(s, fair_of[c]["correction"], fair_of[c]["base"])["fair_change_pct"] / 100.0
             per_cycle[c] = {"fuel_l_per_100km": s["fuel_l_per_100km"], "valid": ok, "reason": why,
-                            "change": s["fuel_l_per_100km"] / passive[c] - 1.0}  # fmt: skip
+                            "change": change}  # fmt: skip
         valid = all(v["valid"] for v in per_cycle.values())
         changes = [v["change"] for v in per_cycle.values()]
         candidates.append({"step": step, "valid": valid, "worst_change": max(changes),
@@ -114,8 +132,9 @@ def select_checkpoint(
     shutil.copy2(src_stats, run / "vecnormalize.pkl")
     shutil.copy2(src_zip, run / "model.zip")
     selection = {
-        "rule": "least worst-cycle fuel change against passive on the validation cycles, among checkpoints valid "
-        "on all of them",
+        "rule": f"least worst-cycle {'fair ' if track else ''}fuel change against passive on the validation cycles, "
+        f"among checkpoints valid on all of them{f' under the {track} track' if track else ''}",
+        "track": track,
         "cycles": list(cycles),
         "from_step": from_step,
         "passive_l_per_100km": passive,

@@ -80,13 +80,45 @@ def shortfall_prices(cycles: list[Any], env_kwargs: dict[str, Any], factor: floa
     return [factor * d["fuel_g"] / (1.0e3 * d["distance_km"]) if d["distance_km"] > 0.0 else 0.0 for d in drives]
 
 
+def fair_prices(cfg: PPOConfig, cycles: list[Any]) -> tuple[np.ndarray, list[float]]:
+    """Each training cycle's four fair-cost prices (``HMVariatorSB3VecEnv``'s ``fair_prices``) and the coefficients.
+
+    The coefficients: % fuel per % of ER and DR, the mean of the (ER, DR) fits of the passive families of the
+    config's ``train_cycles`` (:func:`hmv_gym.protocol.fair.training_coefficients`; no protocol cycle); each
+    cycle's prices turn them into grams with its passive fuel and its trace's J2951 totals.
+    """
+    from hmv_gym.metrics import j2951_totals
+    from hmv_gym.physics.params import load_params
+    from hmv_gym.protocol.evaluation import passive_drives
+    from hmv_gym.protocol.fair import training_coefficients
+
+    kw = cfg.env_kwargs
+    dt = kw.get("dt", 0.1)
+    a, b = training_coefficients(cfg.train_cycles, kw.get("config"), dt, kw.get("episode_params"))
+    c_iwr, c_rmsse = cfg.quality_cost if cfg.quality_cost is not None else (0.0, 0.0)
+    v = load_params(kw.get("config")).vehicle
+    drives = passive_drives([(kw.get("config"), c) for c in cycles], dt=dt, episode=kw.get("episode_params"))
+    rows = []
+    for c, d in zip(cycles, drives, strict=True):
+        t = np.arange(0.0, c.duration_s + 0.5 * dt, dt)
+        ref = np.interp(t, c.time_s, c.speed_mps)
+        dd, dt_m, iwd, iwt, ced, cet, *_, n = j2951_totals(ref, ref, dt, v.coast_a_n, v.coast_b_n_s_m,
+                                                            v.coast_c_n_s2_m2, v.mass_kg)  # fmt: skip
+        f0 = d["fuel_g"]
+        rows.append([f0 * a / cet if cet > 0 else 0.0, f0 * b / dt_m if dt_m > 0 else 0.0,
+                     f0 * c_iwr / iwt if iwt > 0 else 0.0, f0 * c_rmsse * 3.6**2 / (100.0 * n)])  # fmt: skip
+    return np.array(rows), [a, b]
+
+
 def make_envs(cfg: PPOConfig, seed: int) -> tuple[VecNormalize, VecNormalize, TimedVecEnv]:
     """The training env (normalised) and the evaluation env on the held-out cycle."""
     residual = Residual(**cfg.residual) if cfg.residual is not None else None
     cycles = training_cycles(cfg, seed)
     price = shortfall_prices(cycles, cfg.env_kwargs, cfg.shortfall_price_factor) if cfg.shortfall_cost else None
+    fair = fair_prices(cfg, cycles)[0] if cfg.fair_cost else None
     raw = TimedVecEnv(cfg.n_envs, cycles, residual=residual, shuffle=True, payload_kg=cfg.payload_kg,
-                      oil_cost=cfg.oil_cost, shortfall_price_g_per_m=price, **cfg.env_kwargs)  # fmt: skip
+                      oil_cost=cfg.oil_cost, shortfall_price_g_per_m=price, fair_prices=fair,
+                      **cfg.env_kwargs)  # fmt: skip
     raw.seed(seed)
     norm = {"gamma": cfg.gamma, **cfg.normalize}
     env = VecNormalize(raw, **norm)
@@ -94,6 +126,21 @@ def make_envs(cfg: PPOConfig, seed: int) -> tuple[VecNormalize, VecNormalize, Ti
                                    **cfg.env_kwargs)  # fmt: skip
     eval_env = VecNormalize(eval_raw, training=False, norm_obs=norm.get("norm_obs", True), norm_reward=False)
     return env, eval_env, raw
+
+
+def start_from(model: Any, env: VecNormalize, folder: Path) -> None:
+    """Load the policy weights and the observation statistics of run folder ``folder`` into ``model`` and ``env``.
+
+    The reward statistics start afresh (the reward is the new run's); the optimiser too.
+    """
+    from stable_baselines3 import PPO
+
+    if not (folder / "model.zip").is_file() or not (folder / "vecnormalize.pkl").is_file():
+        raise ValueError(f"init_from = {str(folder)!r}: expected a run folder with model.zip and vecnormalize.pkl")
+    old = PPO.load(folder / "model.zip", device="cpu")
+    model.policy.load_state_dict(old.policy.state_dict())
+    stats = VecNormalize.load(str(folder / "vecnormalize.pkl"), env.venv)
+    env.obs_rms = stats.obs_rms
 
 
 class AtomicCheckpoint(BaseCallback):
@@ -213,6 +260,8 @@ def train(
                                               "ent_coef", "vf_coef", "max_grad_norm")}  # fmt: skip
         model = PPO(cfg.policy, env, learning_rate=lr_schedule(cfg.learning_rate), policy_kwargs=cfg.policy_kwargs,
                     seed=seed, device="cpu", tensorboard_log=str(run / "tb"), verbose=0, **hyper)  # fmt: skip
+        if cfg.init_from is not None:
+            start_from(model, env, Path(cfg.init_from.format(seed=seed)))
     started = time.time()
     wall_before = float(previous.get("wall_time_s", 0.0))
     env_before = float(previous.get("env_time_s", 0.0))
@@ -226,6 +275,7 @@ def train(
         "status": "running",
         "timesteps_done": done,
         "config": cfg.to_dict(),
+        "track": cfg.track,
         "environment": raw.batch.describe() | {"cycles": [c.name for c in raw.batch.cycles]},
         "wall_time_s": wall_before,
         "env_time_s": env_before,
@@ -272,7 +322,7 @@ def train(
         from hmv_gym.rl.select import select_checkpoint
 
         cycles = cfg.selection.get("cycles") or list(VALIDATION_CYCLES)
-        select_checkpoint(run, cycles, int(cfg.selection.get("from_step", 0)))
+        select_checkpoint(run, cycles, int(cfg.selection.get("from_step", 0)), track=cfg.track)
     return run
 
 

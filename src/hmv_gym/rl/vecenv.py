@@ -25,6 +25,15 @@ charges for ending a trip short of the trace inside the band, and nothing for la
 Inside the band a car can end every micro-trip short, and where fuel is paid per second (crawling, valve 17
 slipping) that shortfall only raises the fuel per km (docs/agents.md, item 20).
 
+With ``fair_prices`` (four prices per cycle of the batch, :data:`FAIR_FIELDS`), the rewards returned for
+training are charged what the energy-fair score (:mod:`hmv_gym.protocol.fair`) charges, step by step: the
+fuel the passive car would have saved by the step's change of the J2951 cycle-energy and distance
+deficits (prices 0 and 1, grams per joule and per metre), and, for the regulatory track, a drive-quality
+cost on the step's change of the inertial-work excess and of the squared speed error (prices 2 and 3,
+grams per joule and per (m/s)**2). The changes are those of the env's own streaming J2951 totals (the
+filtered 10 Hz speeds of SAE J2951), so an episode's charges add up to the prices times its totals: the
+energy part to the fair correction's (ER, DR) line, the quality part to its IWR and its RMSSE squared.
+
 With a :class:`~hmv_gym.policies.residual.Residual`, the agent's action is a
 correction added to the passive driver's (see that module); its ``departure_cost_g_per_s``, if
 any, is charged to the rewards this adapter returns for training (the batch's own rewards, what the
@@ -78,6 +87,9 @@ def check_payload(value: Any, who: str) -> tuple[float, float]:
 
 _NONE = np.zeros(0)
 """An empty array: a training cost the adapter does not charge."""
+_NONE2 = np.zeros((0, 0))
+FAIR_FIELDS = ("j_ced", "j_cet", "j_dd", "j_dt", "j_iwd", "j_iwt", "j_sse")
+"""The streaming J2951 totals the fair and quality costs charge the changes of (a row of seven per env)."""
 
 
 class TrainingCosts(NamedTuple):
@@ -94,12 +106,14 @@ class TrainingCosts(NamedTuple):
     departure_g_per_s: float
     oil_from_k: float
     oil_g_per_k_s: float
+    fair_prices: np.ndarray  # (n_cycles, 4): g/J of ER, g/m of DR, g/J of IW excess, g per (m/s)^2 of SSE; or empty
 
 
 @jit
 def training_rewards(
     reward: np.ndarray, costs: TrainingCosts, env_cycle: np.ndarray, ref0: np.ndarray, ref1: np.ndarray,
-    car0: np.ndarray, car1: np.ndarray, departure: np.ndarray, oil_k: np.ndarray, out: np.ndarray,
+    car0: np.ndarray, car1: np.ndarray, departure: np.ndarray, oil_k: np.ndarray, j0: np.ndarray, j1: np.ndarray,
+    out: np.ndarray,
 ) -> None:  # fmt: skip
     """The env's ``reward`` less the training costs, per env, into ``out``, in one compiled call.
 
@@ -119,6 +133,12 @@ def training_rewards(
             r = r - fuel_weight_per_g * (departure_g_per_s * dt * departure[i])
         if oil_g_per_k_s > 0.0:
             r = r - fuel_weight_per_g * oil_g_per_k_s * dt * max(oil_k[i] - oil_from_k, 0.0)
+        if costs.fair_prices.shape[0] > 0:
+            pr = costs.fair_prices[env_cycle[i]]
+            d = j1[i] - j0[i]  # the step's change of FAIR_FIELDS
+            saved_g = pr[0] * (d[0] - d[1]) + pr[1] * (d[2] - d[3])  # <= 0 when the step drove less
+            quality_g = pr[2] * (d[4] - d[5]) + pr[3] * d[6]
+            r = r + fuel_weight_per_g * (saved_g - quality_g)
         out[i] = r
 
 
@@ -141,6 +161,7 @@ class HMVariatorSB3VecEnv(VecEnv):
         payload_kg: Sequence[float] | None = None,
         oil_cost: Sequence[float] | None = None,
         shortfall_price_g_per_m: Sequence[float] | None = None,
+        fair_prices: np.ndarray | None = None,
     ) -> None:
         """Build the batch (arguments as for :class:`~hmv_gym.envs.vector.HMVariatorVectorEnv`)."""
         self.batch = DriveBatch(num_envs, cycles, dt=dt, config=config, episode=episode_params)
@@ -155,6 +176,13 @@ class HMVariatorSB3VecEnv(VecEnv):
                     f"price >= 0 (g/m) per cycle of the batch ({len(self.batch.cycles)})"
                 )
             self.shortfall_price = price
+        self.fair_prices = _NONE2
+        if fair_prices is not None:
+            fp = np.asarray(fair_prices, dtype=float)
+            if fp.shape != (len(self.batch.cycles), 4) or not np.all(np.isfinite(fp)):
+                raise ValueError(f"fair_prices: shape {fp.shape}, expected ({len(self.batch.cycles)}, 4) finite prices "
+                                 "(one row per cycle of the batch)")  # fmt: skip
+            self.fair_prices = np.ascontiguousarray(fp)
         self.payloads_kg = np.zeros(1)  # the payload of each design of the batch
         if payload_kg is not None:
             lo, hi = check_payload(list(payload_kg), "payload_kg")
@@ -216,16 +244,19 @@ class HMVariatorSB3VecEnv(VecEnv):
         ep = b.episodes
         priced = self.shortfall_price.size > 0
         car0, ref0 = (ep["distance_m"].copy(), ep["ref_mps"].copy()) if priced else (_NONE, _NONE)
+        fair = self.fair_prices.shape[0] > 0
+        j0 = np.stack([ep[f] for f in FAIR_FIELDS], axis=1) if fair else _NONE2
         b.step(throttle, valve, self._active)
+        j1 = np.stack([ep[f] for f in FAIR_FIELDS], axis=1) if fair else _NONE2
         obs = b.obs.copy()
         reward = np.empty(self.num_envs)
         departure_g_per_s = self.residual.departure_cost_g_per_s if self.residual is not None else 0.0
         from_k, g_per_k_s = self.oil_cost if self.oil_cost is not None else (0.0, 0.0)
         costs = TrainingCosts(float(b.episode_params.fuel_weight_per_g), b.dt, self.shortfall_price,
-                              float(departure_g_per_s), float(from_k), float(g_per_k_s))  # fmt: skip
+                              float(departure_g_per_s), float(from_k), float(g_per_k_s), self.fair_prices)  # fmt: skip
         departure = self.residual.departure if self.residual is not None else _NONE
         training_rewards(b.reward, costs, b.env_cycle, ref0, ep["ref_mps"], car0, ep["distance_m"], departure,
-                         b.pt.state["oil_temp_k"], reward)  # fmt: skip
+                         b.pt.state["oil_temp_k"], j0, j1, reward)  # fmt: skip
         rewards = reward.astype(np.float32)
         dones = b.terminated.copy()
         self._returns += reward
