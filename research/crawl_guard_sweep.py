@@ -34,7 +34,7 @@ def speed(text: str) -> float | None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--speeds", type=speed, nargs="+", default=[None, 30.0, 50.0, 80.0, 130.0])
-    parser.add_argument("--runs", nargs="+", default=list(PPO_RUNS))
+    parser.add_argument("--runs", nargs="+", default=list(PPO_RUNS["regulatory"]))
     args = parser.parse_args(argv)
 
     env_kwargs: dict[str, Any] = PPOPolicy(args.runs[0]).env_kwargs

@@ -56,7 +56,7 @@ def main(argv: list[str] | None = None) -> int:
     from hmv_gym.policies.ppo import PPOPolicy
     from hmv_gym.protocol.leaderboard import PPO_AGENT, ROOT
 
-    agent = PPOPolicy(ROOT / PPO_AGENT if args.agent == "ppo" else args.agent)
+    agent = PPOPolicy(ROOT / PPO_AGENT["regulatory"] if args.agent == "ppo" else args.agent)
     print("| cycle | driver | seconds | fuel g | share of the drive's fuel | mean throttle |")
     print("|---|---|---:|---:|---:|---:|")
     for cycle in args.cycles:

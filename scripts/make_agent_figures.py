@@ -2,7 +2,7 @@
 
 Usage:  python scripts/make_agent_figures.py [--agent RUN] [--out-dir docs/img]
 
-``--agent`` defaults to the committed ``ppo`` agent (``hmv_gym.protocol.leaderboard.PPO_AGENT``).
+``--agent`` defaults to the regulatory track's committed ``ppo`` agent (``hmv_gym.protocol.leaderboard.PPO_AGENT``).
 
 One PNG per protocol cycle: speed trace, throttle and valve 17, engine operating points on the
 BSFC map, cumulative fuel. Also prints where each agent's fuel energy went.
@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--agent", default=str(ROOT / PPO_AGENT), help="a PPO run folder (default: the ppo agent)")
+    parser.add_argument("--agent", default=str(ROOT / PPO_AGENT["regulatory"]), help="a PPO run folder (default: the ppo agent)")
     parser.add_argument("--out-dir", type=Path, default=ROOT / "docs" / "img")
     parser.add_argument("--cycle", action="append")
     args = parser.parse_args(argv)

@@ -41,7 +41,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "oracle.md")
     args = parser.parse_args(argv)
     commit = git_commit()
-    board = json.loads((ROOT / "leaderboard.json").read_text())["results"]
+    board = json.loads((ROOT / "leaderboard.json").read_text())["tracks"]["eco"]["results"]  # the oracle plans eco
     rows = []
     habits = []
     bound_saving, replay_saving = [], []

@@ -53,9 +53,56 @@ def test_driving_less_scores_as_passive(probes, corrections):
 def test_the_correction_never_credits_driving_more_or_ripple(corrections):
     entry = corrections["hwfet"]
     base = entry["base"]
-    more = {**base, "j2951": {**base["j2951"], "ER": base["j2951"]["ER"] + 3.0, "DR": base["j2951"]["DR"] + 2.0,
-                              "IWR": base["j2951"]["IWR"] + 40.0}}  # fmt: skip
+    j = base["j2951"]
+    more = {**base, "j2951": {**j, "EER": j["EER"] + 3.0, "IWR": j["IWR"] + 40.0}}  # drives more, ripples
     assert fair.matched_change_pct(more, entry["correction"], base) == 0.0
-    less = {**base, "j2951": {**base["j2951"], "ER": base["j2951"]["ER"] - 3.0, "IWR": base["j2951"]["IWR"] + 40.0}}
+    less = {**base, "j2951": {**j, "EER": j["EER"] - 3.0}}
     a = entry["correction"]["coef"][0]
-    assert fair.matched_change_pct(less, entry["correction"], base) == pytest.approx(-3.0 * a)
+    assert a > 0.0 and fair.matched_change_pct(less, entry["correction"], base) == pytest.approx(-3.0 * a)
+    s = fair.score(less, entry["correction"], base)  # the same fuel, driving 3 % less: worse than passive
+    assert s["fair_change_pct"] > 0.0
+
+
+def test_the_tracks_gate_iwr_and_rmsse_only_on_the_regulatory_track():
+    from hmv_gym.protocol.tracks import TRACKS, track
+
+    ok = {"stalled": False, "overheated": False, "completed": True, "duration_s": 600.0, "time_outside_band_s": 0.0,
+          "j2951": {"IWR": 1.0, "RMSSE_kmh": 0.5}}  # fmt: skip
+    ripple = {**ok, "j2951": {"IWR": 17.9, "RMSSE_kmh": 1.4}}
+    assert TRACKS["regulatory"].gate(ok) == (True, "")
+    valid, why = TRACKS["regulatory"].gate(ripple)
+    assert not valid and "IWR +17.90 % outside (-2.0, +4.0) %" in why and "RMSSE 1.40 km/h >= 1.3 km/h" in why
+    assert TRACKS["eco"].gate(ripple) == (True, "")
+    with pytest.raises(ValueError, match="track 'fast': expected one of \\['eco', 'regulatory'\\]"):
+        track("fast")
+
+
+def test_a_told_trace_outside_the_band_is_refused():
+    from hmv_gym.policies.passive import PassiveDriver
+    from hmv_gym.policies.told import ToldTrace
+
+    for offset, scale in ((2.5, 1.0), (0.0, 0.5), (float("nan"), 1.0), (True, 1.0)):
+        with pytest.raises(ValueError, match="ToldTrace: (offset_kmh|scale) = "):
+            ToldTrace(PassiveDriver(), offset, scale)
+
+
+def test_the_brake_that_follows_the_trace_yields_to_a_pressed_throttle():
+    import gymnasium as gym
+
+    import hmv_gym  # noqa: F401
+    from hmv_gym.policies.passive import PassiveDriver
+
+    for yields in (True, False):
+        env = gym.make("HMVariator-v0", cycle="hwfet", episode_params={"brake_yields_to_throttle": yields}).unwrapped
+        obs, _ = env.reset(seed=0)
+        driver = PassiveDriver.for_env(env)
+        braked = []
+        for k in range(400):  # the passive driver for 30 s, then the throttle held at 0.6: the car runs ahead
+            action = driver(obs)
+            if k >= 300:
+                action[0] = 0.2
+            obs, _, terminated, _, _ = env.step(action)
+            braked.append(k >= 300 and env.batch.brake_n[0] > 0.0)
+            if terminated:
+                break
+        assert any(braked) is not yields

@@ -191,7 +191,8 @@ def test_a_killed_leaderboard_run_resumes_where_it_stopped(tmp_path: Path) -> No
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     board = json.loads((tmp_path / "leaderboard.json").read_text())
-    assert set(board["results"]) == {"passive", "random", "oracle"}  # the oracle: a reference, not an agent
+    for t in ("regulatory", "eco"):  # the oracle: a reference beside the agents, not one of them
+        assert set(board["tracks"][t]["results"]) == {"passive", "random"} and "oracle" in board["tracks"][t]
     assert done_before <= {p.name for p in work.glob("*.json")}
     assert len(list(work.glob("*.json"))) == 4 * (1 + 3)  # passive x 4 cycles + random x 4 cycles x 3 seeds
     assert not list(tmp_path.rglob("*.tmp"))

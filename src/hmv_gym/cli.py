@@ -194,37 +194,58 @@ def _runs(path: str) -> str | tuple[str, ...]:
     return path
 
 
-def _agent(spec: str, whole_row: bool = False) -> Any:
-    """The agent ``spec`` names; ``whole_row``: a default row over training seeds as the whole row (the leaderboard)."""
-    from hmv_gym.protocol.leaderboard import DEFAULT_AGENTS, SINGLE_AGENTS, Agent
+def _agent(spec: str, whole_row: bool = False, track: str = "regulatory") -> Any:
+    """The agent ``spec`` names on ``track``; ``whole_row``: a default row over training seeds as the whole row.
 
+    ``NAME=package.module:factory``: a factory that takes the env and returns a policy; ``NAME=PATH``: a PPO
+    run folder, or (``whole_row``) a folder of seed runs.
+    """
+    from hmv_gym.protocol.leaderboard import PPO_AGENT, Agent, default_agents, load_factory
+
+    defaults = default_agents(track)
     if "=" in spec:
         name, source = spec.split("=", 1)
+        if not name:
+            raise ValueError(f"--agent {spec!r}: expected NAME=PATH or NAME=package.module:factory")
+        if ":" in source and not Path(source).exists():
+            return Agent(name, load_factory(source))
+        if not Path(source).exists():
+            raise ValueError(f"--agent {spec!r}: {source!r} is neither a run folder nor package.module:factory")
         return Agent(name, _runs(source) if whole_row else source)
-    if spec in DEFAULT_AGENTS:
-        if spec in SINGLE_AGENTS and not whole_row:  # a row over training seeds: its committed agent
-            return Agent(spec, SINGLE_AGENTS[spec])
-        return Agent(spec, DEFAULT_AGENTS[spec])
+    if spec in defaults:
+        if spec == "ppo" and not whole_row:  # a row over training seeds: its committed agent
+            return Agent(spec, PPO_AGENT[track])
+        return Agent(spec, defaults[spec])
     if Path(spec).is_dir():
         return Agent(Path(spec).name, spec)
-    raise ValueError(f"--agent {spec!r}: expected passive, random, ppo, a PPO run folder, or NAME=PATH")
+    raise ValueError(f"--agent {spec!r}: expected one of {sorted(defaults)}, a PPO run folder, NAME=PATH or "
+                     "NAME=package.module:factory")  # fmt: skip
 
 
 def _evaluate(args: argparse.Namespace) -> int:
-    from hmv_gym.protocol.leaderboard import PROTOCOL_CYCLES, evaluate, feasible
+    from hmv_gym.protocol import fair
+    from hmv_gym.protocol.leaderboard import PROTOCOL_CYCLES, evaluate
+    from hmv_gym.protocol.tracks import track
 
-    agent = _agent(args.agent)
+    t = track(args.track)
+    agent = _agent(args.agent, track=t.name)
     cycles = args.cycle or list(PROTOCOL_CYCLES)
     summaries = evaluate(agent, cycles, seeds=args.seeds)
+    corrections = fair.corrections(sorted(set(cycles)))
+    print(f"track {t.name}: {t.description}")
     print(
-        f"{'cycle':<10} {'seed':>4} {'L/100 km':>9} {'CO2 g/km':>9} {'outside s':>9} {'EER %':>7} {'IWR %':>7} "
-        f"{'RMSSE':>6}  valid"
+        f"{'cycle':<10} {'seed':>4} {'L/100 km':>9} {'fair':>7} {'fair chg':>8} {'outside s':>9} {'EER %':>7} "
+        f"{'IWR %':>7} {'RMSSE':>6} {'jerk':>5} {'valve/km':>8}  valid"
     )
     for s in summaries:
-        ok, why = feasible(s)
-        print(f"{s['cycle']:<10} {s['seed']:>4} {s['fuel_l_per_100km']:>9.2f} {s['co2_g_per_km']:>9.1f} "
-              f"{s['time_outside_band_s']:>9.1f} {s['j2951']['EER']:>+7.2f} {s['j2951']['IWR']:>+7.2f} "
-              f"{s['j2951']['RMSSE_kmh']:>6.2f}  "
+        ok, why = t.gate(s)
+        c = corrections[s["cycle"]]
+        f = fair.score(s, c["correction"], c["base"])
+        s["fair"] = f
+        print(f"{s['cycle']:<10} {s['seed']:>4} {s['fuel_l_per_100km']:>9.2f} {f['fair_fuel_l_per_100km']:>7.2f} "
+              f"{f['fair_change_pct']:>+7.2f}% {s['time_outside_band_s']:>9.1f} {s['j2951']['EER']:>+7.2f} "
+              f"{s['j2951']['IWR']:>+7.2f} {s['j2951']['RMSSE_kmh']:>6.2f} {s['drivability']['rms_jerk_m_s3']:>5.2f} "
+              f"{s['drivability']['valve_strokes_per_km']:>8.2f}  "
               f"{'yes' if ok else 'NO: ' + why}")  # fmt: skip
     if args.json is not None:
         write_atomic(Path(args.json), json.dumps(summaries, indent=2, default=json_default) + "\n")
@@ -233,25 +254,43 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 
 def _leaderboard(args: argparse.Namespace) -> int:
-    from hmv_gym.protocol.leaderboard import DEFAULT_AGENTS, PROTOCOL_CYCLES, Agent, run_leaderboard
+    from hmv_gym.protocol.leaderboard import PROTOCOL_CYCLES, Agent, default_agents, run_leaderboard
+    from hmv_gym.protocol.tracks import TRACKS, track
 
-    agents = (
-        [_agent(a, whole_row=True) for a in args.agent]
-        if args.agent
-        else [Agent(n, s) for n, s in DEFAULT_AGENTS.items()]
-    )
-    if not any(a.name == "passive" for a in agents):
-        agents.insert(0, Agent("passive", "passive"))
+    tracks = args.track or list(TRACKS)
+    agents = {}
+    for t in tracks:
+        track(t)
+        rows = ([_agent(a, whole_row=True, track=t) for a in args.agent] if args.agent
+                else [Agent(n, s) for n, s in default_agents(t).items()])  # fmt: skip
+        if not any(a.name == "passive" for a in rows):
+            rows.insert(0, Agent("passive", "passive"))
+        agents[t] = rows
 
     def progress(message: str) -> None:
         print(f"  running {message}", file=sys.stderr)
 
-    board = run_leaderboard(
-        agents, args.cycle or PROTOCOL_CYCLES, args.out_dir, progress=None if args.quiet else progress
-    )
+    board = run_leaderboard(agents, args.cycle or PROTOCOL_CYCLES, args.out_dir,
+                            progress=None if args.quiet else progress, tracks=tracks)  # fmt: skip
     out = Path(args.out_dir)
     print((out / "LEADERBOARD.md").read_text(encoding="utf-8"))
     print(f"written {out / 'LEADERBOARD.md'} and {out / 'leaderboard.json'} (commit {board['commit']})")
+    return 0
+
+
+def _rules(args: argparse.Namespace) -> int:
+    from hmv_gym.policies.rule_based import PULSE_GLIDE, VALVE_SCHEDULE, tune_pulse_glide, tune_valve_schedule
+
+    print("regulatory rule: the passive driver's valve-17 ramp, on WLTC 3b and UDDS (best first)")
+    for r in tune_valve_schedule()[: args.top]:
+        print(f"  launch_opening {r['launch_opening']:<5g} shut_speed_factor {r['shut_speed_factor']:<5g} "
+              f"{r['fuel_g']:8.1f} g  {'valid' if r['valid'] else 'INVALID'}")  # fmt: skip
+    print(f"  in use: {VALVE_SCHEDULE}")
+    print("eco rule: pulse and glide, on WLTC 3b and UDDS (best first)")
+    for r in tune_pulse_glide()[: args.top]:
+        print(f"  band_kmh {r['band_kmh']:<4g} glide_valve {r['glide_valve']:<3g} {r['fuel_g']:8.1f} g  "
+              f"{'valid' if r['valid'] else 'INVALID'}")  # fmt: skip
+    print(f"  in use: {PULSE_GLIDE}")
     return 0
 
 
@@ -312,7 +351,18 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--quiet", action="store_true", help="no progress bar")
     sim.set_defaults(func=_simulate)
     ev = sub.add_parser("evaluate", help="run an agent over the evaluation protocol (or given cycles)")
-    ev.add_argument("--agent", required=True, help="passive, random, ppo, a PPO run folder, or NAME=PATH")
+    ev.add_argument(
+        "--agent",
+        required=True,
+        help="passive, random, drives less, rule, ppo, a PPO run folder, "
+        "NAME=PATH or NAME=package.module:factory (the factory takes the env, returns obs -> action)",
+    )
+    ev.add_argument(
+        "--track",
+        default="regulatory",
+        choices=("regulatory", "eco"),
+        help="the track whose gates and rule/ppo agents apply (default regulatory)",
+    )
     ev.add_argument("--cycle", action="append", help="a cycle (repeatable); default: the protocol's ten")
     ev.add_argument("--seeds", type=int, nargs="+", default=None, help="seeds (default: 0, or 0 1 2 if random)")
     ev.add_argument("--json", default=None, help="write the episode summaries as JSON here")
@@ -323,13 +373,18 @@ def build_parser() -> argparse.ArgumentParser:
     lb.add_argument(
         "--agent",
         action="append",
-        help="agents (repeatable; default: passive, random, ppo); NAME=DIR "
-        "with DIR a folder of seed runs (agents/sweep.py) is one row over training seeds",
+        help="agents (repeatable; default: each track's passive, random, drives less, rule, ppo); NAME=DIR "
+        "with DIR a folder of seed runs (agents/sweep.py) is one row over training seeds; "
+        "NAME=package.module:factory a factory that takes the env and returns obs -> action",
     )
+    lb.add_argument("--track", action="append", choices=("regulatory", "eco"), help="tracks (repeatable; default both)")
     lb.add_argument("--cycle", action="append", help="cycles (repeatable; default: the protocol's ten)")
     lb.add_argument("--out-dir", default=".", help="where the two files go (default: here)")
     lb.add_argument("--quiet", action="store_true")
     lb.set_defaults(func=_leaderboard)
+    rules = sub.add_parser("rules", help="rerun the searches that tuned the rule-based agents, print the best")
+    rules.add_argument("--top", type=int, default=5, help="how many settings to print (default 5)")
+    rules.set_defaults(func=_rules)
     orc = sub.add_parser("oracle", help="the least fuel any policy can reach on a cycle (DP), and its replay")
     orc.add_argument("--cycle", required=True, help="a name from 'hmv-gym cycles' or a CSV file")
     orc.add_argument("--config", default=None, help="YAML file overriding physical parameters")

@@ -55,6 +55,7 @@ DOCS: tuple[Doc, ...] = (
     Doc("baselines", (("scripts/make_baseline_table.py",),), "docs/baselines.md: the passive baseline per cycle"),
     Doc("drivetrains", (("scripts/make_drivetrain_doc.py",),), "docs/drivetrains.md, its figure, the README table"),
     Doc("physics-figures", (("scripts/make_physics_plots.py",),), "docs/physics.md's figures"),
+    Doc("protocol", (("scripts/make_protocol_doc.py",),), "docs/protocol.md: the tracks, the fair score and its test"),
     Doc("leaderboard", (("-m", "hmv_gym.cli", "leaderboard"),), "LEADERBOARD.md and leaderboard.json"),
     Doc("oracle", (("scripts/make_oracle_doc.py",),), "docs/oracle.md and its figures (reads leaderboard.json)"),
     Doc("agent-figures", (("scripts/make_agent_figures.py",),), "docs/agents.md's figures"),

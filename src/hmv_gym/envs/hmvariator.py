@@ -113,11 +113,16 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
 
     On the last step `info["episode_summary"]` holds the fuel (g, L/100 km,
     CO2 g/km), distance, time outside the band (not counting time behind the
-    trace at full throttle, as the regulations allow), the SAE J2951 metrics,
-    relief and valve-17 energy, maximum oil temperature and the whole energy
-    book.
+    trace at full throttle, as the regulations allow), the SAE J2951 metrics
+    (the prescribed speed standing in for the actual one while the car is
+    slower than the trace at full throttle, as WLTP computes them), the
+    drivability (`rms_jerk_m_s3`, the car's RMS jerk while moving at the
+    control rate; `valve_strokes_per_km`, the valve-17 command's travel in
+    full strokes per km), relief and valve-17 energy, maximum oil temperature
+    and the whole energy book.
 
-    Friction brakes: when the car is faster than the next trace point, the
+    Friction brakes: when the car is faster than the next trace point and the
+    throttle is released (`brake_yields_to_throttle`, default true), the
     brake closes the gap in 0.5 s and adds the trace's deceleration beyond
     coasting; while the trace stands still a 3000 N hold brake keeps the car,
     and lets go while the throttle is pressed (`hold_yields_to_throttle`,
@@ -170,6 +175,17 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
       fuel. The reference car gets EPA's measured A25A-FKS map, its UB80E gearbox,
       590 rpm idle with an integral governor. Passive WLTC 3b 10.58 -> 9.67
       L/100 km; results under 0.3.0 are not comparable.
+    * v0 (0.5.0), `brake_yields_to_throttle`: the brake that follows the trace
+      down acts only with the throttle released (default true; false is the
+      rule before). Under the old rule it also braked under a pressed throttle
+      whenever the car was a hair above the trace: the passive driver, riding
+      the trace, braked in 4159 of HWFET's 7650 steps with the throttle open
+      (908 kJ into the brakes), and any policy told a trace 0.01 km/h lower
+      saved 0.5 %, 0.3 km/h lower 3-5 %. The J2951 indices take the prescribed
+      speed while the car is slower than the trace at full throttle, and the
+      summary carries the drivability. Passive HWFET 7.85 -> 7.67 L/100 km,
+      FTP-75 10.14 -> 9.59, US06 12.92 -> 12.01; results under 0.4.0 are not
+      comparable.
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 10}

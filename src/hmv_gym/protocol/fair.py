@@ -4,23 +4,23 @@ Inside the band a car can drive below the trace and need less energy, so raw fue
 much as a better powertrain controller. The correction here is measured, not assumed: for each cycle the
 passive driver is told traces lowered and scaled inside the band (:mod:`hmv_gym.policies.told`, the
 *family* :data:`FAMILY`), and its fuel change against the plain passive drive is fitted, through the
-origin, as a linear function of how far each drive's SAE J2951 indices moved from the passive drive's::
+origin, as a linear function of how far each drive's SAE J2951 energy economy rating moved from the
+passive drive's::
 
-    m = a dER + b dDR + c dIWR      (percent of fuel per percent of each index)
+    m = a dEER      (percent of fuel per percent of EER)
 
-The *energy-matched passive* of a result is the passive fuel times ``1 + m`` at the result's own
-indices, each first clamped at the passive drive's (a change of 0): a result that drives more, or
-ripples (IWR above passive's), gets no credit for it; one that drives less than the family's extreme
-is extrapolated along the same line (clamping there would under-credit it, which a policy that drives
-less could win by). The fair change is
+The *energy-matched passive* of a result is the passive fuel times ``1 + m`` at the result's own EER
+change, clamped at zero: a result that drives more (or ripples, which raises its cycle energy) gets no
+credit for it; one that drives less than the family's extreme is extrapolated along the same line
+(clamping there would under-credit it, which a policy that drives less could win by). The fair change is
 ``fuel / (passive fuel (1 + m)) - 1`` and the fair fuel ``fuel / (1 + m)``.
 
-Why three indices and not EER alone (docs/protocol.md has the numbers): a lowered trace and a scaled one
-of the same EER cost the passive car different fuel (FTP-75, EER -3.1 %: -1.5 % lowered, -2.1 % scaled),
-because with the variator's held ratio the engine's speed follows the car's and the two shapes move
-different parts of the cycle; ER and DR tell them apart, IWR how much of the saving came from smoother
-accelerations. The test (tests/test_fair.py) holds the fit to passive drives it was not fitted on, other
-offsets and scales: each must score within ±0.5 % of passive.
+Why EER alone (docs/protocol.md has the numbers): fitted on EER, the drives-less probes the fit never saw
+score within 0.4 % of passive on every protocol cycle; fitted on ER, DR and IWR they come closer, but the
+three indices move together along the family, the fit is ill-conditioned (coefficients of +7 and -7 on one
+cycle), and a result off the family's line, a small energy deficit with ripple, would be credited many
+times what the passive car saves. One slope per cycle cannot be steered that way. The test
+(tests/test_fair.py) holds the fit to passive drives it was not fitted on: each must score within ±0.5 %.
 """
 
 from __future__ import annotations
@@ -38,9 +38,10 @@ FAMILY: tuple[tuple[float, float], ...] = (
     (0.4, 1.0), (0.8, 1.0), (1.2, 1.0), (1.6, 1.0), (0.0, 0.995), (0.0, 0.99), (0.0, 0.98), (0.8, 0.99),
 )  # fmt: skip
 """The family's told traces: (offset km/h, scale); those the band gate fails on a cycle are left out there."""
-INDICES = ("ER", "DR", "IWR")
-"""The J2951 indices the fuel of the family is fitted on."""
+INDICES = ("EER",)
+"""The J2951 index the fuel of the family is fitted on."""
 FAIR_VERSION = 1
+"""Raised with any change of the family, the indices or the clamp (hashed into every row)."""
 
 
 def _deltas(summary: Mapping[str, Any], base: Mapping[str, Any], indices: Sequence[str] = INDICES) -> np.ndarray:
@@ -63,8 +64,11 @@ def fit(base: Mapping[str, Any], members: Sequence[Mapping[str, Any]],
     x = np.array([_deltas(m, base, indices) for m in valid])
     y = np.array([100.0 * (m["fuel_l_per_100km"] / base["fuel_l_per_100km"] - 1.0) for m in valid])
     coef, *_ = np.linalg.lstsq(x, y, rcond=None)
-    entry.update(coef=coef.tolist(), lower=np.minimum(x.min(axis=0), 0.0).tolist(),
-                 residual_pct=float(np.max(np.abs(x @ coef - y))))  # fmt: skip  (lower: the family's span)
+    entry.update(
+        coef=coef.tolist(),
+        lower=np.minimum(x.min(axis=0), 0.0).tolist(),
+        residual_pct=float(np.max(np.abs(x @ coef - y))),
+    )  # fmt: skip  (lower: the family's span)
     return entry
 
 
@@ -90,7 +94,7 @@ def score(summary: Mapping[str, Any], correction: Mapping[str, Any], base: Mappi
 
 
 def family_drives(cycles: Sequence[Any], params: Any = None, dt: float = 0.1, episode: Any = None,
-                  family: Sequence[tuple[float, float]] = FAMILY) -> dict[str, tuple[dict[str, Any], list[dict[str, Any]]]]:  # fmt: skip
+                  family: Sequence[tuple[float, float]] = FAMILY) -> dict[str, tuple[Any, list[Any]]]:  # fmt: skip
     """For each cycle (by name), the passive drive and the family's drives: ``{name: (base, members)}``.
 
     All driven in one batch (:func:`hmv_gym.policies.told.told_drives`); the base is the told trace with
@@ -123,9 +127,9 @@ def corrections(cycles: Sequence[str], params: Mapping[str, Any] | None = None) 
 
 
 TRAINING_INDICES = ("ER", "DR")
-"""What training charges (:func:`training_coefficients`): a linear charge a step can feel cannot be clamped at
-zero as the score is, and an IWR term would then pay for ripple; ER and DR alone fit the family within
-0.6 % on the protocol cycles (docs/protocol.md)."""
+"""What training charges (:func:`training_coefficients`): the agents of 0.5.0 were trained on this (ER, DR) line
+before the score settled on EER alone; EER is ER - DR to first order, and a step's change of the cycle
+energy and of the distance is what the env's streaming totals give (docs/protocol.md)."""
 
 
 def training_coefficients(cycles: Sequence[Any], params: Any = None, dt: float = 0.1,

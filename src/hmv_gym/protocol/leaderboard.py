@@ -43,9 +43,11 @@ import numpy as np
 import hmv_gym  # noqa: F401  (registers the env)
 from hmv_gym import __version__
 from hmv_gym.fileio import json_default, write_atomic
+from hmv_gym.protocol import fair
 from hmv_gym.protocol.cycle_sets import EVAL_CYCLES, PROTOCOL_CYCLES, STANDARD_CYCLES, TRAIN_CYCLES  # noqa: F401
 from hmv_gym.protocol.evaluation import policy_by_name, run_episode
 from hmv_gym.protocol.gate import FEASIBILITY_LIMIT, feasible
+from hmv_gym.protocol.tracks import TRACKS, Track, track
 from hmv_gym.protocol.versioning import git_commit, stamp
 
 RANDOM_SEEDS = (0, 1, 2)
@@ -57,27 +59,61 @@ PROTOCOL = {
 }
 """The parts of the evaluation protocol that shape each episode's numbers (hashed into every row)."""
 ROOT = Path(__file__).resolve().parents[2]
-PPO_RUNS = tuple(f"agents/pretrained/ppo_hmvariator_seed{s}" for s in (0, 1, 2))
-"""configs/ppo/hmvariator.yaml trained with seeds 0, 1, 2 (as experiments/shortfall_cost.yaml), each evaluated with
-the crawl guard its ``evaluation.yaml`` adds (docs/agents.md, items 21 and 24): the ``ppo`` row."""
-PPO_AGENT = PPO_RUNS[1]
-"""The committed ``ppo`` agent (``hmv-gym evaluate --agent ppo``): of the three seeds, the one with the least worst
-fuel change against passive on the validation cycles (``hmv_gym.protocol.cycle_sets.VALIDATION_CYCLES``, which neither
-training nor the protocol uses) among those valid on all of them: seed 1, -0.49 % (seed 0 -0.17 %, seed 2
--0.37 %; every seed's worst is the slow-traffic cycle ``markov_509*0.3``); no protocol cycle took part in the
-choice (docs/agents.md, item 24)."""
-DEFAULT_AGENTS: dict[str, str | tuple[str, ...]] = {
-    "passive": "passive",
-    "random": "random",
-    "ppo": PPO_RUNS,  # one row over the three training seeds
-}
-SINGLE_AGENTS = {"ppo": PPO_AGENT}
-"""What ``hmv-gym evaluate --agent NAME`` loads for a default row over training seeds."""
+PPO_RUNS = {t: tuple(f"agents/pretrained/ppo_{t}_seed{s}" for s in (0, 1, 2)) for t in TRACKS}
+"""Each track's ``ppo`` row: ``configs/ppo/<track>.yaml`` trained with seeds 0, 1, 2 (fine-tuned from the 0.3.0
+agents ``agents/pretrained/ppo_hmvariator_seed<N>``, which no board ranks any more; docs/agents.md)."""
+PPO_AGENT = {"regulatory": PPO_RUNS["regulatory"][0], "eco": PPO_RUNS["eco"][0]}
+"""The committed ``ppo`` agent of each track (``hmv-gym evaluate --agent ppo --track T``): of the three seeds, the
+one with the least worst fair change against passive on the validation cycles among those valid on all of them
+(their run.yaml's ``selection``); no protocol cycle took part in the choice."""
+DRIVES_LESS_KMH = 1.2
+"""The probe row ``drives less``: the passive driver told the trace lowered by this much while it moves."""
+
+
+def drives_less(env: Any) -> Any:
+    """The probe row's policy for ``env``: the passive driver told a trace :data:`DRIVES_LESS_KMH` lower."""
+    from hmv_gym.policies.told import ToldTrace
+
+    return ToldTrace.for_env(env, DRIVES_LESS_KMH, 1.0)
+
+
+def default_agents(track_name: str) -> dict[str, Any]:
+    """The rows of a track's board: passive, random, the drives-less probe, the track's rule, its PPO row."""
+    from hmv_gym.policies.rule_based import pulse_glide_driver, valve_schedule_driver
+
+    rule = valve_schedule_driver if track_name == "regulatory" else pulse_glide_driver
+    return {"passive": "passive", "random": "random", "drives less": drives_less, "rule": rule,
+            "ppo": PPO_RUNS[track_name]}  # fmt: skip
+
+
+DEFAULT_AGENTS = default_agents("regulatory")
+"""The regulatory track's rows (:func:`default_agents` gives either track's)."""
+SINGLE_AGENTS = {"ppo": PPO_AGENT["regulatory"]}
+"""What ``hmv-gym evaluate --agent NAME`` loads for a row over training seeds (``--track``: that track's)."""
+
+
+def load_factory(spec: str) -> Callable[[Any], Any]:
+    """``package.module:factory`` as the callable it names (a factory takes the env, returns a policy)."""
+    import importlib
+
+    module, _, attr = spec.partition(":")
+    if not module or not attr:
+        raise ValueError(f"agent factory {spec!r}: expected package.module:factory")
+    try:
+        obj = getattr(importlib.import_module(module), attr)
+    except (ImportError, AttributeError) as exc:
+        raise ValueError(f"agent factory {spec!r}: {exc}") from None
+    if not callable(obj):
+        raise ValueError(f"agent factory {spec!r}: {attr!r} is not callable")
+    return obj
 
 
 @dataclass
 class Agent:
-    """An agent of the leaderboard: ``passive``, ``random``, a PPO run folder, a user callable, or run folders.
+    """An agent of the leaderboard: ``passive``, ``random``, a PPO run folder, a factory, or run folders.
+
+    A factory is a callable that takes the env and returns the policy (a callable ``obs -> action`` with an
+    optional ``reset()``): ``hmv-gym leaderboard --agent NAME=package.module:factory``.
 
     A tuple of run folders is one row over training seeds; :meth:`members` are its runs.
     """
@@ -108,7 +144,12 @@ class Agent:
         if self.source == "random":
             return {"kind": "uniform random actions (hmv_gym.policies.passive.RandomPolicy)"}
         if callable(self.source):
-            return {"kind": f"user callable {getattr(self.source, '__name__', repr(self.source))}"}
+            name = (
+                f"{getattr(self.source, '__module__', '?')}:{getattr(self.source, '__qualname__', repr(self.source))}"
+            )
+            return {
+                "kind": f"factory {name}" + (f": {self.source.__doc__.splitlines()[0]}" if self.source.__doc__ else "")
+            }
         from hmv_gym.policies.ppo import load_policy
 
         pol = load_policy(self._path())
@@ -122,6 +163,7 @@ class Agent:
             "train_wall_time_s": rec.get("wall_time_s"),
             "config": rec.get("config"),
             "command": rec.get("command"),
+            "track": rec.get("track"),
         }
 
     def _path(self) -> Path:
@@ -147,7 +189,7 @@ class Agent:
         if isinstance(self.source, tuple):
             raise ValueError(f"agent {self.name!r} is a row over training seeds; evaluate its members()")
         if callable(self.source):
-            return self.source(), {}
+            return self.source(env), {}
         pol = policy_by_name(self.source if self.source in ("passive", "random") else str(self._path()), env, seed,
                              what=f"agent {self.name!r}")  # fmt: skip
         return pol, getattr(pol, "env_kwargs", {})
@@ -196,10 +238,14 @@ def _fuel_stat(values: Sequence[float]) -> dict[str, float]:
     return {**_stat(values), "worst": float(np.max(values))}
 
 
-def aggregate(summaries: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
-    """One leaderboard cell from an agent's summaries on one cycle (over seeds)."""
-    gates = [feasible(s) for s in summaries]
-    return {
+def aggregate(summaries: Sequence[Mapping[str, Any]], gate: Callable[[Mapping[str, Any]], tuple[bool, str]] = feasible,
+              fairs: Sequence[Mapping[str, float]] | None = None) -> dict[str, Any]:  # fmt: skip
+    """One leaderboard cell from an agent's summaries on one cycle (over seeds), valid by ``gate``.
+
+    ``fairs``: each summary's fair numbers (:func:`hmv_gym.protocol.fair.score`), kept as their stats.
+    """
+    gates = [gate(s) for s in summaries]
+    cell = {
         "n_seeds": len(summaries),
         "valid": all(ok for ok, _ in gates),
         "invalid_reasons": sorted({why for ok, why in gates if not ok}),
@@ -209,66 +255,142 @@ def aggregate(summaries: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
         "eer_pct": _rating_stat([s["j2951"]["EER"] for s in summaries]),
         "iwr_pct": _stat([s["j2951"]["IWR"] for s in summaries]),
         "rmsse_kmh": _stat([s["j2951"]["RMSSE_kmh"] for s in summaries]),
-        # The other SAE J2951 indices, kept (per seed too) though the board's table shows three.
         "er_pct": _rating_stat([s["j2951"]["ER"] for s in summaries]),
         "dr_pct": _rating_stat([s["j2951"]["DR"] for s in summaries]),
         "ascr_pct": _rating_stat([s["j2951"]["ASCR"] for s in summaries]),
+        "rms_jerk_m_s3": _stat([s["drivability"]["rms_jerk_m_s3"] for s in summaries]),
+        "valve_strokes_per_km": _stat([s["drivability"]["valve_strokes_per_km"] for s in summaries]),
         "relief_kj": _stat([s["relief_j"] / 1e3 for s in summaries]),
         "distance_km": _stat([s["distance_km"] for s in summaries]),
     }
+    if fairs is not None:
+        cell["fair_fuel_l_per_100km"] = _fuel_stat([f["fair_fuel_l_per_100km"] for f in fairs])
+        cell["matched_change_pct"] = _stat([f["matched_change_pct"] for f in fairs])
+    return cell
+
+
+def protocol_of(t: Track) -> dict[str, Any]:
+    """What a track's results depend on beyond each episode's own rules: the track and the fair score's family."""
+    return {**PROTOCOL, "track": t.spec(),
+            "fair": {"version": fair.FAIR_VERSION, "family": [list(f) for f in fair.FAMILY],
+                     "indices": list(fair.INDICES)}}  # fmt: skip
+
+
+def track_hash(episode_hash: str, t: Track) -> str:
+    """A row's results hash on a track: its episodes' hash with the track's protocol (:func:`protocol_of`)."""
+    text = json.dumps({"episodes": episode_hash, "protocol": protocol_of(t)}, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 def run_leaderboard(
-    agents: Sequence[Agent],
+    agents: Sequence[Agent] | Mapping[str, Sequence[Agent]],
     cycles: Sequence[str] = PROTOCOL_CYCLES,
     out_dir: str | Path = ".",
     commit: str | None = None,
     progress: Callable[[str], None] | None = None,
     with_oracle: bool = True,
+    tracks: Sequence[str] = tuple(TRACKS),
 ) -> dict[str, Any]:
-    """Run the protocol over ``agents`` and write ``LEADERBOARD.md`` and ``leaderboard.json`` into ``out_dir``.
+    """Run the protocol over ``agents`` on each track and write ``LEADERBOARD.md`` and ``leaderboard.json``.
 
-    ``with_oracle``: add the oracle's non-causal reference and every row's share of its saving.
+    ``agents``: one list for every track, or a list per track name. ``with_oracle``: add the oracle's
+    non-causal reference and every row's share of its saving.
     """
-    names = [a.name for a in agents]
-    if REFERENCE not in names:
-        raise ValueError(f"leaderboard: the agents must include {REFERENCE!r}, the reference; got {names}")
-    if len(set(names)) != len(names):
-        raise ValueError(f"leaderboard: agent names must be unique, got {names}")
+    per_track = (
+        {t: list(agents[t]) for t in tracks} if isinstance(agents, Mapping) else {t: list(agents) for t in tracks}
+    )
+    for t in tracks:
+        track(t)  # validates the name
+        names = [a.name for a in per_track[t]]
+        if REFERENCE not in names:
+            raise ValueError(f"leaderboard: the agents must include {REFERENCE!r}, the reference; got {names}")
+        if len(set(names)) != len(names):
+            raise ValueError(f"leaderboard: agent names must be unique, got {names}")
     out = Path(out_dir)
     work = out / ".leaderboard_work"
     commit = commit or git_commit()
     code = commit.split("+")[0]
+    episodes: dict[tuple[str, str, str, int], dict[str, Any]] = {}  # (fingerprint, name, cycle, seed): summary
+
+    def drive(member: Agent, cycle: str, seed: int) -> dict[str, Any]:
+        fp = member.fingerprint()
+        if (fp, member.name, cycle, seed) in episodes:
+            return episodes[fp, member.name, cycle, seed]
+        cache = work / f"{member.name}__{fp}__{cycle}__{seed}.json"
+        key = f"{fp}:{code}:{__version__}"
+        summary = None
+        if cache.is_file():
+            cached = json.loads(cache.read_text())
+            if cached.get("key") == key:
+                summary = cached["summary"]
+        if summary is None:
+            if progress is not None:
+                progress(f"{member.name} on {cycle}, seed {seed}")
+            s = _episode(member, cycle, seed)
+            write_atomic(cache, json.dumps({"key": key, "summary": s}, default=json_default))
+            summary = json.loads(json.dumps(s, default=json_default))
+        episodes[fp, member.name, cycle, seed] = summary
+        return summary
+
+    if progress is not None:
+        progress("the passive families of the fair score")
+    corrections = fair.corrections(list(cycles))
+    oracle_entry = _oracle_entry(cycles, progress) if with_oracle else None
+    boards = {}
+    for t_name in tracks:
+        boards[t_name] = _track_board(track(t_name), per_track[t_name], cycles, drive, corrections, oracle_entry)
+    board = {
+        "generated_by": "hmv-gym leaderboard",
+        "commit": commit,
+        "package_version": __version__,
+        "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "protocol": {
+            "cycles": list(cycles),
+            "train_cycles": list(TRAIN_CYCLES),
+            "dt_s": 0.1,
+            "random_seeds": list(RANDOM_SEEDS),
+            "feasibility_limit_fraction_of_cycle": FEASIBILITY_LIMIT,
+            "reference": REFERENCE,
+            "fair": {
+                "family": [list(f) for f in fair.FAMILY],
+                "indices": list(fair.INDICES),
+                "corrections": {c: corrections[c]["correction"] for c in cycles},
+            },  # fmt: skip
+        },
+        "tracks": boards,
+    }
+    write_atomic(out / "leaderboard.json", json.dumps(board, indent=2, default=json_default) + "\n")
+    write_atomic(out / "LEADERBOARD.md", render_markdown(board))
+    return board
+
+
+def _track_board(t: Track, agents: Sequence[Agent], cycles: Sequence[str], drive: Callable[..., dict[str, Any]],
+                 corrections: Mapping[str, Any], oracle_entry: Mapping[str, Any] | None) -> dict[str, Any]:  # fmt: skip
+    """One track's rows: every cell gated by the track and scored fair (see :func:`run_leaderboard`)."""
     results: dict[str, dict[str, Any]] = {}
     hashes: dict[str, set[str]] = {}
     for agent in agents:
         seeds = list(RANDOM_SEEDS) if agent.stochastic else [0]
         results[agent.name] = {"agent": agent.describe(), "cycles": {}}
+        trained_for = {r.get("track") for r in results[agent.name]["agent"].get("runs", [results[agent.name]["agent"]])}
+        wrong = trained_for - {None, t.name}
+        if wrong:
+            raise ValueError(f"leaderboard: agent {agent.name!r} was trained for the {sorted(wrong)} track; "
+                             f"refusing to rank it on the {t.name!r} track (configs/ppo/{t.name}.yaml trains "
+                             "for it)")  # fmt: skip
         members = agent.members()
         if isinstance(agent.source, tuple):
             results[agent.name]["training_seeds"] = [m["trained_seed"] for m in results[agent.name]["agent"]["runs"]]
         for cycle in cycles:
-            summaries = []
-            per_run = []
+            corr = corrections[cycle]
+            summaries, per_run = [], []
             for member in members:
-                fp = member.fingerprint()
-                mine = []
-                for seed in seeds:
-                    cache = work / f"{member.name}__{cycle}__{seed}.json"
-                    key = f"{fp}:{code}:{__version__}"
-                    if cache.is_file():
-                        cached = json.loads(cache.read_text())
-                        if cached.get("key") == key:
-                            mine.append(cached["summary"])
-                            continue
-                    if progress is not None:
-                        progress(f"{member.name} on {cycle}, seed {seed}")
-                    s = _episode(member, cycle, seed)
-                    write_atomic(cache, json.dumps({"key": key, "summary": s}, default=json_default))
-                    mine.append(json.loads(json.dumps(s, default=json_default)))
+                mine = [drive(member, cycle, seed) for seed in seeds]
+                fairs = [fair.score(s, corr["correction"], corr["base"]) for s in mine]
                 summaries += mine
-                per_run.append(aggregate(mine))
-            cell = aggregate(summaries)
+                per_run.append(aggregate(mine, t.gate, fairs))
+            fairs = [fair.score(s, corr["correction"], corr["base"]) for s in summaries]
+            cell = aggregate(summaries, t.gate, fairs)
             if isinstance(agent.source, tuple):
                 cell["per_seed"] = dict(zip(map(str, results[agent.name]["training_seeds"]), per_run, strict=True))
             results[agent.name]["cycles"][cycle] = cell
@@ -278,7 +400,7 @@ def run_leaderboard(
             raise ValueError(
                 f"leaderboard: agent {name!r} was evaluated under different rules or physics {hashes[name]}"
             )
-        res["results_hash"] = next(iter(hashes[name]))
+        res["results_hash"] = track_hash(next(iter(hashes[name])), t)
         res["package_version"] = __version__
     ref_hash = results[REFERENCE]["results_hash"]
     differ = {n: r["results_hash"] for n, r in results.items() if r["results_hash"] != ref_hash}
@@ -295,35 +417,25 @@ def run_leaderboard(
         for cycle, cell in cells(res):
             ref = results[REFERENCE]["cycles"][cycle]["fuel_l_per_100km"]["mean"]
             cell["change_vs_passive_pct"] = 100.0 * (cell["fuel_l_per_100km"]["mean"] - ref) / ref
-    if with_oracle:
-        oracle_entry = _oracle_entry(cycles, progress)
+            cell["fair_change_vs_passive_pct"] = 100.0 * (cell["fair_fuel_l_per_100km"]["mean"] - ref) / ref
+            cell["fair_change_worst_pct"] = 100.0 * (cell["fair_fuel_l_per_100km"]["worst"] - ref) / ref
+    board: dict[str, Any] = {"track": {**t.spec(), "description": t.description}, "results_hash": ref_hash,
+                             "results": results}  # fmt: skip
+    if oracle_entry is not None:
+        oracle_cells = {}
+        for cycle, o in oracle_entry["cycles"].items():
+            oc = dict(o)
+            ok, why = t.gate(oc["summary"])
+            oc["valid"], oc["invalid_reasons"] = ok, ([why] if why else [])
+            oracle_cells[cycle] = oc
+        board["oracle"] = {**{k: v for k, v in oracle_entry.items() if k != "cycles"}, "cycles": oracle_cells}
         for res in results.values():
             for cycle, cell in cells(res):
                 ref = results[REFERENCE]["cycles"][cycle]["fuel_l_per_100km"]["mean"]
-                o = oracle_entry["cycles"][cycle]
+                o = oracle_cells[cycle]
                 saving = ref - o["fuel_l_per_100km"]["mean"]
                 usable = o["valid"] and saving > 0.0
                 cell["oracle_share"] = (ref - cell["fuel_l_per_100km"]["mean"]) / saving if usable else None
-    board = {
-        "generated_by": "hmv-gym leaderboard",
-        "commit": commit,
-        "package_version": __version__,
-        "results_hash": ref_hash,
-        "date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-        "protocol": {
-            "cycles": list(cycles),
-            "train_cycles": list(TRAIN_CYCLES),
-            "dt_s": 0.1,
-            "random_seeds": list(RANDOM_SEEDS),
-            "feasibility_limit_fraction_of_cycle": FEASIBILITY_LIMIT,
-            "reference": REFERENCE,
-        },
-        "results": results,
-    }
-    if with_oracle:
-        board["results"] = {**results, "oracle": oracle_entry}
-    write_atomic(out / "leaderboard.json", json.dumps(board, indent=2, default=json_default) + "\n")
-    write_atomic(out / "LEADERBOARD.md", render_markdown(board))
     return board
 
 
@@ -344,6 +456,7 @@ def _oracle_entry(cycles: Sequence[str], progress: Callable[[str], None] | None)
             progress(f"oracle on {cycle}")
         data = oracle(cycle)
         cell = aggregate([data["replay"]])
+        cell["summary"] = data["replay"]  # gated by each track in turn
         cell["bound_fuel_l_per_100km"] = data["bound_fuel_l_per_100km"]
         cell["bound_fuel_g"] = data["bound_fuel_g"]
         entry["cycles"][cycle] = cell
@@ -380,9 +493,9 @@ def _invalid_why(c: Mapping[str, Any]) -> str:
                      if not r["valid"])  # fmt: skip
 
 
-def _reference_eer(board: Mapping[str, Any]) -> str:
+def _reference_eer(results: Mapping[str, Any]) -> str:
     """The passive baseline's range of EER over the cycles, as a parenthesis for the table's preamble."""
-    ref = board["results"].get(REFERENCE)
+    ref = results.get(REFERENCE)
     if ref is None:
         return ""
     eers = [c["eer_pct"]["mean"] for c in ref["cycles"].values() if c["eer_pct"]["mean"] is not None]
@@ -391,8 +504,22 @@ def _reference_eer(board: Mapping[str, Any]) -> str:
     return f" (the {REFERENCE} baseline's: {min(eers):+.2f} to {max(eers):+.2f} %)"
 
 
+def _row(rank: str, name: str, c: Mapping[str, Any], note: str = "") -> str:
+    fair_cell = _pm(c["fair_fuel_l_per_100km"], ".2f") + (
+        f" (worst {c['fair_fuel_l_per_100km']['worst']:.2f})" if "per_seed" in c else ""
+    )
+    return (
+        f"| {rank} | {name} | {fair_cell} | {c['fair_change_vs_passive_pct']:+.2f} % | {_fuel(c)} | "
+        f"{c['change_vs_passive_pct']:+.2f} % | {_pm(c['matched_change_pct'], '+.2f')} | "
+        f"{_pm(c['eer_pct'], '+.2f')} | {_pm(c['er_pct'], '+.2f')} | {_pm(c['dr_pct'], '+.2f')} | "
+        f"{_pm(c['ascr_pct'], '+.2f')} | {_pm(c['iwr_pct'], '+.2f')} | {_pm(c['rmsse_kmh'], '.2f')} | "
+        f"{_pm(c['time_outside_band_s'], '.1f')} | {_pm(c['rms_jerk_m_s3'], '.2f')} | "
+        f"{_pm(c['valve_strokes_per_km'], '.2f')} | {_share(c)} | {_seeds(c)}{note} |"
+    )
+
+
 def render_markdown(board: Mapping[str, Any]) -> str:
-    """LEADERBOARD.md from the leaderboard data."""
+    """LEADERBOARD.md from the leaderboard data: one part per track."""
     proto = board["protocol"]
     lines = [
         "# HMVariator-v0 fuel-use leaderboard",
@@ -402,96 +529,90 @@ def render_markdown(board: Mapping[str, Any]) -> str:
         "",
         f"Protocol: cycles {', '.join(proto['cycles'])} (held out: agents train on "
         f"{', '.join(proto['train_cycles'])}); dt {proto['dt_s']} s; deterministic actions; agents with "
-        f"randomness over seeds {proto['random_seeds']}. A result is **invalid** and not ranked when its time "
-        "outside the trace band (±2 km/h, ±1 s; not counting full throttle) exceeds "
-        f"{100 * proto['feasibility_limit_fraction_of_cycle']:g} % of the cycle, or the engine stalls, the oil "
-        "overheats or the cycle is not completed. Change is the fuel against the passive baseline.",
+        f"randomness over seeds {proto['random_seeds']}. Two tracks (docs/protocol.md): **regulatory**, valid when "
+        "the time outside the trace band (±2 km/h, ±1 s; not counting full throttle) is at most "
+        f"{100 * proto['feasibility_limit_fraction_of_cycle']:g} % of the cycle, nothing stalls, overheats or stops "
+        "short, and WLTP's drive-trace criteria hold (-2.0 % < IWR < +4.0 %, RMSSE < 1.3 km/h; UN GTR No. 15, "
+        "Annex B6 §2.6.8.3.1.3); **eco**, the band gate only (pulse and glide allowed).",
         "",
-        "*EER* is SAE J2951's energy economy rating: the tractive energy per km the car drove against the trace's.",
-        "Inside the band a car can drive below the trace and need less: a negative EER is fuel saved by driving",
-        f"less than the cycle asks, not by the powertrain{_reference_eer(board)}.",
+        "Both rank the **fair fuel**: the fuel divided by that of the *energy-matched passive*, the passive driver "
+        "driving as much less as the row did (hmv_gym.protocol.fair: passive drives told traces lowered and scaled "
+        "inside the band, fitted on SAE J2951's ER, DR and IWR; *correction* is that fit's fuel change at the row's "
+        "indices, never below zero for driving more). A policy that only drives less than the trace scores as "
+        "passive does: the **drives less** row (the passive driver told the trace 1.2 km/h lower) is the probe that "
+        "holds the score to it. Change is against the passive baseline; *jerk* is the car's RMS jerk (m/s3) and "
+        "*valve/km* the valve-17 command's travel in full strokes per km (drivability).",
         "",
     ]
-    results = {k: v for k, v in board["results"].items() if k != "oracle"}
-    oracle_entry = board["results"].get("oracle")
-    if oracle_entry is not None:
-        lines += [
-            "The **oracle** row is a non-causal reference, not an agent and not ranked: the least fuel of a dynamic",
-            "program over the whole cycle (the *bound*, on a reduced model of the powertrain) and the fuel when its",
-            "plan is driven through HMVariator-v0 by a tracker that knows the cycle (the *replay*; docs/oracle.md).",
-            "*Share of the oracle's saving*: (passive - agent) / (passive - oracle replay).",
-            "",
-        ]
-    for cycle in proto["cycles"]:
-        cells = [(name, res["cycles"][cycle]) for name, res in results.items()]
-        valid = sorted((c for c in cells if c[1]["valid"]), key=lambda c: c[1]["fuel_l_per_100km"]["mean"])
-        invalid = [c for c in cells if not c[1]["valid"]]
-        lines += [
-            f"## {cycle}",
-            "",
-            "| rank | agent | L/100 km | CO2 g/km | change vs passive | share of the oracle's saving | "
-            "outside band s | EER % | IWR % | RMSSE km/h | relief kJ | seeds |",
-            "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
-        ]
-        for rank, (name, c) in enumerate(valid, 1):
-            lines.append(
-                f"| {rank} | {name} | {_fuel(c)} | {_pm(c['co2_g_per_km'], '.1f')} | "
-                f"{c['change_vs_passive_pct']:+.2f} % | {_share(c)} | {_pm(c['time_outside_band_s'], '.1f')} | "
-                f"{_pm(c['eer_pct'], '+.2f')} | {_pm(c['iwr_pct'], '+.2f')} | {_pm(c['rmsse_kmh'], '.2f')} | "
-                f"{_pm(c['relief_kj'], '.1f')} | "
-                f"{_seeds(c)} |"
-            )
-        for name, c in invalid:
-            lines.append(
-                f"| invalid | {name} | {_fuel(c)} | {_pm(c['co2_g_per_km'], '.1f')} | "
-                f"{c['change_vs_passive_pct']:+.2f} % | {_share(c)} | {_pm(c['time_outside_band_s'], '.1f')} | "
-                f"{_pm(c['eer_pct'], '+.2f')} | {_pm(c['iwr_pct'], '+.2f')} | {_pm(c['rmsse_kmh'], '.2f')} | "
-                f"{_pm(c['relief_kj'], '.1f')} | "
-                f"{_seeds(c)} ({_invalid_why(c)}) |"
-            )
+    for t_name, tb in board["tracks"].items():
+        results = tb["results"]
+        oracle_entry = tb.get("oracle")
+        lines += [f"# Track: {t_name}", "", f"{tb['track']['description']}; results hash `{tb['results_hash']}`. "
+                  f"*EER*: the tractive energy per km against the trace's{_reference_eer(results)}.", ""]  # fmt: skip
         if oracle_entry is not None:
-            o = oracle_entry["cycles"][cycle]
-            state = "" if o["valid"] else f" (replay invalid: {'; '.join(o['invalid_reasons'])})"
-            lines.append(
-                f"| reference | **oracle** (non-causal): replay | {_pm(o['fuel_l_per_100km'], '.2f')} | "
-                f"{_pm(o['co2_g_per_km'], '.1f')} | | | {_pm(o['time_outside_band_s'], '.1f')} | "
-                f"{_pm(o['eer_pct'], '+.2f')} | {_pm(o['iwr_pct'], '+.2f')} | {_pm(o['rmsse_kmh'], '.2f')} | "
-                f"{_pm(o['relief_kj'], '.1f')} | "
-                f"1{state} |"
-            )
-            lines.append(
-                f"| bound | **oracle** (non-causal): DP bound | {o['bound_fuel_l_per_100km']:.2f} | | | | | | | | | |"
-            )
-        lines.append("")
-    lines += ["## Agents", ""]
-
-    def run_text(a: Mapping[str, Any]) -> str:
-        return (
-            f"`{a['path']}`, trained with seed {a['trained_seed']} for {a['timesteps']} steps "
-            f"({a['train_wall_time_s'] / 60:.1f} min) at commit `{a['trained_commit']}` by `{a['command']}`"
-        )
-
-    for name, res in results.items():
-        a = res["agent"]
-        extra = f": {run_text(a)}" if "path" in a else ""
-        lines.append(f"- **{name}**: {a['kind']}{extra}")
-        for run in a.get("runs", []):
-            lines.append(f"  - {run_text(run)}")
-    per_seed = {n: r for n, r in results.items() if "training_seeds" in r}
-    for name, res in per_seed.items():
-        lines += ["", f"## {name}: each training seed", "",
-                  "| cycle | " + " | ".join(f"seed {s}" for s in res["training_seeds"]) + " |",
-                  "|---|" + "---:|" * len(res["training_seeds"])]  # fmt: skip
+            lines += [
+                "The **oracle** rows are a non-causal reference, not ranked: the least fuel of a dynamic program (the",
+                "*bound*, reduced model) and its plan driven through the env (the *replay*; docs/oracle.md), raw fuel,",
+                "gated by this track. *Share*: (passive - agent) / (passive - oracle replay), raw.",
+                "",
+            ]
         for cycle in proto["cycles"]:
-            runs = res["cycles"][cycle]["per_seed"].values()
-            lines.append(
-                f"| {cycle} | "
-                + " | ".join(
-                    f"{r['fuel_l_per_100km']['mean']:.2f} ({r['change_vs_passive_pct']:+.2f} %, share {_share(r)})"
-                    + ("" if r["valid"] else f", invalid: {'; '.join(r['invalid_reasons'])}")
-                    for r in runs
+            cells = [(name, res["cycles"][cycle]) for name, res in results.items()]
+            valid = sorted((c for c in cells if c[1]["valid"]), key=lambda c: c[1]["fair_fuel_l_per_100km"]["mean"])
+            invalid = [c for c in cells if not c[1]["valid"]]
+            lines += [
+                f"## {t_name}: {cycle}",
+                "",
+                "| rank | agent | fair L/100 km | fair change | L/100 km | change | correction % | EER % | ER % | "
+                "DR % | ASCR % | IWR % | RMSSE km/h | outside band s | jerk | valve/km | oracle share | seeds |",
+                "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+            ]
+            lines += [_row(str(rank), name, c) for rank, (name, c) in enumerate(valid, 1)]
+            lines += [_row("invalid", name, c, f" ({_invalid_why(c)})") for name, c in invalid]
+            if oracle_entry is not None:
+                o = oracle_entry["cycles"][cycle]
+                state = "" if o["valid"] else f" (replay invalid: {'; '.join(o['invalid_reasons'])})"
+                lines.append(
+                    f"| reference | **oracle** (non-causal): replay | | | {_pm(o['fuel_l_per_100km'], '.2f')} | | | "
+                    f"{_pm(o['eer_pct'], '+.2f')} | {_pm(o['er_pct'], '+.2f')} | {_pm(o['dr_pct'], '+.2f')} | "
+                    f"{_pm(o['ascr_pct'], '+.2f')} | {_pm(o['iwr_pct'], '+.2f')} | {_pm(o['rmsse_kmh'], '.2f')} | "
+                    f"{_pm(o['time_outside_band_s'], '.1f')} | {_pm(o['rms_jerk_m_s3'], '.2f')} | "
+                    f"{_pm(o['valve_strokes_per_km'], '.2f')} | | 1{state} |"
                 )
-                + " |"
+                lines.append(f"| bound | **oracle** (non-causal): DP bound | | | {o['bound_fuel_l_per_100km']:.2f} |"
+                             + " |" * 13)  # fmt: skip
+            lines.append("")
+        per_seed = {n: r for n, r in results.items() if "training_seeds" in r}
+        for name, res in per_seed.items():
+            lines += ["", f"## {t_name}: {name}, each training seed", "",
+                      "fair change (raw change; IWR, RMSSE); a seed a gate fails says which.", "",
+                      "| cycle | " + " | ".join(f"seed {s}" for s in res["training_seeds"]) + " |",
+                      "|---|" + "---:|" * len(res["training_seeds"])]  # fmt: skip
+            for cycle in proto["cycles"]:
+                runs = res["cycles"][cycle]["per_seed"].values()
+                lines.append(
+                    f"| {cycle} | "
+                    + " | ".join(
+                        f"{r['fair_change_vs_passive_pct']:+.2f} % ({r['change_vs_passive_pct']:+.2f} %; "
+                        f"{r['iwr_pct']['mean']:+.1f} %, {r['rmsse_kmh']['mean']:.2f})"
+                        + ("" if r["valid"] else f", invalid: {'; '.join(r['invalid_reasons'])}")
+                        for r in runs
+                    )
+                    + " |"
+                )
+        lines += ["", f"## {t_name}: agents", ""]
+
+        def run_text(a: Mapping[str, Any]) -> str:
+            return (
+                f"`{a['path']}`, trained with seed {a['trained_seed']} for {a['timesteps']} steps "
+                f"({a['train_wall_time_s'] / 60:.1f} min) at commit `{a['trained_commit']}` by `{a['command']}`"
             )
-    lines.append("")
+
+        for name, res in results.items():
+            a = res["agent"]
+            extra = f": {run_text(a)}" if "path" in a else ""
+            lines.append(f"- **{name}**: {a['kind']}{extra}")
+            for run in a.get("runs", []):
+                lines.append(f"  - {run_text(run)}")
+        lines.append("")
     return "\n".join(lines)

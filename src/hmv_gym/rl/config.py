@@ -66,7 +66,9 @@ class PPOConfig:
     track: str | None = None  # regulatory | eco: the protocol track the run is trained for (hmv_gym.protocol.tracks)
     fair_cost: bool = False  # training reward charged what the energy-fair score charges (HMVariatorSB3VecEnv)
     quality_cost: list[float] | None = None  # [% fuel per % IWR, % fuel per (km/h)^2 of RMSSE^2]: regulatory shaping
-    init_from: str | None = None  # a run folder the run starts from (its policy, observation statistics); {seed}: the seed
+    init_from: str | None = (
+        None  # a run folder the run starts from (its policy, observation statistics); {seed}: the seed
+    )
 
     def __post_init__(self) -> None:
         """Check the values that SB3 would only reject deep inside a run."""
