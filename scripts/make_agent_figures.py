@@ -28,7 +28,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--agent", default=str(ROOT / PPO_AGENT["regulatory"]), help="a PPO run folder (default: the ppo agent)")
+    parser.add_argument(
+        "--agent", default=str(ROOT / PPO_AGENT["regulatory"]), help="a PPO run folder (default: the ppo agent)"
+    )
     parser.add_argument("--out-dir", type=Path, default=ROOT / "docs" / "img")
     parser.add_argument("--cycle", action="append")
     args = parser.parse_args(argv)

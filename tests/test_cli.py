@@ -69,3 +69,24 @@ def test_simulate_a_reference_drivetrain_and_the_reference_car(tmp_path: Path) -
     assert r.returncode == 2 and "passive driver only" in r.stderr and r.stderr.count("\n") == 1
     r = _run("simulate", "--drivetrain", "manual", "--quiet")
     assert r.returncode == 2 and "manual" in r.stderr
+
+
+def test_evaluate_a_users_factory_on_a_track(tmp_path: Path) -> None:
+    out = tmp_path / "s.json"
+    r = _run("evaluate", "--agent", "mine=hmv_gym.policies.rule_based:pulse_glide_driver", "--track", "eco",
+             "--cycle", "wltc_low_3", "--json", str(out))  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    assert "track eco" in r.stdout and "fair chg" in r.stdout and "wltc_low_3" in r.stdout
+    (s,) = json.loads(out.read_text())
+    assert s["agent"] == "mine" and set(s["fair"]) == {"fair_fuel_l_per_100km", "fair_change_pct", "matched_change_pct"}
+    assert set(s["drivability"]) == {"rms_jerk_m_s3", "valve_strokes_per_km"}
+
+
+def test_a_bad_factory_is_a_one_line_error() -> None:
+    rb = "x=hmv_gym.policies.rule_based"
+    for spec, says in (("x=no_such_module:f", "No module named 'no_such_module'"),
+                       (f"{rb}:nothing", "has no attribute 'nothing'"),
+                       (f"{rb}:VALVE_SCHEDULE", "'VALVE_SCHEDULE' is not callable")):  # fmt: skip
+        r = _run("evaluate", "--agent", spec, "--cycle", "wltc_low_3")
+        assert r.returncode != 0 and says in r.stderr, (spec, r.stderr)
+        assert len(r.stderr.strip().splitlines()) == 1, r.stderr

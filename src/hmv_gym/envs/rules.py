@@ -60,8 +60,13 @@ class EpisodeParams:
         )
         base.positive(self, "band_speed_kmh", "band_time_s", "brake_time_constant_s")
         base.in_range(self, "full_throttle", 0.5, 1.0)
-        for name in ("terminate_on_stall", "terminate_on_overheat", "excuse_full_throttle", "hold_yields_to_throttle",
-                     "brake_yields_to_throttle"):
+        for name in (
+            "terminate_on_stall",
+            "terminate_on_overheat",
+            "excuse_full_throttle",
+            "hold_yields_to_throttle",
+            "brake_yields_to_throttle",
+        ):
             base.require(self, isinstance(getattr(self, name), bool), name, "true or false")
 
 

@@ -128,6 +128,7 @@ class PulseGlide:
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 < value < 200.0:
                 raise ValueError(f"PulseGlide.{name} = {value!r}: expected a number in (0, 200) km/h")
         em = self.driver.engine_map
+        assert em is not None  # PassiveDriver loads its map in __post_init__
         w, t_best = best_efficiency_torque(em)
         self._w = w
         self._throttle = np.clip((t_best - em.motoring(w)) / (em.wot(w) - em.motoring(w)), 0.0, 1.0)

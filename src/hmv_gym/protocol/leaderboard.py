@@ -119,7 +119,7 @@ class Agent:
     """
 
     name: str
-    source: str | Callable[[], Any] | tuple[str, ...]
+    source: str | Callable[[Any], Any] | tuple[str, ...]
 
     def members(self) -> list[Agent]:
         """The agents this row is made of: its runs for a row over training seeds, else itself."""
