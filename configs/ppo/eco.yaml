@@ -68,6 +68,7 @@ HMVariator-v0:
     stall_guard_rpm: 700  # 600 was too late in a lugged launch: the engine went 850 -> 690 rpm in 0.2 s
     catch_up_kmh: 1.5  # inside the 2 km/h band (experiments/wide_held.yaml: 2.0)
     crawl_guard_kmh: 50.0  # trained with the crawl guard the 0.3.0 agents were evaluated with (their evaluation.yaml)
+    ahead_guard_kmh: 1.0  # inside the band: the brake yields to the throttle since 0.5.0 (hmv_gym.policies.residual)
     departure_cost_g_per_s: 0.05  # a departure from passive pays for itself (training reward only)
     hold_at_rest: true
     # fresh_integral_at_rest (the default, true): at rest the residual's passive driver forgets its integral term,

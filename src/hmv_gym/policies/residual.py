@@ -51,6 +51,10 @@ a mistake would end or spoil the episode, from the observation alone:
   passive burns; on the slow validation cycles they were up to 1.34 % dearer per km than passive, and
   with this guard at 50 km/h (added to them after training, chosen on the validation cycles) every seed
   is below passive on every validation cycle (docs/agents.md, item 24);
+* ``ahead_guard_kmh``: this far ahead of the trace's speed now, the throttle is at most the passive driver's
+  (0.5.0). The brake that follows the trace down yields to a pressed throttle since 0.5.0, so an agent that
+  keeps a throttle residual while the trace slows runs ahead of the band: the 0.3.0 agents fine-tuned for
+  6 M steps without this guard were 58-66 s outside (ahead) on ``markov_507/2`` at every checkpoint;
 * ``hold_at_rest``: while the car and the trace stand still, the passive driver's controls pass
   unchanged. Standing, the car is held by the brakes, so throttle with valve 17 open can only race
   the idling engine, and shutting valve 17 can only pull the engine down against the brakes; some
@@ -102,7 +106,7 @@ GUARDS_DTYPE = np.dtype(
     [("fresh_integral_at_rest", np.bool_), ("throttle_scale", np.float64), ("valve_scale", np.float64),
      ("w_max", np.float64), ("guard_rpm", np.float64), ("lug_rpm", np.float64), ("lug_held_rpm", np.float64),
      ("held_braking", np.bool_), ("dt", np.float64), ("catch_up_m_s", np.float64), ("hold_at_rest", np.bool_),
-     ("crawl_m_s", np.float64)]
+     ("crawl_m_s", np.float64), ("ahead_m_s", np.float64)]
 )  # fmt: skip
 """The compiled combine's view of a :class:`Residual`: its scales and guards in SI units and rpm, the engine's
 maximum speed and the control step (``Residual._guards`` fills it)."""
@@ -158,6 +162,8 @@ def _combine(
             throttle[i] = max(throttle[i], u)
         if obs[i, Obs.ref_speed_now] * SPEED_SCALE_M_S - obs[i, Obs.speed] * SPEED_SCALE_M_S > catch_up_m_s:
             throttle[i] = 1.0
+        if obs[i, Obs.speed] * SPEED_SCALE_M_S - obs[i, Obs.ref_speed_now] * SPEED_SCALE_M_S > g.ahead_m_s:
+            throttle[i] = min(throttle[i], u)
 
 
 @dataclass
@@ -177,6 +183,7 @@ class Residual:
     make_up_kmh: float | None = None
     make_up_s: float = 10.0
     crawl_guard_kmh: float | None = None
+    ahead_guard_kmh: float | None = None
 
     def __post_init__(self) -> None:
         """Validate the scales and the guards."""
@@ -186,7 +193,8 @@ class Residual:
                 raise ValueError(f"residual.{name} = {value!r}: expected a number in (0, 1]")
         for name, lo, hi in (("stall_guard_rpm", 100.0, 2000.0), ("lug_guard_rpm", 100.0, 3000.0),
                              ("lug_guard_held_rpm", 100.0, 3000.0), ("catch_up_kmh", 0.5, 20.0),
-                             ("make_up_kmh", 0.1, 2.0), ("crawl_guard_kmh", 5.0, 200.0)):  # fmt: skip
+                             ("make_up_kmh", 0.1, 2.0), ("crawl_guard_kmh", 5.0, 200.0),
+                             ("ahead_guard_kmh", 0.2, 5.0)):  # fmt: skip
             value = getattr(self, name)
             if value is not None and (
                 isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi
@@ -285,6 +293,7 @@ class Residual:
             math.inf if self.catch_up_kmh is None else self.catch_up_kmh * KMH_TO_M_S,
             self.hold_at_rest,
             -math.inf if self.crawl_guard_kmh is None else self.crawl_guard_kmh * KMH_TO_M_S,
+            math.inf if self.ahead_guard_kmh is None else self.ahead_guard_kmh * KMH_TO_M_S,
         )
         if values != self._guard_values:
             self._guard_record = np.array([values], dtype=GUARDS_DTYPE)
