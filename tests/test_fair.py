@@ -106,3 +106,14 @@ def test_the_brake_that_follows_the_trace_yields_to_a_pressed_throttle():
             if terminated:
                 break
         assert any(braked) is not yields
+
+
+def test_the_ppo_configs_know_the_protocols_tracks():
+    from hmv_gym.protocol.tracks import TRACKS
+    from hmv_gym.rl.config import TRACK_NAMES, load_ppo_config
+
+    assert set(TRACK_NAMES) == set(TRACKS)
+    for name in TRACK_NAMES:
+        cfg = load_ppo_config(f"configs/ppo/{name}.yaml")
+        assert cfg.track == name and cfg.fair_cost and not cfg.shortfall_cost
+        assert (cfg.quality_cost is not None) == (name == "regulatory")

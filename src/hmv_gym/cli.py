@@ -279,7 +279,8 @@ def _leaderboard(args: argparse.Namespace) -> int:
 
 
 def _rules(args: argparse.Namespace) -> int:
-    from hmv_gym.policies.rule_based import PULSE_GLIDE, VALVE_SCHEDULE, tune_pulse_glide, tune_valve_schedule
+    from hmv_gym.policies.rule_based import PULSE_GLIDE, VALVE_SCHEDULE
+    from hmv_gym.protocol.tuning import tune_pulse_glide, tune_valve_schedule
 
     print("regulatory rule: the passive driver's valve-17 ramp, on WLTC 3b and UDDS (best first)")
     for r in tune_valve_schedule()[: args.top]:

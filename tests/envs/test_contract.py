@@ -188,8 +188,11 @@ def test_streaming_j2951_equals_the_offline_one_on_a_recorded_trace() -> None:
     v = PowertrainParams().vehicle
     # the offline metric takes the 10 Hz samples from t = 0: the start sample and every step's
     start = cycles.load("udds").speed_mps[0]
-    driven = np.concatenate([[start], ep.trace["speed_mps"]])
-    target = np.concatenate([[start], ep.trace["ref_speed_mps"]])
+    v_car, ref = ep.trace["speed_mps"], ep.trace["ref_speed_mps"]
+    # behind the trace at full throttle the prescribed speed stands in for the actual one (as WLTP rates it)
+    rated = np.where((ep.trace["throttle"] >= 0.98) & (v_car < ref), ref, v_car)
+    driven = np.concatenate([[start], rated])
+    target = np.concatenate([[start], ref])
     offline = j2951(driven, target, 0.1, v.coast_a_n, v.coast_b_n_s_m, v.coast_c_n_s2_m2, v.mass_kg)
     for key, value in ep.summary["j2951"].items():
         assert value == pytest.approx(offline[key], rel=1e-9, abs=1e-9), key

@@ -13,7 +13,7 @@ from hmv_gym.protocol.evaluation import run_episode
 # deterministic and gives bit-identical results run to run on one machine; the tolerance of 0.1 %
 # leaves room for other CPUs, numpy and numba builds (different libm round-off), while any change to
 # the model or the driver larger than the substep's own convergence error (0.03 % on WLTC 3b) fails.
-WLTC_3B_FUEL_G = 1671.00  # 0.4.0: the mended default map, Tier 3 fuel, ALPHA fuel cut-off (was 1834.57)
+WLTC_3B_FUEL_G = 1610.34  # 0.5.0: the brake yields to a pressed throttle (0.4.0: 1671.00; 0.3.0: 1834.57)
 
 
 def _drive(cycle: str):

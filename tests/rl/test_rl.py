@@ -593,9 +593,9 @@ def test_selection_refuses_a_validation_cycle_the_passive_baseline_fails(smoke_r
     run = tmp_path / "run"
     shutil.copytree(smoke_run, run)
     before = {p.relative_to(run): p.read_bytes() for p in run.rglob("*") if p.is_file()}
-    # markov_506/2: the passive car's oil passes its limit and the drive ends early
-    with pytest.raises(ValueError, match=r"'markov_506/2': the passive baseline itself is invalid there \(oil over"):
-        select_checkpoint(run, ["wltc_low_3", "markov_506/2"])
+    # markov_506/3: the passive car's oil passes its limit and the drive ends early (markov_506/2 did before 0.5.0)
+    with pytest.raises(ValueError, match=r"'markov_506/3': the passive baseline itself is invalid there \(oil over"):
+        select_checkpoint(run, ["wltc_low_3", "markov_506/3"])
     assert {p.relative_to(run): p.read_bytes() for p in run.rglob("*") if p.is_file()} == before  # nothing moved
 
 

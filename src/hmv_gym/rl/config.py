@@ -26,6 +26,8 @@ from hmv_gym import cycles
 from hmv_gym.yamlio import load_yaml
 
 ENV_ID = "HMVariator-v0"
+TRACK_NAMES = ("regulatory", "eco")
+"""The names of the protocol's tracks (``hmv_gym.protocol.tracks.TRACKS``, a layer above; a test holds them equal)."""
 
 
 @dataclass(frozen=True)
@@ -126,10 +128,8 @@ class PPOConfig:
             raise ValueError(f"ppo config: shortfall_price_factor = {f!r} without shortfall_cost: true prices nothing")
         if not self.train_cycles:
             raise ValueError("ppo config: train_cycles is empty")
-        if self.track is not None:
-            from hmv_gym.protocol.tracks import track
-
-            track(self.track)  # validates the name
+        if self.track is not None and self.track not in TRACK_NAMES:
+            raise ValueError(f"ppo config: track = {self.track!r}, expected one of {list(TRACK_NAMES)} or null")
         q = self.quality_cost
         if q is not None and not (len(q) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
                                                       and 0.0 <= x <= 100.0 for x in q)):  # fmt: skip

@@ -109,6 +109,8 @@ class TrainingCosts(NamedTuple):
     fair_prices: np.ndarray  # (n_cycles, 4): g/J of ER, g/m of DR, g/J of IW excess, g per (m/s)^2 of SSE; or empty
 
 
+# Each argument positional: the compiled loop takes the batch's arrays as they are, one per quantity, where a
+# record would need a copy per step.
 @jit
 def training_rewards(
     reward: np.ndarray, costs: TrainingCosts, env_cycle: np.ndarray, ref0: np.ndarray, ref1: np.ndarray,
@@ -149,6 +151,8 @@ class HMVariatorSB3VecEnv(VecEnv):
     draws its next cycle at random from the list (seeded by :meth:`seed`).
     """
 
+    # More than ten positional parameters: num_envs and cycles are positional for SB3's callers; the rest are
+    # passed by keyword everywhere in the package.
     def __init__(
         self,
         num_envs: int,
