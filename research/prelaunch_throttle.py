@@ -54,9 +54,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("cycles", nargs="*", default=list(CYCLES))
     args = parser.parse_args(argv)
     from hmv_gym.policies.ppo import PPOPolicy
-    from hmv_gym.protocol.leaderboard import PPO_AGENT, ROOT
+    from hmv_gym.protocol.leaderboard import ROOT, ppo_agent
 
-    agent = PPOPolicy(ROOT / PPO_AGENT["regulatory"] if args.agent == "ppo" else args.agent)
+    agent = PPOPolicy(ROOT / ppo_agent("regulatory") if args.agent == "ppo" else args.agent)
     print("| cycle | driver | seconds | fuel g | share of the drive's fuel | mean throttle |")
     print("|---|---|---:|---:|---:|---:|")
     for cycle in args.cycles:

@@ -2,7 +2,7 @@
 
 Usage:  python scripts/make_agent_figures.py [--agent RUN] [--out-dir docs/img]
 
-``--agent`` defaults to the regulatory track's committed ``ppo`` agent (``hmv_gym.protocol.leaderboard.PPO_AGENT``).
+``--agent`` defaults to the regulatory track's committed ``ppo`` agent (``hmv_gym.protocol.leaderboard.ppo_agent``).
 
 One PNG per protocol cycle: speed trace, throttle and valve 17, engine operating points on the
 BSFC map, cumulative fuel. Also prints where each agent's fuel energy went.
@@ -21,7 +21,7 @@ from hmv_gym.plots import episode_figure
 from hmv_gym.policies.passive import PassiveDriver
 from hmv_gym.policies.ppo import load_policy
 from hmv_gym.protocol.evaluation import run_episode
-from hmv_gym.protocol.leaderboard import PPO_AGENT, PROTOCOL_CYCLES
+from hmv_gym.protocol.leaderboard import PROTOCOL_CYCLES, ppo_agent
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
-        "--agent", default=str(ROOT / PPO_AGENT["regulatory"]), help="a PPO run folder (default: the ppo agent)"
+        "--agent", default=str(ROOT / ppo_agent("regulatory")), help="a PPO run folder (default: the ppo agent)"
     )
     parser.add_argument("--out-dir", type=Path, default=ROOT / "docs" / "img")
     parser.add_argument("--cycle", action="append")

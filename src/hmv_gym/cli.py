@@ -200,7 +200,7 @@ def _agent(spec: str, whole_row: bool = False, track: str = "regulatory") -> Any
     ``NAME=package.module:factory``: a factory that takes the env and returns a policy; ``NAME=PATH``: a PPO
     run folder, or (``whole_row``) a folder of seed runs.
     """
-    from hmv_gym.protocol.leaderboard import PPO_AGENT, Agent, default_agents, load_factory
+    from hmv_gym.protocol.leaderboard import Agent, default_agents, load_factory, ppo_agent
 
     defaults = default_agents(track)
     if "=" in spec:
@@ -214,7 +214,7 @@ def _agent(spec: str, whole_row: bool = False, track: str = "regulatory") -> Any
         return Agent(name, _runs(source) if whole_row else source)
     if spec in defaults:
         if spec == "ppo" and not whole_row:  # a row over training seeds: its committed agent
-            return Agent(spec, PPO_AGENT[track])
+            return Agent(spec, ppo_agent(track))
         return Agent(spec, defaults[spec])
     if Path(spec).is_dir():
         return Agent(Path(spec).name, spec)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from hmv_gym.protocol.leaderboard import PPO_AGENT, PPO_RUNS, Agent, default_agents, evaluate
+from hmv_gym.protocol.leaderboard import PPO_RUNS, Agent, default_agents, evaluate, ppo_agent
 
 ROOT = Path(__file__).resolve().parents[2]
 RUNS = [(t, run) for t, runs in PPO_RUNS.items() for run in runs]
@@ -25,16 +25,16 @@ def test_the_pretrained_agents_are_committed_with_their_config_and_track(track: 
     assert record["status"] == "complete" and record["track"] == track
     assert record["config"]["fair_cost"] and record["config"]["residual"]["crawl_guard_kmh"] == 50.0
     assert record["selection"]["track"] == track
-    assert default_agents(track)["ppo"] == PPO_RUNS[track] and PPO_AGENT[track] in PPO_RUNS[track]
+    assert default_agents(track)["ppo"] == PPO_RUNS[track] and ppo_agent(track) in PPO_RUNS[track]
     assert [yaml.safe_load((ROOT / r / "run.yaml").read_text())["seed"] for r in PPO_RUNS[track]] == [0, 1, 2]
 
 
 @pytest.mark.parametrize(("track", "cycle"), [("regulatory", "hwfet"), ("eco", "nedc")])
 def test_the_leaderboard_rows_of_the_pretrained_agent_reproduce(track: str, cycle: str) -> None:
     board = json.loads((ROOT / "leaderboard.json").read_text())["tracks"][track]
-    for name, source in (("ppo", PPO_AGENT[track]), ("passive", "passive")):
+    for name, source in (("ppo", ppo_agent(track)), ("passive", "passive")):
         cell = board["results"][name]["cycles"][cycle]
-        committed = cell["per_seed"][str(PPO_RUNS[track].index(PPO_AGENT[track]))] if name == "ppo" else cell
+        committed = cell["per_seed"][str(PPO_RUNS[track].index(ppo_agent(track)))] if name == "ppo" else cell
         summary = evaluate(Agent(name, source), [cycle])[0]
         assert summary["fuel_l_per_100km"] == pytest.approx(committed["fuel_l_per_100km"]["mean"], rel=5e-3)
         assert summary["time_outside_band_s"] == pytest.approx(committed["time_outside_band_s"]["mean"], abs=0.5)

@@ -492,8 +492,10 @@ def test_a_row_over_training_seeds_reports_mean_std_worst_and_each_seed(
     for run in (smoke_run, second_run):
         (sweep / run.name).symlink_to(run)
     assert _agent(f"tiny={sweep}", whole_row=True).source == (str(sweep / "ppo"), str(sweep / "ppo4"))
-    assert _agent("ppo").source == "agents/pretrained/ppo_regulatory_seed0"  # evaluate: the committed agent
-    assert _agent("ppo", track="eco").source == "agents/pretrained/ppo_eco_seed0"
+    from hmv_gym.protocol.leaderboard import ppo_agent
+
+    assert _agent("ppo").source == ppo_agent("regulatory")  # evaluate: the committed agent of the track
+    assert _agent("ppo", track="eco").source == ppo_agent("eco") != ppo_agent("regulatory")
 
 
 def test_a_run_trained_for_one_track_is_refused_on_the_other(smoke_run: Path, tmp_path: Path) -> None:

@@ -36,7 +36,9 @@ def valve_schedule_driver(env: Any) -> PassiveDriver:
 
 
 PULSE_GLIDE = {"band_kmh": 0.5, "glide_valve": 0.0}
-"""The eco rule's settings: the best of :func:`~hmv_gym.protocol.tuning.tune_pulse_glide` on the training cycles."""
+"""The eco rule's settings, the best of :func:`~hmv_gym.protocol.tuning.tune_pulse_glide` on the training cycles (at
+0.5.0: 2382 g over WLTC 3b and UDDS, against 2321 g for the regulatory rule alone: pulse and glide costs fuel here,
+the held ratio K turning the engine at ~3000 rpm at 77 km/h, where the best-efficiency torque is a hard pulse)."""
 
 
 def pulse_glide_driver(env: Any) -> PulseGlide:

@@ -1,28 +1,27 @@
-"""The evaluation protocol and the generated fuel-use leaderboard.
+"""The evaluation protocol and the generated fuel-use leaderboard, one board per track.
 
-The question it answers: on standard drive cycles, how much fuel does a
-learned controller of throttle and valve 17 save over the variator's passive
-torque-balance behaviour, while following the trace as well?
+The question it answers: on standard drive cycles, how much fuel does a controller of throttle and valve 17
+save over the variator's passive torque-balance behaviour, by a better use of the powertrain and not by
+driving less than the trace?
 
-Protocol (fixed; docs/agents.md):
+Protocol (fixed; docs/protocol.md, docs/agents.md):
 
-* cycles: HWFET, FTP-75, NEDC, US06 and WLTC 3a, none of which any agent
-  trained on (training uses WLTC 3b and UDDS), and the generated cycles
-  ``markov_1`` to ``markov_5`` (:mod:`hmv_gym.synthetic`; training draws other
-  seeds); dt = 0.1 s, default design;
-* deterministic actions; agents with randomness run several seeds
-  (:data:`RANDOM_SEEDS`), deterministic ones one;
-* a row over training seeds (an agent given as several run folders, e.g.
-  ``ppo``) evaluates each run and reports its fuel per cycle as mean, std and
-  worst over them, with each run's own cell under ``per_seed``; the row is
-  valid only if every run is;
-* feasibility gate: a result whose time outside the trace band (not counting
-  full throttle) exceeds 1 % of the cycle, or that stalls, overheats or does
-  not finish the cycle, is **invalid** and not ranked.
+* cycles: HWFET, FTP-75, NEDC, US06 and WLTC 3a, none of which any agent trained on (training uses WLTC 3b
+  and UDDS), and the generated cycles ``markov_1`` to ``markov_5`` (:mod:`hmv_gym.synthetic`; training
+  draws other seeds); dt = 0.1 s, default design;
+* deterministic actions; agents with randomness run several seeds (:data:`RANDOM_SEEDS`), deterministic
+  ones one;
+* a row over training seeds (an agent given as several run folders, e.g. ``ppo``) evaluates each run and
+  reports its numbers per cycle as mean, std and worst over them, with each run's own cell under
+  ``per_seed``; the row is valid only if every run is;
+* two tracks (:mod:`.tracks`): ``regulatory`` gates every episode with the band and WLTP's drive-trace
+  criteria, ``eco`` with the band only; a row is ranked by its **fair fuel** (:mod:`.fair`: the fuel
+  against the passive driver driving as much less), with raw fuel, the six J2951 indices, the correction
+  and the drivability beside it; the ``drives less`` row is the probe that must score as passive does.
 
-Results are cached per agent, cycle and seed in ``<out>/.leaderboard_work``
-(one JSON file each, written atomically, keyed by a fingerprint of the agent
-and the code), so a killed run resumes where it stopped.
+Episodes are cached per agent, cycle and seed in ``<out>/.leaderboard_work`` (one JSON file each, written
+atomically, keyed by a fingerprint of the agent and the code), shared by the tracks, so a killed run resumes
+where it stopped.
 """
 
 from __future__ import annotations
@@ -62,10 +61,30 @@ ROOT = Path(__file__).resolve().parents[2]
 PPO_RUNS = {t: tuple(f"agents/pretrained/ppo_{t}_seed{s}" for s in (0, 1, 2)) for t in TRACKS}
 """Each track's ``ppo`` row: ``configs/ppo/<track>.yaml`` trained with seeds 0, 1, 2 (fine-tuned from the 0.3.0
 agents ``agents/pretrained/ppo_hmvariator_seed<N>``, which no board ranks any more; docs/agents.md)."""
-PPO_AGENT = {"regulatory": PPO_RUNS["regulatory"][0], "eco": PPO_RUNS["eco"][0]}
-"""The committed ``ppo`` agent of each track (``hmv-gym evaluate --agent ppo --track T``): of the three seeds, the
-one with the least worst fair change against passive on the validation cycles among those valid on all of them
-(their run.yaml's ``selection``); no protocol cycle took part in the choice."""
+
+
+def ppo_agent(track_name: str) -> str:
+    """The committed ``ppo`` agent of a track (``hmv-gym evaluate --agent ppo --track T``).
+
+    Of the track's seeds, the one whose chosen checkpoint has the least worst fair change against passive on
+    the validation cycles, valid ones first (each run.yaml's ``selection``, which no protocol cycle took part
+    in); the first seed where the runs are not there.
+    """
+    import yaml
+
+    best: tuple[bool, float, str] | None = None
+    for run in PPO_RUNS[track(track_name).name]:
+        path = ROOT / run / "run.yaml"
+        if not path.is_file():
+            continue
+        sel = (yaml.safe_load(path.read_text(encoding="utf-8")) or {}).get("selection") or {}
+        chosen = [c for c in sel.get("candidates", []) if c["step"] == sel.get("chosen")]
+        if chosen:
+            key = (not chosen[0]["valid"], float(chosen[0]["worst_change"]), run)
+            best = key if best is None or key < best else best
+    return best[2] if best is not None else PPO_RUNS[track_name][0]
+
+
 DRIVES_LESS_KMH = 1.2
 """The probe row ``drives less``: the passive driver told the trace lowered by this much while it moves."""
 
@@ -88,8 +107,6 @@ def default_agents(track_name: str) -> dict[str, Any]:
 
 DEFAULT_AGENTS = default_agents("regulatory")
 """The regulatory track's rows (:func:`default_agents` gives either track's)."""
-SINGLE_AGENTS = {"ppo": PPO_AGENT["regulatory"]}
-"""What ``hmv-gym evaluate --agent NAME`` loads for a row over training seeds (``--track``: that track's)."""
 
 
 def load_factory(spec: str) -> Callable[[Any], Any]:
