@@ -1,11 +1,11 @@
 # PPO for the eco track of the protocol (hmv_gym.protocol.tracks; docs/protocol.md).
 # Train: python agents/train_ppo.py --config configs/ppo/eco.yaml --run runs/eco_seed0 --seed 0
-# configs/ppo/hmvariator.yaml with the training reward aligned with the track's score (below), fine-tuned for 6 M
+# configs/ppo/hmvariator.yaml with the training reward aligned with the track's score (below), fine-tuned for 4.5 M
 # steps from the committed 0.3.0 agent of the same seed; checkpoints chosen by the track's fair score and gates.
 HMVariator-v0:
   policy: MlpPolicy
   n_envs: 64
-  n_timesteps: 6.0e6
+  n_timesteps: 4.5e6
   learning_rate: lin_1.5e-4
   n_steps: 256
   batch_size: 4096
@@ -69,6 +69,10 @@ HMVariator-v0:
     catch_up_kmh: 1.5  # inside the 2 km/h band (experiments/wide_held.yaml: 2.0)
     crawl_guard_kmh: 50.0  # trained with the crawl guard the 0.3.0 agents were evaluated with (their evaluation.yaml)
     ahead_guard_kmh: 1.0  # inside the band: the brake yields to the throttle since 0.5.0 (hmv_gym.policies.residual)
+    # the agent corrects the regulatory rule (hmv_gym.policies.rule_based.VALVE_SCHEDULE), not the passive ramp: the
+    # lug guards keep the valve no more shut than the base's at low rpm, where that rule's saving is
+    base_launch_opening: 0.03
+    base_shut_speed_factor: 1.0
     departure_cost_g_per_s: 0.05  # a departure from passive pays for itself (training reward only)
     hold_at_rest: true
     # fresh_integral_at_rest (the default, true): at rest the residual's passive driver forgets its integral term,

@@ -55,6 +55,11 @@ a mistake would end or spoil the episode, from the observation alone:
   (0.5.0). The brake that follows the trace down yields to a pressed throttle since 0.5.0, so an agent that
   keeps a throttle residual while the trace slows runs ahead of the band: the 0.3.0 agents fine-tuned for
   6 M steps without this guard were 58-66 s outside (ahead) on ``markov_507/2`` at every checkpoint;
+* ``base_launch_opening``, ``base_shut_speed_factor`` (0.5.0): the valve-17 ramp of the driver the agent
+  corrects (by default the passive driver's, 0.12 and 1.15). The 0.5.0 agents correct the regulatory rule
+  (``hmv_gym.policies.rule_based.VALVE_SCHEDULE``, 0.03 and 1.0): the lug guards keep the valve no more shut
+  than the base's below 1000 rpm, which is where that rule's saving is, so over the passive ramp no agent
+  could learn it (the first 0.5.0 trainings over the passive ramp were dearer than passive on the fair score);
 * ``hold_at_rest``: while the car and the trace stand still, the passive driver's controls pass
   unchanged. Standing, the car is held by the brakes, so throttle with valve 17 open can only race
   the idling engine, and shutting valve 17 can only pull the engine down against the brakes; some
@@ -184,6 +189,8 @@ class Residual:
     make_up_s: float = 10.0
     crawl_guard_kmh: float | None = None
     ahead_guard_kmh: float | None = None
+    base_launch_opening: float = 0.12  # the base driver's valve-17 ramp (PassiveDriver's defaults: the passive driver)
+    base_shut_speed_factor: float = 1.15
 
     def __post_init__(self) -> None:
         """Validate the scales and the guards."""
@@ -200,6 +207,10 @@ class Residual:
                 isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi
             ):
                 raise ValueError(f"residual.{name} = {value!r}: expected null or a number in [{lo:g}, {hi:g}]")
+        for name, lo, hi in (("base_launch_opening", 0.0, 1.0), ("base_shut_speed_factor", 0.5, 3.0)):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not lo <= value <= hi:
+                raise ValueError(f"residual.{name} = {value!r}: expected a number in [{lo:g}, {hi:g}]")
         for name in ("hold_at_rest", "held_guard_braking", "fresh_integral_at_rest"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"residual.{name} = {getattr(self, name)!r}: expected true or false")
@@ -224,7 +235,9 @@ class Residual:
 
     def bind(self, batch: Any) -> Residual:
         """Attach a passive driver matched to ``batch`` (a DriveBatch); returns self."""
-        self._driver = PassiveDriver(params=batch.params, dt=batch.dt, engine_map=batch.pt.engine_map)
+        self._driver = PassiveDriver(params=batch.params, dt=batch.dt, engine_map=batch.pt.engine_map,
+                                     launch_opening=self.base_launch_opening,
+                                     shut_speed_factor=self.base_shut_speed_factor)  # fmt: skip
         self._driver_record = self._driver.kernel()
         self._curves = batch.pt.engine_map.tables()[0]
         self._w_max = batch.params.engine.max_speed_rad_s
