@@ -573,6 +573,29 @@ def render_markdown(board: Mapping[str, Any]) -> str:
                 "gated by this track. *Share*: (passive - agent) / (passive - oracle replay), raw.",
                 "",
             ]
+        names = list(results)
+        lines += [
+            f"## {t_name}: summary",
+            "",
+            "Fair change against passive (raw change in brackets), per cycle; a row over training seeds gives its "
+            "mean and its worst seed's fair change; *invalid*: a gate of this track fails (the cycle's table says "
+            "which).",
+            "",
+            "| cycle | passive L/100 km | " + " | ".join(n for n in names if n != REFERENCE) + " |",
+            "|---|---:|" + "---:|" * (len(names) - 1),
+        ]
+        for cycle in proto["cycles"]:
+            row = [f"{results[REFERENCE]['cycles'][cycle]['fuel_l_per_100km']['mean']:.2f}"]
+            for n in names:
+                if n == REFERENCE:
+                    continue
+                c = results[n]["cycles"][cycle]
+                text = f"{c['fair_change_vs_passive_pct']:+.2f} % ({c['change_vs_passive_pct']:+.2f} %)"
+                if "per_seed" in c:
+                    text += f", worst {c['fair_change_worst_pct']:+.2f} %"
+                row.append(text + ("" if c["valid"] else ", invalid"))
+            lines.append(f"| {cycle} | " + " | ".join(row) + " |")
+        lines.append("")
         for cycle in proto["cycles"]:
             cells = [(name, res["cycles"][cycle]) for name, res in results.items()]
             valid = sorted((c for c in cells if c[1]["valid"]), key=lambda c: c[1]["fair_fuel_l_per_100km"]["mean"])
