@@ -88,7 +88,9 @@ HMVariator-v0:
   # (quality_cost: each step's share of the episode's IWR and RMSSE squared).
   shortfall_cost: false
   fair_cost: true
-  quality_cost: [0.2, 1.0]  # IWR +10 % costs 2 % of the fuel, RMSSE 1.3 km/h 1.7 %: the gates are felt before they fail
+  # IWR +10 % costs 10 % of the fuel, RMSSE 1.3 km/h 1.7 %: the gates are felt before they fail. At 0.2 % per % the
+  # seed-0 agent rippled to IWR +8.4 % on markov_502 at every checkpoint, buying 1.8 % of fuel over the rule with it.
+  quality_cost: [1.0, 1.0]
   track: regulatory
   # Fine-tuned from the 0.3.0 agent of the same seed (20 M steps on the same training cycles only, configs/ppo/hmvariator.yaml)
   init_from: agents/pretrained/ppo_hmvariator_seed{seed}
