@@ -57,7 +57,8 @@ PROTOCOL = {
     "feasibility_limit_fraction_of_cycle": FEASIBILITY_LIMIT,
 }
 """The parts of the evaluation protocol that shape each episode's numbers (hashed into every row)."""
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
+"""The source checkout (where ``agents/pretrained`` lies)."""
 PPO_RUNS = {t: tuple(f"agents/pretrained/ppo_{t}_seed{s}" for s in (0, 1, 2)) for t in TRACKS}
 """Each track's ``ppo`` row: ``configs/ppo/<track>.yaml`` trained with seeds 0, 1, 2 (fine-tuned from the 0.3.0
 agents ``agents/pretrained/ppo_hmvariator_seed<N>``, which no board ranks any more; docs/agents.md)."""
