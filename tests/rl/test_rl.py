@@ -498,6 +498,12 @@ def test_a_row_over_training_seeds_reports_mean_std_worst_and_each_seed(
     assert _agent("ppo", track="eco").source == ppo_agent("eco") != ppo_agent("regulatory")
 
 
+def test_two_factories_of_one_name_are_two_agents() -> None:
+    from hmv_gym.policies.rule_based import pulse_glide_driver, valve_schedule_driver
+
+    assert Agent("rule", valve_schedule_driver).fingerprint() != Agent("rule", pulse_glide_driver).fingerprint()
+
+
 def test_a_run_trained_for_one_track_is_refused_on_the_other(smoke_run: Path, tmp_path: Path) -> None:
     import shutil
 

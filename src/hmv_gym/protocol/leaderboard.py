@@ -199,7 +199,10 @@ class Agent:
             for name in ("model.zip", "vecnormalize.pkl", "run.yaml"):
                 h.update((self._path() / name).read_bytes())
         else:
-            h.update(str(self.source if isinstance(self.source, str) else self.name).encode())
+            # a factory by its module and name (two tracks' "rule" rows are different factories of one name)
+            h.update(str(self.source if isinstance(self.source, str) else
+                         f"{getattr(self.source, '__module__', '')}:{getattr(self.source, '__qualname__', self.name)}"
+                         ).encode())  # fmt: skip
         return h.hexdigest()[:16]
 
     def policy(self, env: Any, seed: int) -> tuple[Any, dict[str, Any]]:
