@@ -19,6 +19,7 @@ import numpy as np
 
 from hmv_gym import cycles as cycles_mod
 from hmv_gym.envs.rules import EpisodeParams, band_limits
+from hmv_gym.metrics import EFFECTIVE_MASS_FACTOR
 from hmv_gym.physics.bench import load_sweep
 from hmv_gym.physics.engine import EngineMap, load_engine_map
 from hmv_gym.physics.numerics import interp1, interp2, jit
@@ -35,8 +36,9 @@ class Car(NamedTuple):
     Effective masses with the engine decoupled and coupled (kg), the coast-down coefficients, the car's
     speed per output speed ``r_over_i`` (m per rad), the final drive's efficiency, the mass; the idle
     fuel (kg/s), idle and fuel cut-off speeds, the engine's inertia, its best efficiency and its
-    spin-down deceleration on overrun; its maximum speed, the held ratio K, and the price of the
-    transmission's heat in kg of fuel per J (zero for the bound).
+    spin-down deceleration on overrun, the fuel cut-off's delay (s) and the car's speed above which it
+    acts (m/s); its maximum speed, the held ratio K, and the price of the transmission's heat in kg of
+    fuel per J (zero for the bound).
     """
 
     m_dec: float
@@ -53,16 +55,19 @@ class Car(NamedTuple):
     j1: float
     eta_best: float
     decel: float
+    cut_delay: float
+    cut_min_speed: float
     w_max: float
     k: float
     heat_weight: float
 
 
 class Stages(NamedTuple):
-    """The DP's stages: the speed grid, each step's bounds on it, the band's lower edge and the grade.
+    """The DP's stages: the speed grid, each step's bounds on it, the band's lower edge, the grade, the trace.
 
     ``vg`` the speed grid (m/s); ``lo_idx``, ``hi_idx`` each step's lowest and highest grid index;
-    ``band_lo`` the band's lower edge (m/s) and ``grade`` the grade at each step; ``dt`` the step (s).
+    ``band_lo`` the band's lower edge (m/s) and ``grade`` the grade at each step; ``trace`` the trace's
+    speed at each step (m/s); ``dt`` the step (s).
     """
 
     vg: np.ndarray
@@ -70,7 +75,30 @@ class Stages(NamedTuple):
     hi_idx: np.ndarray
     band_lo: np.ndarray
     grade: np.ndarray
+    trace: np.ndarray
     dt: float
+
+
+class Prices(NamedTuple):
+    """Lagrange prices on the drive-quality sums of a plan (kg of fuel per unit; all zero: the fuel alone).
+
+    A step from ``v0`` to ``v1`` adds, on J2951's terms at the DP's step (:func:`_quantities`), its
+    distance ``d``, positive inertial work ``iw``, cycle energy ``ce`` and squared speed error ``se``.
+    ``energy`` prices ``d / d_t - ce / ce_t`` (driving less energy per distance than the trace: EER < 0
+    to first order); ``inertia`` prices ``iw`` (IWR; negative, a credit, for IWR's lower limit);
+    ``error`` prices ``se`` (RMSSE). ``me`` is J2951's effective mass, ``ce_t`` and ``d_t`` the trace's
+    cycle energy (J) and distance (m) on the same terms.
+    """
+
+    energy: float
+    inertia: float
+    error: float
+    me: float
+    ce_t: float
+    d_t: float
+
+
+NO_PRICES = Prices(0.0, 0.0, 0.0, 1.0, 1.0, 1.0)
 
 
 class Bench(NamedTuple):
@@ -89,23 +117,25 @@ class Bench(NamedTuple):
 
 
 class Plan(NamedTuple):
-    """A plan being filled: speeds, coupling, and the engine's point over each coupled step.
+    """A plan being filled: speeds, coupling, the engine's point over each coupled step, each step's fuel.
 
     ``speeds`` at each step's start; ``coupled``, whether each step drives with the engine coupled;
-    ``w1``, ``t1``: the engine's speed and torque over each coupled step.
+    ``w1``, ``t1``: the engine's speed and torque over each coupled step; ``fuel`` each step's fuel (kg,
+    the cut-off's credit and the coupling's charge included; no prices).
     """
 
     speeds: np.ndarray
     coupled: np.ndarray
     w1: np.ndarray
     t1: np.ndarray
+    fuel: np.ndarray
 
 
 @dataclass(frozen=True)
 class OracleGrid:
     """The DP's grids: speed step (m/s), time step (s) and the bench table's resolution."""
 
-    dv_m_s: float = 0.025
+    dv_m_s: float = 0.05  # halving it moves the bounds by < 0.5 % (docs/oracle.md); 4x the time
     dt_s: float = 1.0
     below_band_m_s: float = 10.0  # how far below the band an excused (full-throttle) state may lie
     bench_speeds: int = 28  # engine speeds of the steady table, idle to rated
@@ -177,6 +207,64 @@ def _engine_point(w8: float, t8: float, bench: Bench, w_max: float) -> tuple[flo
 
 
 @jit
+def _quantities(v0: float, v1: float, v_trace: float, dt: float, car: Car,
+                me: float) -> tuple[float, float, float, float]:  # fmt: skip
+    """A step's distance, positive inertial work, cycle energy (J2951's, no grade) and squared speed error."""
+    vm = 0.5 * (v0 + v1)
+    d = vm * dt
+    inertial = me * (v1 - v0) / dt
+    road = car.coast_a + car.coast_b * vm + car.coast_c * vm * vm if vm > 0.0 else 0.0
+    return d, max(inertial, 0.0) * d, max(road + inertial, 0.0) * d, (v1 - v_trace) ** 2 * dt
+
+
+@jit
+def _step_quantities(
+    k: int, v0: float, v1: float, st: Stages, car: Car, me: float
+) -> tuple[float, float, float, float]:
+    """:func:`_quantities` of step ``k``, with the trace's speeds where the step ends below the band.
+
+    The DP goes below the band only at full load, behind the trace; there the env's J2951 indices take
+    the prescribed speed for the driven one (docs/protocol.md), and so does the DP.
+    """
+    if v1 < st.band_lo[k + 1] - 1e-9:
+        v0, v1 = st.trace[k], st.trace[k + 1]
+    return _quantities(v0, v1, st.trace[k + 1], st.dt, car, me)
+
+
+@jit
+def _price(k: int, v0: float, v1: float, st: Stages, car: Car, pr: Prices) -> float:
+    """The prices of the step ``k`` from ``v0`` to ``v1`` (kg of fuel; zero with :data:`NO_PRICES`)."""
+    if pr.energy == 0.0 and pr.inertia == 0.0 and pr.error == 0.0:
+        return 0.0
+    d, iw, ce, se = _step_quantities(k, v0, v1, st, car, pr.me)
+    return pr.energy * (d / pr.d_t - ce / pr.ce_t) + pr.inertia * iw + pr.error * se
+
+
+@jit
+def _sums(speeds: np.ndarray, st: Stages, car: Car, me: float) -> np.ndarray:
+    """The totals of :func:`_step_quantities` over a plan's speeds: distance, inertial work, cycle energy, error."""
+    out = np.zeros(4)
+    for k in range(speeds.shape[0] - 1):
+        q = _step_quantities(k, speeds[k], speeds[k + 1], st, car, me)
+        for i in range(4):
+            out[i] += q[i]
+    return out
+
+
+@jit
+def _cut_credit(v0: float, car: Car) -> float:
+    """The fuel the overrun cut-off saves (kg) when the engine leaves the wheels at car speed ``v0``.
+
+    The engine spins down from its coupled speed to the cut-off threshold; the cut acts only after its
+    delay, and only above its car speed.
+    """
+    if v0 <= car.cut_min_speed:
+        return 0.0
+    spin_s = max(max(car.k * v0 / car.r_over_i, car.w_idle) - car.w_cut, 0.0) / car.decel
+    return car.idle_fuel * max(spin_s - car.cut_delay, 0.0)
+
+
+@jit
 def _interp_cost(vg: np.ndarray, cost: np.ndarray, v: float, e: int, lo: int, hi: int) -> float:
     """The cost-to-go at an off-grid speed ``v`` (linear between the two grid points; INF outside)."""
     dv = vg[1] - vg[0]
@@ -194,17 +282,18 @@ def _interp_cost(vg: np.ndarray, cost: np.ndarray, v: float, e: int, lo: int, hi
 
 
 @jit
-def _decide(k: int, v0: float, st: Stages, car: Car, bench: Bench, cost_next: np.ndarray, out: np.ndarray) -> None:
+def _decide(k: int, v0: float, st: Stages, car: Car, bench: Bench, pr: Prices, cost_next: np.ndarray,
+            out: np.ndarray) -> None:  # fmt: skip
     """The best step from speed ``v0`` at step ``k``, for the engine coupled (row 0 of ``out``) and not (row 1).
 
-    ``out[e]`` = (this step's fuel plus the cost-to-go at the next state, INF if none is feasible; the next
-    speed; the next state, 0 coupled or 1 decoupled; the engine's speed and torque if it drives).
+    ``out[e]`` = (this step's fuel and prices plus the cost-to-go at the next state, INF if none is
+    feasible; the next speed; the next state, 0 coupled or 1 decoupled; the engine's speed and torque if it
+    drives; this step's fuel alone).
     """
     m_dec, m_cpl, ca, cb, cc, ri, eta_fd, mass = car.m_dec, car.m_cpl, car.coast_a, car.coast_b, car.coast_c, \
         car.r_over_i, car.eta_fd, car.mass  # fmt: skip
-    idle_fuel, w_idle, w_cut, j1, eta_best, decel, w_max = car.idle_fuel, car.w_idle, car.w_cut, car.j1, \
-        car.eta_best, car.decel, car.w_max  # fmt: skip
-    k_ratio, heat_weight = car.k, car.heat_weight
+    idle_fuel, w_idle, j1, eta_best, w_max = car.idle_fuel, car.w_idle, car.j1, car.eta_best, car.w_max
+    heat_weight = car.heat_weight
     vg, dt, fuel = st.vg, st.dt, bench.fuel
     g_force = mass * GRAVITY_M_S2 * math.sin(math.atan(st.grade[k]))
     lo, hi = st.lo_idx[k + 1], st.hi_idx[k + 1]
@@ -213,27 +302,30 @@ def _decide(k: int, v0: float, st: Stages, car: Car, bench: Bench, cost_next: np
         out[e, 0] = INF
     # Coasting: fuel at idle (less the cut-off credit when the engine leaves the wheels); the car slows by
     # the road load alone (the natural coast, off the grid) or, with the brakes, to any lower grid speed.
-    credit = idle_fuel * max(max(k_ratio * v0 / ri, w_idle) - w_cut, 0.0) / decel
+    credit = _cut_credit(v0, car)
     road0 = (ca if v0 > 0.05 else 0.0) + cb * v0 + cc * v0 * v0 + g_force
     v_coast = v0 - road0 / m_dec * dt
     if road0 <= 0.0 and v0 <= 0.05:
         v_coast = v0  # at rest on the flat or downhill the brakes hold the car
     v_coast = max(v_coast, 0.0)
-    if v_coast >= band - 1e-9:
-        base = idle_fuel * dt + _interp_cost(vg, cost_next, v_coast, 1, lo, hi)
+    to_go = _interp_cost(vg, cost_next, v_coast, 1, lo, hi) if v_coast >= band - 1e-9 else INF
+    if to_go < INF:  # (checked apart: a negative price would take INF below INF)
+        base = idle_fuel * dt + _price(k, v0, v_coast, st, car, pr) + to_go
         for e in range(2):
+            step = idle_fuel * dt - (credit if e == 0 else 0.0)
             total = base - (credit if e == 0 else 0.0)
             if total < out[e, 0]:
-                out[e, 0], out[e, 1], out[e, 2], out[e, 3], out[e, 4] = total, v_coast, 1.0, 0.0, 0.0
+                out[e, 0], out[e, 1], out[e, 2], out[e, 3], out[e, 4], out[e, 5] = total, v_coast, 1.0, 0.0, 0.0, step
     for j in range(lo, hi + 1):
         v1 = vg[j]
-        if v1 >= v_coast or v1 < band - 1e-9:
+        if v1 >= v_coast or v1 < band - 1e-9 or cost_next[j, 1] >= INF:
             continue
-        base = idle_fuel * dt + cost_next[j, 1]
+        base = idle_fuel * dt + _price(k, v0, v1, st, car, pr) + cost_next[j, 1]
         for e in range(2):
+            step = idle_fuel * dt - (credit if e == 0 else 0.0)
             total = base - (credit if e == 0 else 0.0)
             if total < out[e, 0]:
-                out[e, 0], out[e, 1], out[e, 2], out[e, 3], out[e, 4] = total, v1, 1.0, 0.0, 0.0
+                out[e, 0], out[e, 1], out[e, 2], out[e, 3], out[e, 4], out[e, 5] = total, v1, 1.0, 0.0, 0.0, step
     # Driving: any grid speed above the natural coast; below the band only at full load, as fast as it can.
     jmax = -1
     for j in range(hi, lo - 1, -1):
@@ -258,59 +350,70 @@ def _decide(k: int, v0: float, st: Stages, car: Car, bench: Bench, cost_next: np
             jmax = j
         if v1 < band - 1e-9 and j < jmax - 1:
             continue
-        base = max(interp2(fuel[1:, 0], fuel[0, 1:], fuel[1:, 1:], w1, t1), 0.0) * dt
-        base += heat_weight * max(t1 * w1 - force * vm, 0.0) * dt + cost_next[j, 0]
+        burn = max(interp2(fuel[1:, 0], fuel[0, 1:], fuel[1:, 1:], w1, t1), 0.0) * dt
+        base = burn + heat_weight * max(t1 * w1 - force * vm, 0.0) * dt + _price(k, v0, v1, st, car, pr)
+        base += cost_next[j, 0]
         rev = max(0.5 * j1 * (w1 * w1 - w_idle * w_idle), 0.0) / (eta_best * GASOLINE_LHV_J_KG)
         for e in range(2):
             total = base + (rev if e == 1 else 0.0)
             if total < out[e, 0]:
-                out[e, 0], out[e, 1], out[e, 2], out[e, 3], out[e, 4] = total, v1, 0.0, w1, t1
+                step = burn + (rev if e == 1 else 0.0)
+                out[e, 0], out[e, 1], out[e, 2], out[e, 3], out[e, 4], out[e, 5] = total, v1, 0.0, w1, t1, step
 
 
 @jit
-def _backward(st: Stages, car: Car, bench: Bench, cost: np.ndarray) -> None:
-    """Backward DP: ``cost[k, i, e]``, the least fuel from grid speed ``i`` in state ``e`` at step ``k`` to the end."""
+def _backward(st: Stages, car: Car, bench: Bench, pr: Prices, cost: np.ndarray, terminal: np.ndarray) -> None:
+    """Backward DP: ``cost[k, i, e]``, the least fuel from grid speed ``i`` in state ``e`` at step ``k`` to the end.
+
+    ``terminal[i]``: the cost at the last step's grid speeds (zero for a whole cycle; a receding horizon's
+    value of the car's speed where it ends).
+    """
     vg, lo_idx, hi_idx = st.vg, st.lo_idx, st.hi_idx
     n = lo_idx.shape[0]
     cost[:, :, :] = INF
-    cost[n - 1, lo_idx[n - 1] : hi_idx[n - 1] + 1, :] = 0.0
-    out = np.empty((2, 5))
+    for i in range(lo_idx[n - 1], hi_idx[n - 1] + 1):
+        cost[n - 1, i, 0] = cost[n - 1, i, 1] = terminal[i]
+    out = np.empty((2, 6))
     for k in range(n - 2, -1, -1):
         for i in range(lo_idx[k], hi_idx[k] + 1):
-            _decide(k, vg[i], st, car, bench, cost[k + 1], out)
+            _decide(k, vg[i], st, car, bench, pr, cost[k + 1], out)
             cost[k, i, 0] = out[0, 0]
             cost[k, i, 1] = out[1, 0]
 
 
 @jit
-def _rollout(v_start: float, st: Stages, car: Car, bench: Bench, cost: np.ndarray, plan: Plan) -> bool:
+def _rollout(v_start: float, st: Stages, car: Car, bench: Bench, pr: Prices, cost: np.ndarray, plan: Plan) -> bool:
     """The plan from the start, each step the best decision against the interpolated cost-to-go; False if stuck."""
-    speeds, coupled, w1_out, t1_out = plan.speeds, plan.coupled, plan.w1, plan.t1
+    speeds, coupled, w1_out, t1_out, fuel_out = plan.speeds, plan.coupled, plan.w1, plan.t1, plan.fuel
     n = st.lo_idx.shape[0]
     v, e = v_start, 1
     speeds[0] = v
-    out = np.empty((2, 5))
+    out = np.empty((2, 6))
     for k in range(n - 1):
-        _decide(k, v, st, car, bench, cost[k + 1], out)
+        _decide(k, v, st, car, bench, pr, cost[k + 1], out)
         if out[e, 0] >= INF:
             return False
         nxt = out[e, 1]
         e1 = int(out[e, 2])
         coupled[k] = e1 == 0
-        w1_out[k], t1_out[k] = out[e, 3], out[e, 4]
+        w1_out[k], t1_out[k], fuel_out[k] = out[e, 3], out[e, 4], out[e, 5]
         v, e = nxt, e1
         speeds[k + 1] = v
     return True
 
 
 @jit
-def _forward_grid_dp(st: Stages, car: Car, bench: Bench, prev: np.ndarray, cost_out: np.ndarray) -> None:
-    """Forward DP over the steps; ``prev[k, j, e']`` = predecessor ``i * 2 + e``; ``cost_out`` the final costs."""
+def _forward_grid_dp(st: Stages, car: Car, bench: Bench, pr: Prices, prev: np.ndarray, step_fuel: np.ndarray,
+                     cost_out: np.ndarray) -> None:  # fmt: skip
+    """Forward DP over the steps.
+
+    ``prev[k, j, e']`` = predecessor ``i * 2 + e``, ``step_fuel[k, j, e']`` that step's fuel; ``cost_out`` the
+    final costs.
+    """
     m_dec, m_cpl, ca, cb, cc, ri, eta_fd, mass = car.m_dec, car.m_cpl, car.coast_a, car.coast_b, car.coast_c, \
         car.r_over_i, car.eta_fd, car.mass  # fmt: skip
-    idle_fuel, w_idle, w_cut, j1, eta_best, decel, w_max = car.idle_fuel, car.w_idle, car.w_cut, car.j1, \
-        car.eta_best, car.decel, car.w_max  # fmt: skip
-    k_ratio, heat_weight = car.k, car.heat_weight
+    idle_fuel, w_idle, j1, eta_best, w_max = car.idle_fuel, car.w_idle, car.j1, car.eta_best, car.w_max
+    heat_weight = car.heat_weight
     vg, lo_idx, hi_idx, band_lo, grade, dt, fuel = st.vg, st.lo_idx, st.hi_idx, st.band_lo, st.grade, st.dt, bench.fuel
     n_steps = lo_idx.shape[0] - 1
     nv = vg.shape[0]
@@ -349,11 +452,12 @@ def _forward_grid_dp(st: Stages, car: Car, bench: Bench, prev: np.ndarray, cost_
                             continue  # coasting below the band is never excused
                         step = idle_fuel * dt
                         if e == 0:  # the engine leaves the wheels: fuel cut while it spins down to the threshold
-                            w_prev = max(k_ratio * v0 / ri, w_idle)
-                            step -= idle_fuel * max(w_prev - w_cut, 0.0) / decel
-                        if c0 + step < new[j, 1]:
-                            new[j, 1] = c0 + step
+                            step -= _cut_credit(v0, car)
+                        priced = step + _price(k, v0, v1, st, car, pr)
+                        if c0 + priced < new[j, 1]:
+                            new[j, 1] = c0 + priced
                             prev[k, j, 1] = i * 2 + e
+                            step_fuel[k, j, 1] = step
                         continue
                     # coupled: the engine drives
                     force = m_cpl * acc + road
@@ -367,12 +471,14 @@ def _forward_grid_dp(st: Stages, car: Car, bench: Bench, prev: np.ndarray, cost_
                     if v1 < band_lo[k + 1] - 1e-9 and j < jmax - 1:
                         continue  # below the band only at full load, as fast as the car can (the gate's excuse)
                     step = max(interp2(fuel[1:, 0], fuel[0, 1:], fuel[1:, 1:], w1, t1), 0.0) * dt
-                    step += heat_weight * max(t1 * w1 - force * vm, 0.0) * dt  # the plan's oil-heat price
                     if e == 1:  # coupling again: bring the engine's inertia from idle to w1
                         step += max(0.5 * j1 * (w1 * w1 - w_idle * w_idle), 0.0) / (eta_best * GASOLINE_LHV_J_KG)
-                    if c0 + step < new[j, 0]:
-                        new[j, 0] = c0 + step
+                    priced = step + heat_weight * max(t1 * w1 - force * vm, 0.0) * dt  # the plan's oil-heat price
+                    priced += _price(k, v0, v1, st, car, pr)
+                    if c0 + priced < new[j, 0]:
+                        new[j, 0] = c0 + priced
                         prev[k, j, 0] = i * 2 + e
+                        step_fuel[k, j, 0] = step
         cost = new
     cost_out[:, :] = cost
 
@@ -394,26 +500,28 @@ def _plan_points(plan: Plan, grade: np.ndarray, dt: float, car: Car, bench: Benc
         w1_out[k], t1_out[k] = w1, t1
 
 
-def _grid_plan(st: Stages, car: Car, bench: Bench, plan: Plan) -> float:
-    """The forward DP on the grid alone (every next speed a grid point); fills the plan, returns its fuel."""
+def _grid_plan(st: Stages, car: Car, bench: Bench, pr: Prices, plan: Plan) -> float:
+    """The forward DP on the grid alone (every next speed a grid point); fills the plan, returns its priced cost."""
     vg = st.vg
     n = st.lo_idx.size
     speeds, coupled = plan.speeds, plan.coupled
     prev = np.zeros((n - 1, vg.size, 2), dtype=np.int64)
+    step_fuel = np.zeros((n - 1, vg.size, 2))
     final = np.empty((vg.size, 2))
-    _forward_grid_dp(st, car, bench, prev, final)
+    _forward_grid_dp(st, car, bench, pr, prev, step_fuel, final)
     j, m = (int(x) for x in np.unravel_index(int(np.argmin(final)), final.shape))
-    fuel_kg = float(final[j, m])
-    if fuel_kg >= INF:
+    cost_kg = float(final[j, m])
+    if cost_kg >= INF:
         return INF
     cpl = np.zeros(n, dtype=bool)
     speeds[-1], cpl[-1] = vg[j], m == 0
     for k in range(n - 2, -1, -1):
+        plan.fuel[k] = step_fuel[k, j, m]
         j, m = divmod(int(prev[k, j, m]), 2)
         speeds[k], cpl[k] = vg[j], m == 0
     coupled[:] = np.append(cpl[1:], False)  # cpl[k] says how step k-1 -> k was driven
     _plan_points(plan, st.grade, st.dt, car, bench)
-    return fuel_kg
+    return cost_kg
 
 
 @dataclass
@@ -431,6 +539,7 @@ class OracleResult:
     engine_rad_s: np.ndarray | None = None  # the engine's speed and torque over each step (coupled steps)
     engine_torque_nm: np.ndarray | None = None
     replay: dict[str, Any] | None = None
+    fuel: np.ndarray | None = None  # each step's fuel (kg), as the DP charged it
 
     @property
     def bound_fuel_l_per_100km(self) -> float:
@@ -457,22 +566,133 @@ class OracleResult:
         }
 
 
-def solve(
+@jit
+def _reach(st: Stages, car: Car, bench: Bench, start_i: int, lo_idx: np.ndarray) -> None:
+    """Raise each step's lowest grid index to the lowest speed the car can reach there (in place).
+
+    Below the band a state is reachable only at full load from the step before, and the full-load speed
+    rises with the speed it starts from: from the lowest reachable state it gives the lowest reachable
+    next one. States below it can never be entered, so leaving them out changes no cost and no plan; it
+    spares most of the ``below_band_m_s`` states on cycles whose band the car always keeps.
+    """
+    vg, hi_idx, band_lo, dt = st.vg, st.hi_idx, st.band_lo, st.dt
+    dv = vg[1] - vg[0]
+    low = start_i
+    lo_idx[0] = start_i
+    for k in range(lo_idx.shape[0] - 1):
+        v0 = vg[low]
+        g_force = car.mass * GRAVITY_M_S2 * math.sin(math.atan(st.grade[k]))
+        j_band = int(math.ceil((band_lo[k + 1] - 1e-9) / dv))
+        j_full = lo_idx[k + 1]
+        for j in range(hi_idx[k + 1], lo_idx[k + 1] - 1, -1):
+            vm = 0.5 * (v0 + vg[j])
+            if vm <= 0.0:
+                break
+            force = car.m_cpl * (vg[j] - v0) / dt + car.coast_a + car.coast_b * vm + car.coast_c * vm * vm + g_force
+            if force <= 0.0 or _engine_point(vm / car.r_over_i, force * car.r_over_i / car.eta_fd, bench,
+                                             car.w_max)[0] >= 0.0:  # fmt: skip
+                j_full = j
+                break
+        low = min(max(min(j_band, j_full - 1) - 3, lo_idx[k + 1]), hi_idx[k + 1])
+        lo_idx[k + 1] = low
+
+
+@dataclass
+class Problem:
+    """One cycle's DP set up once (grid, band, car, steady table), to be solved under any :class:`Prices`.
+
+    :func:`problem` builds it; :meth:`solve` gives the plan and its fuel; :meth:`sums` the plan's
+    J2951 totals on the DP's step (and :attr:`trace_sums` the trace's), which the drive-quality prices
+    of :mod:`hmv_gym.oracle.dual` are tuned on.
+    """
+
+    cycle: Cycle
+    grid: OracleGrid
+    times: np.ndarray
+    stages: Stages
+    car: Car
+    bench: Bench
+    start_i: int
+    me: float
+    trace_sums: np.ndarray
+    setup_s: float
+
+    def prices(self, energy: float = 0.0, inertia: float = 0.0, error: float = 0.0) -> Prices:
+        """Prices on this cycle's terms (its trace's cycle energy and distance)."""
+        return Prices(energy, inertia, error, self.me, float(self.trace_sums[2]), float(self.trace_sums[0]))
+
+    def sums(self, speeds: np.ndarray) -> np.ndarray:
+        """Distance, positive inertial work, cycle energy and squared speed error of a plan's speeds."""
+        return _sums(np.asarray(speeds, dtype=np.float64), self.stages, self.car, self.me)
+
+    def terms(self, plan: OracleResult) -> dict[str, float]:
+        """What a plan's steps charge, by term (J, fuel in kg), to set beside the env's energy book.
+
+        ``engine_work_j`` the engine's work while coupled; ``transmission_j`` what it loses between the
+        engine and the wheels (the unit's steady losses and the final drive: engine work less wheel work);
+        ``road_j`` rolling and aerodynamic work; ``brake_j`` what the brakes take; ``fuel_driving_kg`` the
+        fuel of the coupled steps (the couplings' rev-matching included), ``fuel_coasting_kg`` that of the
+        others (idle, less the cut-off's credit).
+        """
+        car, dt = self.car, self.stages.dt
+        v0, v1 = plan.speed_mps[:-1], plan.speed_mps[1:]
+        vm = 0.5 * (v0 + v1)
+        g_force = car.mass * GRAVITY_M_S2 * np.sin(np.arctan(self.stages.grade))
+        road = np.where(vm > 0.05, car.coast_a, 0.0) + car.coast_b * vm + car.coast_c * vm * vm
+        cpl = np.asarray(plan.coupled[:-1], dtype=bool)
+        force = np.where(cpl, car.m_cpl, car.m_dec) * (v1 - v0) / dt + road + g_force
+        w1, t1 = np.asarray(plan.engine_rad_s)[:-1], np.asarray(plan.engine_torque_nm)[:-1]
+        engine = float(np.sum(np.where(cpl, w1 * t1, 0.0)) * dt)
+        wheel = float(np.sum(np.where(cpl, force * vm, 0.0)) * dt)
+        fuel = np.asarray(plan.fuel)[:-1] if plan.fuel is not None else np.zeros(v0.size)
+        return {
+            "engine_work_j": engine,
+            "transmission_j": engine - wheel,
+            "road_j": float(np.sum(road * vm) * dt),
+            "brake_j": float(np.sum(np.where(cpl, 0.0, np.maximum(-force, 0.0) * vm)) * dt),
+            "fuel_driving_kg": float(np.sum(np.where(cpl, fuel, 0.0))),
+            "fuel_coasting_kg": float(np.sum(np.where(cpl, 0.0, fuel))),
+        }
+
+    def solve(self, prices: Prices = NO_PRICES, interpolate: bool = True) -> tuple[OracleResult, float]:
+        """The optimal plan under ``prices`` and its priced cost (kg): the bound's DP, or the grid-only one."""
+        start = time.perf_counter()
+        st, car, bench, vg, n = self.stages, self.car, self.bench, self.stages.vg, self.times.size
+        plan = Plan(np.empty(n), np.zeros(n, dtype=bool), np.zeros(n), np.zeros(n), np.zeros(n))
+        if interpolate:
+            cost = np.empty((n, vg.size, 2))
+            _backward(st, car, bench, prices, cost, np.zeros(vg.size))
+            value = float(cost[0, self.start_i, 1])
+            if value < INF and not _rollout(float(vg[self.start_i]), st, car, bench, prices, cost, plan):
+                value = INF  # (the rollout found no feasible step where the cost-to-go said there was one)
+        else:
+            value = _grid_plan(st, car, bench, prices, plan)
+        if value >= INF:
+            raise ValueError(f"oracle: no feasible plan on {self.cycle.name!r} with this grid")
+        speeds = plan.speeds
+        distance = float(np.sum(0.5 * (speeds[1:] + speeds[:-1]) * self.grid.dt_s))
+        result = OracleResult(self.cycle.name, float(np.sum(plan.fuel)) * 1e3, distance, self.times, speeds,
+                              plan.coupled, self.grid, self.setup_s + time.perf_counter() - start,
+                              engine_rad_s=plan.w1, engine_torque_nm=plan.t1, fuel=plan.fuel)  # fmt: skip
+        return result, value
+
+
+def problem(
     cycle: str | Cycle,
     config: Any = None,
     grid: OracleGrid | None = None,
     episode: EpisodeParams | None = None,
-    progress: Callable[[float], None] | None = None,
     margin_kmh: float = 0.0,
     min_engine_rpm: float | None = None,
     heat_weight: float = 0.0,
     load_share: float = 0.97,
-    interpolate: bool = True,
-) -> OracleResult:
-    """The DP's optimal plan and its fuel on ``cycle``: the bound with ``margin_kmh = 0``.
+) -> Problem:
+    """The DP of ``cycle`` set up: the bound's with ``margin_kmh = 0``.
 
     With a margin the plan keeps that far inside the band, and ``min_engine_rpm`` (default the grid's)
-    can hold the coupled engine at its idle speed: the plan :func:`replay` drives.
+    can hold the coupled engine faster when it launches: the plan :func:`replay` drives. ``heat_weight``
+    prices the transmission's heat (kg of fuel per J) and ``load_share`` caps the output torque at that
+    share of relief valve 16's.
     """
     start = time.perf_counter()
     grid = grid or OracleGrid()
@@ -486,8 +706,6 @@ def solve(
     if min_engine_rpm is not None:
         grid = dataclasses.replace(grid, min_engine_rpm=min_engine_rpm)
     table = steady_table(params, grid, load_share)
-    if progress:
-        progress(0.2)
     times = np.arange(0.0, cyc.duration_s + 1e-9, grid.dt_s)
     lo, hi = band_limits(cyc, times, ep, margin_kmh)
     vg = np.arange(0.0, hi.max() + grid.dv_m_s, grid.dv_m_s)
@@ -496,6 +714,7 @@ def solve(
     start_i = int(round(cyc.speed_mps[0] / grid.dv_m_s))
     lo_idx[0] = hi_idx[0] = start_i
     grade = np.interp(times[:-1] + 0.5 * grid.dt_s, cyc.time_s, cyc.grade)
+    trace = np.interp(times, cyc.time_s, cyc.speed_mps)
     e, v, vh = params.engine, params.variator, params.vehicle
     ri = vh.speed_per_output_rad_s
     wheel = vh.wheel_inertia_kg_m2 / vh.wheel_radius_m**2
@@ -509,25 +728,37 @@ def solve(
         vh.mass_kg + wheel + out_inertia, vh.mass_kg + wheel + out_inertia + engine_inertia,
         vh.coast_a_n, vh.coast_b_n_s_m, vh.coast_c_n_s2_m2, ri, vh.final_drive_efficiency, vh.mass_kg,
         emap.fuel_rate(w_idle, 0.0), w_idle, w_idle + e.cutoff_margin_rad_s, e.inertia_kg_m2, best,
-        motoring / e.inertia_kg_m2, e.max_speed_rad_s, v.k, heat_weight,
+        motoring / e.inertia_kg_m2, e.cutoff_delay_s, e.cutoff_min_speed_m_s, e.max_speed_rad_s, v.k, heat_weight,
     )))  # fmt: skip
-    n = times.size
-    st = Stages(vg, lo_idx, hi_idx, lo, grade, float(grid.dt_s))
+    st = Stages(vg, lo_idx, hi_idx, lo, grade, trace, float(grid.dt_s))
     bench = Bench(table["w1"], table["t8"], table["w8"], table["t1"], curves, fuel)
-    plan = Plan(np.empty(n), np.zeros(n, dtype=bool), np.zeros(n), np.zeros(n))
-    speeds, step_coupled, w1, t1 = plan
-    if interpolate:
-        cost = np.empty((n, vg.size, 2))
-        _backward(st, car, bench, cost)
-        bound_kg = float(cost[0, start_i, 1])
-        if bound_kg < INF and not _rollout(float(vg[start_i]), st, car, bench, cost, plan):
-            bound_kg = INF  # (the rollout found no feasible step where the cost-to-go said there was one)
-    else:
-        bound_kg = _grid_plan(st, car, bench, plan)
+    _reach(st, car, bench, start_i, lo_idx)
+    me = EFFECTIVE_MASS_FACTOR * vh.mass_kg
+    trace_sums = _sums(trace, st, car, me)
+    return Problem(cyc, grid, times, st, car, bench, start_i, me, trace_sums, time.perf_counter() - start)
+
+
+def solve(
+    cycle: str | Cycle,
+    config: Any = None,
+    grid: OracleGrid | None = None,
+    episode: EpisodeParams | None = None,
+    progress: Callable[[float], None] | None = None,
+    margin_kmh: float = 0.0,
+    min_engine_rpm: float | None = None,
+    heat_weight: float = 0.0,
+    load_share: float = 0.97,
+    interpolate: bool = True,
+    prices: Prices | None = None,
+) -> OracleResult:
+    """The DP's optimal plan and its fuel on ``cycle`` (:func:`problem` for the arguments).
+
+    With no ``prices`` and ``margin_kmh = 0``: the least fuel inside the band, the bound of the band's rules.
+    """
+    p = problem(cycle, config, grid, episode, margin_kmh, min_engine_rpm, heat_weight, load_share)
+    if progress:
+        progress(0.2)
+    result = p.solve(prices or NO_PRICES, interpolate)[0]
     if progress:
         progress(0.9)
-    if bound_kg >= INF:
-        raise ValueError(f"oracle: no feasible plan on {cyc.name!r} with this grid")
-    distance = float(np.sum(0.5 * (speeds[1:] + speeds[:-1]) * grid.dt_s))
-    return OracleResult(cyc.name, bound_kg * 1e3, distance, times, speeds, step_coupled, grid,
-                        time.perf_counter() - start, engine_rad_s=w1, engine_torque_nm=t1)  # fmt: skip
+    return result
