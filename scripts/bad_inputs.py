@@ -21,7 +21,11 @@ import hmv_gym  # noqa: F401
 from hmv_gym import cycles
 from hmv_gym.docgen import replace_section
 from hmv_gym.logs import from_log
+from hmv_gym.oracle import oracle, problem
+from hmv_gym.oracle.causal import CausalPrices, mpc_plan
+from hmv_gym.oracle.dual import evaluate, limits
 from hmv_gym.physics import load_engine_map, load_params
+from hmv_gym.protocol.tracks import track
 from hmv_gym.rl.config import load_ppo_config
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -40,6 +44,7 @@ def main(argv: list[str] | None = None) -> int:
 
     env = gym.make("HMVariator-v0").unwrapped
     env.reset()
+    short = problem("wltc_low_3")
     curves = csv("curves.csv", "rpm,wot_torque_nm,motoring_torque_nm\n1000,150,-20\n3000,200,-30\n")
     grid = "rpm,torque_nm,fuel_g_s\n1000,0,0.1\n1000,100,0.5\n3000,0,0.3\n3000,100,1.5\n"
     big = csv("big.csv", b"")
@@ -117,6 +122,9 @@ def main(argv: list[str] | None = None) -> int:
         ("env: a reference drivetrain", lambda: gym.make("HMVariator-v0", config={"drivetrain": "cvt"})),
         ("env: dt out of range", lambda: gym.make("HMVariator-v0", dt=5.0)),
         ("env: unknown episode parameter", lambda: gym.make("HMVariator-v0", episode_params={"fuel": 1.0})),
+        ("oracle: unknown track", lambda: oracle("hwfet", track="city")),
+        ("oracle: a negative price", lambda: evaluate(short, limits(short, track("eco"), 0.9), short.prices(-1.0))),
+        ("causal reference: horizon past the preview", lambda: mpc_plan(short, CausalPrices(), horizon_s=30.0)),
     ]
     rows = []
     failures = 0

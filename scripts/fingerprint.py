@@ -12,7 +12,8 @@ SB3 adapter), ``passive``, ``automatic`` and ``cvt`` (passive drives of the seve
 with each drivetrain of the default car), ``camry`` (the reference car on the seven cycles),
 ``residual`` (the same actions through the adapter with a residual policy, every guard on, and every
 training cost), ``ppo`` (the seed-0 pretrained agent's drive of UDDS),
-``oracle`` (the oracle's bound, replayed plan and replay on WLTC low, uncached; its run times left out).
+``oracle`` (the oracle's regulatory bound, replayed plan, replay and causal reference on WLTC low, uncached;
+its run times left out).
 """
 
 from __future__ import annotations
@@ -83,9 +84,15 @@ def fingerprint() -> dict[str, str]:
     out["automatic"] = drive(with_drivetrain(None, "automatic"), CYCLES)
     out["cvt"] = drive(with_drivetrain(None, "cvt"), CYCLES)
     out["camry"] = drive(with_drivetrain(REFERENCE_CAR, None), CYCLES)
-    solved = oracle("wltc_low_3", use_cache=False)
-    out["oracle"] = {k: v for k, v in solved.items() if k != "run_time_s"}
+    out["oracle"] = _without_times(oracle("wltc_low_3", use_cache=False))
     return {k: _digest(v) for k, v in out.items()}
+
+
+def _without_times(value: Any) -> Any:
+    """``value`` with every ``run_time_s`` left out, however deep (the oracle's JSON and its causal part)."""
+    if isinstance(value, dict):
+        return {k: _without_times(v) for k, v in value.items() if k != "run_time_s"}
+    return value
 
 
 def main(argv: list[str] | None = None) -> int:

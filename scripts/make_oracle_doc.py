@@ -1,184 +1,225 @@
-"""Write docs/oracle.md and its figures: the oracle's method, bound, replay and convergence on the cycles.
+"""Write docs/oracle.md and its figures: the oracle's method, bound, replay and convergence on the cycles, per track.
 
 Usage:  python scripts/make_oracle_doc.py [--out docs/oracle.md]
 
-Every number comes from ``hmv-gym oracle --cycle C`` (cached results are reused), the passive drive and the
-committed leaderboard.json (for the PPO rows).
+Every number comes from ``hmv-gym oracle --cycle C --track T`` (cached results are reused), the passive
+drive and the committed leaderboard.json (for the best agent's rows).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from hmv_gym.fileio import write_atomic
-from hmv_gym.oracle import OracleGrid, oracle, solve
+from hmv_gym.oracle import OracleGrid, oracle, problem, solve_track
+from hmv_gym.oracle.cache import CAUSAL_TARGETS, CAUSAL_TRAIN_CYCLE, REPLAY_TRIES
 from hmv_gym.plots import oracle_figure
-from hmv_gym.protocol.drivetrains import drive, with_drivetrain
-from hmv_gym.protocol.gate import feasible
+from hmv_gym.protocol import fair
+from hmv_gym.protocol.cycle_sets import PROTOCOL_CYCLES, TRAIN_CYCLES
+from hmv_gym.protocol.tracks import TRACKS, track
 from hmv_gym.protocol.versioning import git_commit
 
 ROOT = Path(__file__).resolve().parents[1]
-CYCLES = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a", "udds", "wltc_3b")
-FIGURES = ("hwfet", "ftp75")
+CYCLES = (*PROTOCOL_CYCLES, *TRAIN_CYCLES)
+FIGURES = (("regulatory", "hwfet"), ("regulatory", "ftp75"), ("eco", "hwfet"))
+CONVERGENCE = ("wltc_low_3", "nedc")
+AGENTS = ("ppo", "rule")  # the rows "best agent" is chosen from (not the probes or random)
 
 
-def _span(savings: list[float]) -> str:
-    """A range of savings (% below passive) in words; a negative saving is a replay dearer than passive."""
-    lo, hi = min(savings), max(savings)
-    if lo >= 0.0:
-        return f"{lo:.1f}-{hi:.1f} % below"
-    return f"from {-lo:.1f} % above to {hi:.1f} % below"
+def _best_agent(results: dict, cycle: str) -> str:
+    """The best valid agent row on the board for ``cycle``: its fair fuel and name ('-' if none)."""
+    cells = [(n, results[n]["cycles"][cycle]) for n in AGENTS if n in results and cycle in results[n]["cycles"]]
+    valid = [(n, c) for n, c in cells if c["valid"]]
+    if not valid:
+        return "-" if not cells else "invalid"
+    name, c = min(valid, key=lambda x: x[1]["fair_fuel_l_per_100km"]["mean"])
+    return f"{c['fair_fuel_l_per_100km']['mean']:.2f} ({name})"
+
+
+def _pct(a: float, b: float) -> str:
+    return f"{100 * (a / b - 1):+.1f} %"
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the oracle on every cycle, the convergence study, the figures; write the page."""
+    """Run the oracle on every cycle and track, the convergence study, the figures; write the page."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "oracle.md")
     args = parser.parse_args(argv)
     commit = git_commit()
-    board = json.loads((ROOT / "leaderboard.json").read_text())["tracks"]["eco"]["results"]  # the oracle plans eco
-    rows = []
-    habits = []
-    bound_saving, replay_saving = [], []
-    for c in CYCLES:
-        d = oracle(c)
-        r = d["replay"]
-        p = drive(with_drivetrain(None, None), c)[0]
-        ppo = board.get("ppo", {}).get("cycles", {}).get(c)
-        ppo_cell = f"{ppo['fuel_l_per_100km']['mean']:.2f}" + ("" if ppo["valid"] else " (invalid)") if ppo else "-"
-        ok, why = feasible(r)
-        bound_saving.append(100 * (1 - d["bound_fuel_l_per_100km"] / p["fuel_l_per_100km"]))
-        if ok:
-            replay_saving.append(100 * (1 - r["fuel_l_per_100km"] / p["fuel_l_per_100km"]))
-        rows.append(
-            f"| {c} | {d['bound_fuel_l_per_100km']:.2f} | {r['fuel_l_per_100km']:.2f}"
-            f"{'' if ok else ' (invalid: ' + why + ')'} | {p['fuel_l_per_100km']:.2f} | {ppo_cell} | "
-            f"{100 * (r['fuel_l_per_100km'] / d['bound_fuel_l_per_100km'] - 1):+.0f} % | "
-            f"{100 * (r['fuel_l_per_100km'] / p['fuel_l_per_100km'] - 1):+.1f} % | {d['run_time_s']:.0f} s |"
-        )
-        coupled = np.asarray(d["plan"]["coupled"], dtype=bool)
-        torque = np.asarray(d["plan"]["engine_torque_nm"])[coupled]
-        e, ep = r["energy"], p["energy"]
-        loss = [100 * (1 - x["engine_work_j"] / x["fuel_j"]) for x in (e, ep)]
-        pairs = " | ".join(f"{e[k] / 1e6:.2f} / {ep[k] / 1e6:.2f}" for k in ("valve17_j", "relief_j", "leakage_j"))
-        habits.append(
-            f"| {c} | {100 * coupled.mean():.0f} % | {torque.mean():.0f} N·m | {loss[0]:.1f} % / {loss[1]:.1f} % | "
-            f"{pairs} |"
-        )
-        print(rows[-1], file=sys.stderr)
-    conv = []
-    d_dv, d_dt = [], []
-    for c in ("wltc_low_3", "nedc"):
-        base = solve(c).bound_fuel_g
-        g0 = OracleGrid()
-        dv = solve(c, grid=OracleGrid(dv_m_s=g0.dv_m_s / 2)).bound_fuel_g
-        dt = solve(c, grid=OracleGrid(dt_s=g0.dt_s / 2)).bound_fuel_g
-        table = solve(c, grid=OracleGrid(bench_speeds=56, bench_loads=76)).bound_fuel_g
-        d_dv.append(100 * (dv / base - 1))
-        d_dt.append(100 * (dt / base - 1))
-        conv.append(f"| {c} | {base:.1f} | {100 * (dv / base - 1):+.2f} % | {100 * (dt / base - 1):+.2f} % | "
-                    f"{100 * (table / base - 1):+.3f} % |")  # fmt: skip
-        print(conv[-1], file=sys.stderr)
-    worst = max(map(abs, d_dv + d_dt))
-    verdict = (
-        f"**{'Converged' if worst < 0.5 else 'Not converged'}** to the 0.5 % criterion: halving the speed step "
-        f"moves the bound by {min(d_dv):+.2f} to {max(d_dv):+.2f} %, halving the time step by {min(d_dt):+.2f} to "
-        f"{max(d_dt):+.2f} %."
-    )
+    boards = json.loads((ROOT / "leaderboard.json").read_text())["tracks"]
+    corrections = fair.corrections(list(CYCLES))
+    g = OracleGrid()
+    sections, gaps = [], {}
+    for t_name in TRACKS:
+        rows, books = [], []
+        for c in CYCLES:
+            d = oracle(c, track=t_name)
+            passive = corrections[c]["base"]["fuel_l_per_100km"]
+            bound, rf = d["bound_fuel_l_per_100km"], d["replay_fair"]["fair_fuel_l_per_100km"]
+            causal = d["causal"]
+            cf = causal["fair"]["fair_fuel_l_per_100km"]
+            gaps.setdefault(t_name, []).append((c, 100 * (rf / bound - 1), d["replay_valid"]))
+            rows.append(
+                f"| {c} | {passive:.2f} | **{bound:.2f}**{'' if d['bound_plan_passes'] else ' (no plan passed)'} | "
+                f"{d['bound_plan_fair_l_per_100km']:.2f} | "
+                f"{causal['plan_fair_l_per_100km']:.2f} | "
+                f"{rf:.2f}{'' if d['replay_valid'] else ' (invalid: ' + d['replay_invalid'] + ')'} | "
+                f"{d['replay']['fuel_l_per_100km']:.2f} | "
+                f"{cf:.2f}{'' if causal['valid'] else ' (invalid: ' + causal['invalid'] + ')'} | "
+                f"{_best_agent(boards[t_name]['results'], c) if c in PROTOCOL_CYCLES else '- (training)'} | "
+                f"{_pct(bound, passive)} | {_pct(rf, bound)} | {_pct(cf, bound)} | "
+                f"{d['run_time_s'] + causal['run_time_s']:.0f} s |"
+            )
+            o, e = d["optimism"], d["replay"]["energy"]
+            books.append(
+                f"| {c} | {o['fuel_kg']['excess_pct']:+.1f} % | {o['engine_work_j']['excess_pct']:+.1f} % | "
+                f"{o['transmission_j']['excess_pct']:+.1f} % | {o['brake_j']['excess_pct']:+.1f} % | "
+                f"{o['road_j']['excess_pct']:+.1f} % | {e['relief_j'] / 1e6:.2f} | {e['valve17_j'] / 1e6:.2f} | "
+                f"{e['leakage_j'] / 1e6:.2f} | {d['replay']['max_oil_temp_c']:.0f} °C |"
+            )
+            print(rows[-1], file=sys.stderr)
+        sections += [
+            f"## {t_name}: bound, replay, causal reference, passive and the best agent (fair L/100 km)",
+            "",
+            f"{track(t_name).description}. *Plan*: the best plan under the rules on the DP's terms (the bound's "
+            "primal side, at 600 rpm launches); *causal plan*: the receding-horizon controller's plan on the same "
+            "model (its launch reserve included); *replay*: a plan under the same rules with the launch reserve, "
+            "driven through the env (fair, and raw); *causal*: the controller's plan, replayed; *best "
+            "agent*: the best valid PPO or rule row of the committed leaderboard.",
+            "",
+            "| cycle | passive | bound | plan | causal plan | replay | replay raw | causal | best agent | "
+            "bound vs passive | replay vs bound | causal vs bound | run time |",
+            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+            *rows,
+            "",
+            f"### {t_name}: what the env charges beyond the DP, on the replay",
+            "",
+            "Each term: the env's energy book on the replay less the DP's charge for the same plan, as a share of the "
+            "env's engine work (to first order, of its fuel); the fuel as a share of the DP's. Relief valve 16, valve "
+            "17 and leakage: the env's terms (MJ), all of them in *transmission*. The DP charges the unit's steady "
+            "losses only; what a term shows above 1 % is a simplification the replay pays for.",
+            "",
+            "| cycle | fuel | engine work | transmission | brakes | road | relief MJ | valve 17 MJ | leakage MJ | "
+            "oil max |",
+            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+            *books,
+            "",
+        ]
+    conv, worst = [], 0.0
+    for t_name in TRACKS:
+        for c in CONVERGENCE:
+            slope = fair.corrections([c])[c]["correction"]["coef"][0]
+
+            def bound(grid: OracleGrid, c: str = c, t_name: str = t_name, slope: float = slope) -> float:
+                p = problem(c, grid=grid)
+                return solve_track(p, track(t_name), slope, p.solve()[1]).bound.dual_g
+
+            base = bound(g)
+            dv = bound(dataclasses.replace(g, dv_m_s=g.dv_m_s / 2))
+            dt = bound(dataclasses.replace(g, dt_s=g.dt_s / 2))
+            worst = max(worst, abs(dv / base - 1), abs(dt / base - 1))
+            conv.append(
+                f"| {t_name} | {c} | {base:.1f} | {100 * (dv / base - 1):+.2f} % | {100 * (dt / base - 1):+.2f} % |"
+            )
+            print(conv[-1], file=sys.stderr)
     img = args.out.parent / "img"
     figs = []
-    for c in FIGURES:
-        path = oracle_figure(oracle(c), c, None, img / f"oracle_{c}.png")
-        figs.append(f"![{c}](img/{path.name})")
-    g = OracleGrid()
+    for t_name, c in FIGURES:
+        path = oracle_figure(oracle(c, track=t_name), c, None, img / f"oracle_{t_name}_{c}.png")
+        figs.append(f"![{t_name}, {c}](img/{path.name})")
+    gap_text = []
+    for t_name, items in gaps.items():
+        within = [c for c, gap, ok in items if ok and gap <= 2.0]
+        gap_text.append(
+            f"- **{t_name}**: {len(within)} of {len(items)} cycles within 2 % ({', '.join(within) or 'none'}); "
+            "the others: "
+            + ", ".join(
+                f"{c} {gap:+.1f} %{'' if ok else ' (invalid)'}" for c, gap, ok in items if not (ok and gap <= 2.0)
+            )
+            + "."
+        )
     lines = [
-        "# The oracle: the least fuel a policy can reach",
+        "# The oracle: the least fair fuel a policy can reach, per track",
         "",
         f"Generated by `python scripts/make_oracle_doc.py` at commit `{commit}`; do not edit by hand.",
         "",
-        "`hmv-gym oracle --cycle NAME|file.csv [--config F] [--json out.json] [--plot out.png]` runs a",
-        "deterministic dynamic program over the whole cycle on a reduced model of the variator powertrain",
-        "(`hmv_gym/oracle/`; the method in its package docstring) and drives its plan through HMVariator-v0 with a",
-        "tracker that knows the plan. The *bound* is the DP's optimum; the *replay* is what the env gives.",
+        "`hmv-gym oracle --cycle NAME|file.csv --track regulatory|eco [--config F] [--json out.json] [--plot out.png]`",
+        "runs a deterministic dynamic program over the whole cycle on a reduced model of the variator powertrain",
+        "(`hmv_gym/oracle/`; the method in its package docstring), under the track's rules and on the protocol's fair",
+        "score (docs/protocol.md), and drives a plan under the same rules through HMVariator-v0 with a tracker that",
+        "knows the plan. The *bound* is a lower bound on the least fair fuel the reduced model allows under the",
+        "track's rules; the *replay* is what the env gives; the *causal reference* is what a controller that sees",
+        "only what an agent sees reaches on the same model, replayed the same way.",
         "",
         "## Method and assumptions",
         "",
         f"- State: the car's speed on a grid of {g.dv_m_s} m/s (the cost-to-go interpolated between grid speeds), "
-        f"at steps of {g.dt_s} s, inside the trace band "
-        "(or up to 10 m/s below it where even full load cannot keep up, as the gate excuses), and whether the",
-        "  engine drives the car (coupled) or idles (decoupled: valve 17 open or the unit overrunning).",
+        f"at steps of {g.dt_s} s, inside the trace band (or below it where even full load cannot keep up, as the "
+        "gate excuses; only the states the car can reach), and whether the engine drives the car (coupled) or idles.",
         "- Decision: the next speed; it fixes the throttle and valve 17 (a positive wheel force needs the engine",
         "  coupled; coasting needs it not to be). The brakes are automatic.",
         "- Coupled, the engine runs where the unit's steady characteristic with the carrier held puts it",
-        f"  (computed on the virtual bench by the physics core, {g.bench_speeds} engine speeds x {g.bench_loads}",
-        f"  loads); below {g.min_engine_rpm:.0f} rpm, or where full load is short, the engine runs faster and the",
-        "  excess flow slips through valve 17 at the same torque (a launch).",
-        "- Decoupled, the engine idles; leaving the coupled state credits the overrun fuel cut-off while the",
-        "  engine spins down; coupling again charges bringing the engine's inertia from idle to its speed at the",
-        "  engine's best efficiency.",
-        "- Optimistic where it simplifies: no overrun drag of the unit, no relief or valve-17 slip while",
-        "  coupling, rev-matching at best efficiency, the slipping pump's viscous loss at the held speed. Not",
-        "  guaranteed optimistic: the bench's oil is at 60 °C, and a step averages the engine's point.",
-        "- The replayed plan is a second, grid-only DP (its replays track best) on a band narrowed by "
-        f"{g.replay_margin_kmh} km/h, launching at {g.replay_launch_rpm:.0f} rpm or more (a torque reserve);",
-        "  where its replay fails the gate (US06: oil), the plan's transmission heat is priced and its pressure",
-        "  capped, in steps (`replay_tries` in the JSON). The tracker drives at full throttle within 0.3 km/h of",
-        "  the band's lower edge, which the gate excuses (without it US06's capped plan fell behind the band at",
-        "  part throttle in its hardest launches: 36.6 s counted, invalid).",
+        f"  (the virtual bench of the physics core, {g.bench_speeds} engine speeds x {g.bench_loads} loads); below "
+        f"{g.min_engine_rpm:.0f} rpm, or where full load is short, the engine runs faster and the excess flow slips",
+        "  through valve 17 at the same torque (a launch).",
+        "- Decoupled, the engine idles; leaving the coupled state credits the overrun fuel cut-off while the engine",
+        "  spins down, after the cut-off's 2.1 s delay (EPA ALPHA's, as the env) and only above its 5 m/s; coupling",
+        "  again charges bringing the engine's inertia from idle to its speed at the engine's best efficiency.",
+        "- **The track's rules** (`hmv_gym.oracle.dual`): the fair score's energy term (driving less energy per",
+        "  distance than the trace is charged at the cycle's fair slope) and, on regulatory, the positive inertial",
+        "  work (IWR) and the squared speed error (RMSSE) are sums over the steps, so they are priced on the stage",
+        "  cost (Lagrange prices) and the prices tuned by bisection until the plan just passes. For any prices the",
+        "  DP's optimum less the prices of the limits is a lower bound on the least fair fuel of a plan that keeps",
+        "  them (weak duality); the *bound* is the best such value found, the *plan* the best passing plan, and the",
+        "  two lie within 1 % on every cycle below. The indices are J2951's terms at the DP's step (1 s, unfiltered);",
+        "  the env's at 10 Hz with J2951's filter judge the replays.",
+        "- Optimistic where it simplifies (measured below, per track): no overrun drag of the unit, no relief or",
+        "  valve-17 transients while coupling, rev-matching at best efficiency, the steady table's leakage and",
+        "  viscous losses. Not guaranteed optimistic: the bench's oil is at 60 °C and the DP has no oil state (a",
+        "  replay that overheats is invalid and the next plan prices its heat); a step averages the engine's point.",
+        f"- The replayed plan is a grid-only DP ({g.plan_dv_m_s} m/s) under the same prices, launching at "
+        f"{g.replay_launch_rpm:.0f} rpm or more (a torque reserve: lower launches stall the env's engine), 0.5 points",
+        "  inside the IWR limits and 0.1 km/h inside RMSSE's; each replay's IWR above its plan's (the tracker adds",
+        f"  inertial work) moves the next plan's range down by as much, up to {REPLAY_TRIES} plans. On eco the",
+        f"  plan keeps {g.replay_margin_kmh} km/h inside the band (pulse and glide otherwise leaves it in the env).",
+        "- **The causal reference** (`hmv_gym.oracle.causal`): every second the same DP over a 10 s horizon on the",
+        "  trace an agent sees (now, +1, +2, +3, +5 and +10 s, linear between), the horizon's end valued at the",
+        "  car's kinetic energy at the engine's best efficiency; the track's prices tuned on "
+        f"{CAUSAL_TRAIN_CYCLE} only; on regulatory, feedback on the drive so far scales the IWR and RMSSE prices",
+        f"  towards {CAUSAL_TARGETS[0]:+g} % and {CAUSAL_TARGETS[1]:g} km/h on the DP's terms; on eco, whichever of",
+        f"  eco's prices and regulatory's with feedback replays better on {CAUSAL_TRAIN_CYCLE}. Its plan is replayed",
+        "  by the same tracker. On eco the replay, too, is the better valid one of a plan under eco's rules and one",
+        "  under regulatory's (which keeps eco's).",
         "",
-        "## Bound, replay, passive and PPO (L/100 km)",
+        *sections,
+        "## Gaps to the bound",
         "",
-        "| cycle | bound | replay | passive | PPO (mean of its training seeds) | replay vs bound | replay vs passive "
-        "| run time |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
-        *rows,
+        "The replay against the bound, on the fair score:",
         "",
-        f"The bound lies {min(bound_saving):.0f}-{max(bound_saving):.0f} % below the passive baseline: a "
-        "pulse-and-glide strategy (drive hard near the engine's best BSFC, then coast with the engine idling)",
-        f"inside the ±2 km/h band. The valid replays realise {_span(replay_saving)} passive; the gap between bound "
-        "and replay is the open problem of this page (below).",
+        *gap_text,
         "",
-        "## What the optimum does differently",
-        "",
-        "| cycle | plan coupled | mean engine torque coupled | engine loss, replay / passive | valve 17 MJ | "
-        "relief MJ | leakage MJ |",
-        "|---|---:|---:|---:|---:|---:|---:|",
-        *habits,
+        "Where a replay lies above the bound by more than 2 %, the tables above say where it pays: the launch reserve",
+        "and the replayed plan's narrower rules (the *plan* column against the replay's own plan), and the env's",
+        "relief, valve-17 and leakage losses in launches and in pulses (the *transmission* column), which the DP's",
+        "steady table does not carry.",
         "",
         *figs,
         "",
-        "The figures: the replay pulses at high engine torque and coasts with the engine idling where passive",
-        "cruises at light load (the operating points on the right), and pays for its pulses in relief-valve slip",
-        "(the tracker's transients reach the relief setting) and in leakage at high pressure, which the DP's",
-        "steady table does not see in full (the table above: relief and leakage MJ, replay / passive).",
-        "",
         "## Convergence",
         "",
-        "Halving each grid step, on a short cycle (WLTC low) and on NEDC (the bound in g):",
+        "Each track's bound, halving each grid step, on a short cycle (WLTC low) and on NEDC (g of fuel, fair):",
         "",
-        "| cycle | bound at the default grid (g) | dv / 2 | dt / 2 | bench table x 2 |",
-        "|---|---:|---:|---:|---:|",
+        "| track | cycle | bound at the default grid (g) | dv / 2 | dt / 2 |",
+        "|---|---|---:|---:|---:|",
         *conv,
         "",
-        verdict,
-        "A coarser grid (0.05 m/s) was not: a coast then has to land on a grid speed, so the DP either brakes or",
-        "drives through the difference; interpolating the cost-to-go between grid speeds removed that. Halving",
-        "the time step at a fixed speed step coarsens the acceleration grid (dv / dt) and moves the bound up",
-        "again (+0.7 % from 0.5 s to 0.25 s at 0.025 m/s on WLTC low); `tests/test_oracle.py` checks both halvings",
-        "on the first 300 s of WLTC low.",
-        "",
-        "## Open problems",
-        "",
-        "- The replay lies far above the bound (the table): the tracker reaches the relief valve in its pulses, its",
-        "  launches slip more than the plan's, and the plan's coupling events cost more in the env than the",
-        "  DP's rev-matching charge.",
-        "- On US06 the replay saves little against passive: the plan that keeps the oil under its limit (the DP",
-        "  has no oil-temperature state; its heat is priced afterwards) loses most of the bound's saving.",
+        f"**{'Converged' if worst < 0.005 else 'Not converged'}** to the 0.5 % criterion (the largest move "
+        f"{100 * worst:.2f} %). `tests/test_oracle.py` checks both halvings per track on the first 300 s of WLTC",
+        "low, and that a coarser grid cannot beat a finer one that contains it under the same prices.",
         "",
     ]
     write_atomic(args.out, "\n".join(lines))

@@ -297,7 +297,6 @@ def _rules(args: argparse.Namespace) -> int:
 
 def _oracle(args: argparse.Namespace) -> int:
     from hmv_gym.oracle import OracleGrid, oracle
-    from hmv_gym.protocol.gate import feasible
 
     grid = OracleGrid(dv_m_s=args.dv, dt_s=args.dt_step)
     bar = None
@@ -305,24 +304,26 @@ def _oracle(args: argparse.Namespace) -> int:
     if not args.quiet:
         from tqdm import tqdm
 
-        bar = tqdm(total=100, desc=f"oracle on {args.cycle}", file=sys.stderr, leave=False, disable=None,
+        bar = tqdm(total=100, desc=f"oracle on {args.cycle} ({args.track})", file=sys.stderr, leave=False, disable=None,
                    bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}")  # fmt: skip
 
         def progress(frac: float) -> None:
             bar.n = round(100 * frac)
             bar.refresh()
 
-    data = oracle(args.cycle, args.config, grid, use_cache=not args.no_cache, progress=progress)
+    data = oracle(args.cycle, args.config, grid, track=args.track, use_cache=not args.no_cache, progress=progress)
     if bar is not None:
         bar.close()
-    r = data["replay"]
-    ok, why = feasible(r)
-    print(f"hmv-gym oracle --cycle {args.cycle} (DP grid: {grid.dv_m_s:g} m/s x {grid.dt_s:g} s)")
-    print(f"bound (DP, the least fuel the reduced model allows)  {data['bound_fuel_l_per_100km']:.2f} L/100 km   "
-          f"{data['bound_fuel_g']:.1f} g")  # fmt: skip
-    print(f"replay (the plan driven through HMVariator-v0)       {r['fuel_l_per_100km']:.2f} L/100 km   "
-          f"{r['fuel_g']:.1f} g   {r['time_outside_band_s']:.1f} s outside the band   "
-          f"{'passes the gate' if ok else 'INVALID: ' + why}")  # fmt: skip
+    r, ok, why = data["replay"], data["replay_valid"], data["replay_invalid"]
+    print(f"hmv-gym oracle --cycle {args.cycle} --track {args.track} (DP grid: {grid.dv_m_s:g} m/s x "
+          f"{grid.dt_s:g} s; the replayed plan's {grid.plan_dv_m_s:g} m/s); fair fuel: the protocol's score "
+          "(docs/protocol.md)")  # fmt: skip
+    print(f"bound (DP, the least fair fuel the reduced model allows under the track)  "
+          f"{data['bound_fuel_l_per_100km']:.2f} L/100 km   {data['bound_fuel_g']:.1f} g")  # fmt: skip
+    print(f"replay (the plan driven through HMVariator-v0)  "
+          f"{data['replay_fair']['fair_fuel_l_per_100km']:.2f} L/100 km fair, {r['fuel_l_per_100km']:.2f} raw   "
+          f"{r['fuel_g']:.1f} g   "
+          f"{'passes the track' if ok else 'INVALID: ' + why}")  # fmt: skip
     print(f"run time {data['run_time_s']:.1f} s")
     if args.json is not None:
         write_atomic(Path(args.json), json.dumps(data, indent=1, default=json_default) + "\n")
@@ -391,7 +392,13 @@ def build_parser() -> argparse.ArgumentParser:
     orc.add_argument("--config", default=None, help="YAML file overriding physical parameters")
     orc.add_argument("--json", default=None, help="write bound, replay summary, grids and plan as JSON here")
     orc.add_argument("--plot", default=None, help="write a PNG of the plan, the replay and passive here")
-    orc.add_argument("--dv", type=float, default=0.05, help="DP speed step in m/s (default 0.05)")
+    orc.add_argument(
+        "--track",
+        default="regulatory",
+        choices=["regulatory", "eco"],
+        help="the rules the bound and the replay keep (default regulatory)",
+    )
+    orc.add_argument("--dv", type=float, default=0.05, help="DP speed step in m/s (default 0.05, the leaderboard's)")
     orc.add_argument("--dt-step", type=float, default=1.0, help="DP time step in s (default 1.0)")
     orc.add_argument("--no-cache", action="store_true", help="recompute even if a cached result exists")
     orc.add_argument("--quiet", action="store_true", help="no progress bar")

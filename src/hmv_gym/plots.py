@@ -132,8 +132,7 @@ def oracle_figure(data: Mapping, cycle: Any, config: Any, path: str | Path) -> P
 
     traces = recorded_drives(dict(data), cycle, config)
     p = load_params(config)
-    out = episode_figure(traces, load_engine_map(p.engine.fuel_map_csv, p.engine.curves_csv),
-                         f"{data['cycle']}: bound {data['bound_fuel_l_per_100km']:.2f}, replay "
-                         f"{data['replay']['fuel_l_per_100km']:.2f} L/100 km, passive against the oracle's replay",
-                         path)  # fmt: skip
+    title = (f"{data['cycle']} ({data.get('track', 'regulatory')}): bound {data['bound_fuel_l_per_100km']:.2f}, replay "
+             f"{data['replay']['fuel_l_per_100km']:.2f} L/100 km, passive against the oracle's replay")  # fmt: skip
+    out = episode_figure(traces, load_engine_map(p.engine.fuel_map_csv, p.engine.curves_csv), title, path)
     return out

@@ -12,7 +12,8 @@ passive drive's::
 The *energy-matched passive* of a result is the passive fuel times ``1 + m`` at the result's own EER
 change, clamped at zero: a result that drives more (or ripples, which raises its cycle energy) gets no
 credit for it; one that drives less than the family's extreme is extrapolated along the same line
-(clamping there would under-credit it, which a policy that drives less could win by). The fair change is
+(clamping there would under-credit it, which a policy that drives less could win by), down to
+:data:`EXTRAPOLATION` times the family's deepest cut, far outside the band. The fair change is
 ``fuel / (passive fuel (1 + m)) - 1`` and the fair fuel ``fuel / (1 + m)``.
 
 Why EER alone (docs/protocol.md has the numbers): fitted on EER, the drives-less probes the fit never saw
@@ -40,7 +41,9 @@ FAMILY: tuple[tuple[float, float], ...] = (
 """The family's told traces: (offset km/h, scale); those the band gate fails on a cycle are left out there."""
 INDICES = ("EER",)
 """The J2951 index the fuel of the family is fitted on."""
-FAIR_VERSION = 1
+EXTRAPOLATION = 2.0
+"""How far below the family's deepest cut (as a multiple of it) the correction still extrapolates."""
+FAIR_VERSION = 2
 """Raised with any change of the family, the indices or the clamp (hashed into every row)."""
 
 
@@ -81,6 +84,10 @@ def matched_change_pct(summary: Mapping[str, Any], correction: Mapping[str, Any]
     if not np.all(np.isfinite(d)):
         return 0.0
     d = np.minimum(d, 0.0)
+    if correction.get("lower") is not None:
+        # Linear below the family, but not without end: past twice its deepest cut (far outside the band, so
+        # only an invalid row gets there) the correction stops, so that 1 + m / 100 stays well above zero.
+        d = np.maximum(d, EXTRAPOLATION * np.asarray(correction["lower"]))
     return float(np.dot(np.asarray(correction["coef"]), d))
 
 

@@ -356,9 +356,9 @@ def run_leaderboard(
     if progress is not None:
         progress("the passive families of the fair score")
     corrections = fair.corrections(list(cycles))
-    oracle_entry = _oracle_entry(cycles, progress) if with_oracle else None
     boards = {}
     for t_name in tracks:
+        oracle_entry = _oracle_entry(cycles, track(t_name), corrections, progress) if with_oracle else None
         boards[t_name] = _track_board(track(t_name), per_track[t_name], cycles, drive, corrections, oracle_entry)
     board = {
         "generated_by": "hmv-gym leaderboard",
@@ -443,30 +443,33 @@ def _track_board(t: Track, agents: Sequence[Agent], cycles: Sequence[str], drive
     board: dict[str, Any] = {"track": {**t.spec(), "description": t.description}, "results_hash": ref_hash,
                              "results": results}  # fmt: skip
     if oracle_entry is not None:
-        oracle_cells = {}
+        board["oracle"] = oracle_entry
         for cycle, o in oracle_entry["cycles"].items():
-            oc = dict(o)
-            ok, why = t.gate(oc["summary"])
-            oc["valid"], oc["invalid_reasons"] = ok, ([why] if why else [])
-            oracle_cells[cycle] = oc
-        board["oracle"] = {**{k: v for k, v in oracle_entry.items() if k != "cycles"}, "cycles": oracle_cells}
-        for res in results.values():
+            passive = results[REFERENCE]["cycles"][cycle]
+            for x in (o, o["causal"]):
+                for key, stat in (("change_vs_passive_pct", "fuel_l_per_100km"),
+                                  ("fair_change_vs_passive_pct", "fair_fuel_l_per_100km")):  # fmt: skip
+                    x[key] = 100.0 * (x[stat]["mean"] / passive[stat]["mean"] - 1.0)
+        causal_cells = {"cycles": {c: o["causal"] for c, o in oracle_entry["cycles"].items()}}
+        for res in [*results.values(), {"cycles": oracle_entry["cycles"]}, causal_cells]:
             for cycle, cell in cells(res):
-                ref = results[REFERENCE]["cycles"][cycle]["fuel_l_per_100km"]["mean"]
-                o = oracle_cells[cycle]
-                saving = ref - o["fuel_l_per_100km"]["mean"]
-                usable = o["valid"] and saving > 0.0
-                cell["oracle_share"] = (ref - cell["fuel_l_per_100km"]["mean"]) / saving if usable else None
+                ref = results[REFERENCE]["cycles"][cycle]["fair_fuel_l_per_100km"]["mean"]
+                o = oracle_entry["cycles"][cycle]
+                saving = ref - o["bound_fuel_l_per_100km"]
+                usable = o["valid"] and saving > 0.0 and cell["valid"]
+                cell["oracle_share"] = (ref - cell["fair_fuel_l_per_100km"]["mean"]) / saving if usable else None
     return board
 
 
-def _oracle_entry(cycles: Sequence[str], progress: Callable[[str], None] | None) -> dict[str, Any]:
-    """The oracle's replay and bound per cycle (hmv_gym.oracle, cached): a non-causal reference, not ranked."""
+def _oracle_entry(cycles: Sequence[str], t: Track, corrections: Mapping[str, Any],
+                  progress: Callable[[str], None] | None) -> dict[str, Any]:  # fmt: skip
+    """The oracle's bound and replay per cycle on track ``t`` (hmv_gym.oracle, cached): a reference, not ranked."""
     from hmv_gym.oracle import OracleGrid, oracle
 
     entry: dict[str, Any] = {
         "agent": {
-            "kind": "oracle: DP plan replayed by a non-causal tracker (knows the cycle); not ranked",
+            "kind": f"oracle: the DP's bound under the {t.name} track's rules on the fair score, and a plan under "
+            "them replayed by a non-causal tracker (knows the cycle); not ranked",
             "grid": dataclasses.asdict(OracleGrid()),
         },  # fmt: skip
         "non_causal": True,
@@ -474,12 +477,15 @@ def _oracle_entry(cycles: Sequence[str], progress: Callable[[str], None] | None)
     }
     for cycle in cycles:
         if progress is not None:
-            progress(f"oracle on {cycle}")
-        data = oracle(cycle)
-        cell = aggregate([data["replay"]])
-        cell["summary"] = data["replay"]  # gated by each track in turn
+            progress(f"oracle on {cycle} ({t.name})")
+        data = oracle(cycle, track=t.name)
+        corr = corrections[cycle]
+        cell = aggregate([data["replay"]], t.gate, [fair.score(data["replay"], corr["correction"], corr["base"])])
         cell["bound_fuel_l_per_100km"] = data["bound_fuel_l_per_100km"]
         cell["bound_fuel_g"] = data["bound_fuel_g"]
+        cell["bound_gap_pct"] = data["bound_gap_pct"]
+        causal = data["causal"]
+        cell["causal"] = aggregate([causal["summary"]], t.gate, [causal["fair"]])
         entry["cycles"][cycle] = cell
     return entry
 
@@ -558,11 +564,12 @@ def render_markdown(board: Mapping[str, Any]) -> str:
         "",
         "Both rank the **fair fuel**: the fuel divided by that of the *energy-matched passive*, the passive driver "
         "driving as much less as the row did (hmv_gym.protocol.fair: passive drives told traces lowered and scaled "
-        "inside the band, fitted on SAE J2951's ER, DR and IWR; *correction* is that fit's fuel change at the row's "
-        "indices, never below zero for driving more). A policy that only drives less than the trace scores as "
-        "passive does: the **drives less** row (the passive driver told the trace 1.2 km/h lower) is the probe that "
-        "holds the score to it. Change is against the passive baseline; *jerk* is the car's RMS jerk (m/s3) and "
-        "*valve/km* the valve-17 command's travel in full strokes per km (drivability).",
+        "inside the band, their fuel change fitted on SAE J2951's EER through the origin, one slope per cycle; "
+        "*correction* is that slope times the row's EER, never below zero for driving more). A policy that only "
+        "drives less than the trace scores as passive does: the **drives less** row (the passive driver told the "
+        "trace 1.2 km/h lower) is the probe that holds the score to it. Change is against the passive baseline; "
+        "*jerk* is the car's RMS jerk (m/s3) and *valve/km* the valve-17 command's travel in full strokes per km "
+        "(drivability).",
         "",
     ]
     for t_name, tb in board["tracks"].items():
@@ -572,9 +579,12 @@ def render_markdown(board: Mapping[str, Any]) -> str:
                   f"*EER*: the tractive energy per km against the trace's{_reference_eer(results)}.", ""]  # fmt: skip
         if oracle_entry is not None:
             lines += [
-                "The **oracle** rows are a non-causal reference, not ranked: the least fuel of a dynamic program (the",
-                "*bound*, reduced model) and its plan driven through the env (the *replay*; docs/oracle.md), raw fuel,",
-                "gated by this track. *Share*: (passive - agent) / (passive - oracle replay), raw.",
+                "The **oracle** rows are a non-causal reference, not ranked: the least fair fuel a dynamic program",
+                "allows under this track's rules (the *bound*, reduced model) and a plan under them driven through the",
+                "env (the *replay*; docs/oracle.md); the **causal reference** is a model-predictive controller on the",
+                "same model that sees only what an agent sees (the trace's preview), replayed the same way: a row that",
+                "does not beat it has not learnt what a 10 s preview allows. *Oracle share*: (passive - row) /",
+                "(passive - bound), on the fair fuel, shown where the row and the replay are valid.",
                 "",
             ]
         names = list(results)
@@ -615,16 +625,15 @@ def render_markdown(board: Mapping[str, Any]) -> str:
             lines += [_row("invalid", name, c, f" ({_invalid_why(c)})") for name, c in invalid]
             if oracle_entry is not None:
                 o = oracle_entry["cycles"][cycle]
-                state = "" if o["valid"] else f" (replay invalid: {'; '.join(o['invalid_reasons'])})"
-                lines.append(
-                    f"| reference | **oracle** (non-causal): replay | | | {_pm(o['fuel_l_per_100km'], '.2f')} | | | "
-                    f"{_pm(o['eer_pct'], '+.2f')} | {_pm(o['er_pct'], '+.2f')} | {_pm(o['dr_pct'], '+.2f')} | "
-                    f"{_pm(o['ascr_pct'], '+.2f')} | {_pm(o['iwr_pct'], '+.2f')} | {_pm(o['rmsse_kmh'], '.2f')} | "
-                    f"{_pm(o['time_outside_band_s'], '.1f')} | {_pm(o['rms_jerk_m_s3'], '.2f')} | "
-                    f"{_pm(o['valve_strokes_per_km'], '.2f')} | | 1{state} |"
-                )
-                lines.append(f"| bound | **oracle** (non-causal): DP bound | | | {o['bound_fuel_l_per_100km']:.2f} |"
-                             + " |" * 13)  # fmt: skip
+                state = "" if o["valid"] else f" (replay invalid: {_invalid_why(o)})"
+                lines.append(_row("reference", "**oracle** (non-causal): replay", o, state))
+                cs = o["causal"]
+                cstate = "" if cs["valid"] else f" (invalid: {_invalid_why(cs)})"
+                lines.append(_row("reference", "**causal reference** (MPC, 10 s preview)", cs, cstate))
+                ref = results[REFERENCE]["cycles"][cycle]["fair_fuel_l_per_100km"]["mean"]
+                bound = o["bound_fuel_l_per_100km"]
+                lines.append(f"| bound | **oracle** (non-causal): DP bound | {bound:.2f} | "
+                             f"{100 * (bound / ref - 1):+.2f} % |" + " |" * 13 + " 100 % | |")  # fmt: skip
             lines.append("")
         per_seed = {n: r for n, r in results.items() if "training_seeds" in r}
         for name, res in per_seed.items():
