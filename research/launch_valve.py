@@ -4,10 +4,12 @@ Usage:  python research/launch_valve.py [--cycle ftp75] [--track regulatory]
 
 Replays the cycle's oracle plan (``hmv-gym oracle``, cached) with :class:`PlanTracker` as it is and with its
 valve-17 command limited to change by at most RATE per 0.1 s step, and prints the fair fuel, the relief and
-valve-17 losses and the track's gate. Answered (issue 31, FTP-75 regulatory): the launches' valve 17 flips
-between shut and the stall guard's full opening every 0.2 s, and each closing spikes the pressure to the
-relief setting (0.94 MJ of relief loss, passive 0); a rate limit of 0.05 per step halves it (0.30 MJ) but
-slips more through valve 17 (1.29 MJ against 0.84), so the replay gains 1.6 % only. Answer in docs/oracle.md.
+valve-17 losses and the track's gate. Answered (issue 31, FTP-75 regulatory): in the launches the tracker's
+valve 17 flips between shut and its stall guard's full opening every 0.2 s (seen in the recorded replay), and
+each closing spikes the pressure to the relief setting: 0.93 MJ of relief loss where passive has none. A
+rate limit on the whole valve command trades it for valve-17 slip and costs fuel (rate 0.05: relief 0.59 MJ,
+valve 17 1.85 MJ against 0.82, fair 9.29 L/100 km against 8.73): the launch needs a better valve law, not a
+slower one. Answer in docs/oracle.md (gaps to the bound).
 """
 
 from __future__ import annotations

@@ -22,6 +22,7 @@ from hmv_gym.protocol import fair
 from hmv_gym.protocol.cycle_sets import PROTOCOL_CYCLES, TRAIN_CYCLES
 from hmv_gym.protocol.tracks import TRACKS, track
 from hmv_gym.protocol.versioning import git_commit
+from hmv_gym.units import GASOLINE_DENSITY_KG_L
 
 ROOT = Path(__file__).resolve().parents[1]
 CYCLES = (*PROTOCOL_CYCLES, *TRAIN_CYCLES)
@@ -53,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
     boards = json.loads((ROOT / "leaderboard.json").read_text())["tracks"]
     corrections = fair.corrections(list(CYCLES))
     g = OracleGrid()
-    sections, gaps = [], {}
+    sections, gaps, split = [], {}, {}
     for t_name in TRACKS:
         rows, books = [], []
         for c in CYCLES:
@@ -63,6 +64,13 @@ def main(argv: list[str] | None = None) -> int:
             causal = d["causal"]
             cf = causal["fair"]["fair_fuel_l_per_100km"]
             gaps.setdefault(t_name, []).append((c, 100 * (rf / bound - 1), d["replay_valid"]))
+            replay_g = rf * GASOLINE_DENSITY_KG_L * d["replay"]["distance_km"] * 1e-2 * 1e3  # fair g over its km
+            steps_g = (d["bound_fuel_g"], d["bound_plan"]["plan_fair_g"], d["replay_plan"]["plan_fair_g"], replay_g)
+            split.setdefault(t_name, []).append(
+                f"| {c} | {_pct(steps_g[1], steps_g[0])} | {_pct(steps_g[2], steps_g[1])} | "
+                f"{_pct(steps_g[3], steps_g[2])} | {d['replay_tries'][-1]['rules']} |"
+                + ("" if d["replay_valid"] else " (invalid)")
+            )
             rows.append(
                 f"| {c} | {passive:.2f} | **{bound:.2f}**{'' if d['bound_plan_passes'] else ' (no plan passed)'} | "
                 f"{d['bound_plan_fair_l_per_100km']:.2f} | "
@@ -202,11 +210,26 @@ def main(argv: list[str] | None = None) -> int:
         "",
         *gap_text,
         "",
-        "Where a replay lies above the bound by more than 2 %, the tables above say where it pays: the launch reserve",
-        "and the replayed plan's narrower rules (the *plan* column against the replay's own plan), and the env's",
-        "relief, valve-17 and leakage losses in launches and in pulses (the *transmission* column), which the DP's",
-        "steady table does not carry.",
+        "Where the gap comes from, in three steps of fair fuel: the bound to the best plan that passes (the duality",
+        "gap), that plan to the replayed one (its 1200 rpm launches, the grid alone, 0.5 points inside IWR and 0.1",
+        "km/h inside RMSSE, on eco 0.8 km/h inside the band), and the replayed plan on the DP's model to the env (the",
+        "model's optimism, the tables above: relief valve 16 and valve 17 in launches and in the pulses' couplings,",
+        "which the DP's steady table does not carry). *Rules*: the rules of the replayed plan (on eco the",
+        "regulatory-rules plan replays better on every cycle: eco's pulse and glide loses more in the env than it",
+        "saves in the DP).",
         "",
+        *(
+            line
+            for t_name, rows in split.items()
+            for line in (
+                f"**{t_name}**",
+                "",
+                "| cycle | bound -> plan | plan -> replayed plan | replayed plan -> env | rules |",
+                "|---|---:|---:|---:|---|",
+                *rows,
+                "",
+            )
+        ),
         *figs,
         "",
         "## Convergence",

@@ -118,10 +118,19 @@ def oracle(
                 progress(0.6 + 0.3 * (n + 1) / REPLAY_TRIES)
             _tighten(knobs, why, summary["j2951"]["IWR"] - chosen.ratings["IWR"])
     assert best is not None
+    data["causal"] = _causal(cyc, params, grid, ep, tr, correction, base)
+    causal = data["causal"]
+    if (causal["valid"], -causal["fair"]["fair_fuel_l_per_100km"]) > (best[0], -best[4]["fair_fuel_l_per_100km"]):
+        # The causal reference's plan keeps the rules too: a replay no better than it would not be the oracle's best.
+        plan = causal.pop("plan")
+        best = (True, causal.pop("problem"), plan, causal["summary"], causal["fair"])
+        tries.append({"rules": "causal reference's plan", "valid": True, "invalid": "",
+                      "fair_fuel_l_per_100km": causal["fair"]["fair_fuel_l_per_100km"]})  # fmt: skip
+    causal.pop("plan", None)
+    causal.pop("problem", None)
     _, rp, chosen, summary, scored = best
     ok, why = tr.gate(summary)  # the best valid replay, or (none valid) the best invalid one, marked invalid
     data["optimism"] = optimism(rp.terms(chosen.plan), summary["energy"])
-    data["causal"] = _causal(cyc, params, grid, ep, tr, correction, base)
     data.update(replay=json.loads(json.dumps(summary, default=_json)), replay_fair=scored, replay_valid=ok,
                 replay_invalid=why, replay_plan=chosen.summary(), replay_plan_fuel_g=chosen.plan.bound_fuel_g,
                 plan=chosen.plan.to_json()["plan"], replay_tries=tries,
@@ -217,9 +226,19 @@ def _causal(cyc: Cycle, params: PowertrainParams, grid: OracleGrid, ep: EpisodeP
     slope = None if correction.get("coef") is None else float(correction["coef"][0])
     r = ratings(p, plan.speed_mps)
     plan_fair = fuel_l_per_100km(fair_fuel(plan.bound_fuel_g, r, slope) / 1e3, plan.distance_m)
-    return {"summary": json.loads(json.dumps(summary, default=_json)), "fair": fair.score(summary, correction, base),
-            "valid": ok, "invalid": why, "plan_fuel_g": plan.bound_fuel_g, "plan_fair_l_per_100km": plan_fair,
-            "plan_ratings": r, "setting": setting, "run_time_s": time.perf_counter() - started}  # fmt: skip
+    return {
+        "summary": json.loads(json.dumps(summary, default=_json)),
+        "fair": fair.score(summary, correction, base),
+        "valid": ok,
+        "invalid": why,
+        "plan_fuel_g": plan.bound_fuel_g,
+        "plan_fair_l_per_100km": plan_fair,
+        "plan_ratings": r,
+        "setting": setting,
+        "run_time_s": time.perf_counter() - started,
+        "plan": Candidate(NO_PRICES, plan, math.nan, fair_fuel(plan.bound_fuel_g, r, slope), ok, r),
+        "problem": p,
+    }  # fmt: skip  (plan and problem: for oracle(), which takes them out)
 
 
 def _causal_problem(cyc: Cycle, params: PowertrainParams, grid: OracleGrid, ep: EpisodeParams) -> Problem:

@@ -633,7 +633,7 @@ def render_markdown(board: Mapping[str, Any]) -> str:
                 ref = results[REFERENCE]["cycles"][cycle]["fair_fuel_l_per_100km"]["mean"]
                 bound = o["bound_fuel_l_per_100km"]
                 lines.append(f"| bound | **oracle** (non-causal): DP bound | {bound:.2f} | "
-                             f"{100 * (bound / ref - 1):+.2f} % |" + " |" * 13 + " 100 % | |")  # fmt: skip
+                             f"{100 * (bound / ref - 1):+.2f} % |" + " |" * 12 + " 100 % | |")  # fmt: skip
             lines.append("")
         per_seed = {n: r for n, r in results.items() if "training_seeds" in r}
         for name, res in per_seed.items():
