@@ -68,8 +68,9 @@ def main(argv: list[str] | None = None) -> int:
             steps_g = (d["bound_fuel_g"], d["bound_plan"]["plan_fair_g"], d["replay_plan"]["plan_fair_g"], replay_g)
             split.setdefault(t_name, []).append(
                 f"| {c} | {_pct(steps_g[1], steps_g[0])} | {_pct(steps_g[2], steps_g[1])} | "
-                f"{_pct(steps_g[3], steps_g[2])} | {d['replay_tries'][-1]['rules']} |"
+                f"{_pct(steps_g[3], steps_g[2])} | {d['replay_tries'][-1]['rules']}"
                 + ("" if d["replay_valid"] else " (invalid)")
+                + " |"
             )
             rows.append(
                 f"| {c} | {passive:.2f} | **{bound:.2f}**{'' if d['bound_plan_passes'] else ' (no plan passed)'} | "
