@@ -744,6 +744,7 @@ def solve(
     grid: OracleGrid | None = None,
     episode: EpisodeParams | None = None,
     progress: Callable[[float], None] | None = None,
+    *,
     margin_kmh: float = 0.0,
     min_engine_rpm: float | None = None,
     heat_weight: float = 0.0,
