@@ -79,9 +79,8 @@ def oracle(
         entry = fair.corrections([cycle])[cyc.name]
         base, correction = entry["base"], entry["correction"]
     else:
-        base, members = family_drives([cyc], params)[cyc.name]
-        correction = fair.fit(base, members)
-    slope = None if correction.get("coef") is None else float(correction["coef"][0])
+        base, correction = _fitted(cyc, params)
+    slope = _slope(correction)
     path = cache_dir() / f"{cyc.name}-{tr.name}-{cache_key(cyc, params, grid, ep, tr, correction)}.json"
     if use_cache and path.exists():
         if progress:
@@ -118,16 +117,13 @@ def oracle(
                 progress(0.6 + 0.3 * (n + 1) / REPLAY_TRIES)
             _tighten(knobs, why, summary["j2951"]["IWR"] - chosen.ratings["IWR"])
     assert best is not None
-    data["causal"] = _causal(cyc, params, grid, ep, tr, correction, base)
-    causal = data["causal"]
+    causal, causal_plan, causal_problem = _causal(cyc, params, grid, ep, tr, correction, base)
+    data["causal"] = causal
     if (causal["valid"], -causal["fair"]["fair_fuel_l_per_100km"]) > (best[0], -best[4]["fair_fuel_l_per_100km"]):
         # The causal reference's plan keeps the rules too: a replay no better than it would not be the oracle's best.
-        plan = causal.pop("plan")
-        best = (True, causal.pop("problem"), plan, causal["summary"], causal["fair"])
+        best = (True, causal_problem, causal_plan, causal["summary"], causal["fair"])
         tries.append({"rules": "causal reference's plan", "valid": True, "invalid": "",
                       "fair_fuel_l_per_100km": causal["fair"]["fair_fuel_l_per_100km"]})  # fmt: skip
-    causal.pop("plan", None)
-    causal.pop("problem", None)
     _, rp, chosen, summary, scored = best
     ok, why = tr.gate(summary)  # the best valid replay, or (none valid) the best invalid one, marked invalid
     data["optimism"] = optimism(rp.terms(chosen.plan), summary["energy"])
@@ -213,8 +209,8 @@ below the track's limits by what the tracker adds in the env (on HWFET about 10 
 
 
 def _causal(cyc: Cycle, params: PowertrainParams, grid: OracleGrid, ep: EpisodeParams, tr: Track,
-            correction: dict[str, Any], base: dict[str, Any]) -> dict[str, Any]:  # fmt: skip
-    """The causal reference on ``cyc``: the receding-horizon controller's plan, replayed, scored and gated."""
+            correction: dict[str, Any], base: dict[str, Any]) -> tuple[dict[str, Any], Candidate, Problem]:  # fmt: skip
+    """The causal reference on ``cyc``: its JSON (the plan replayed, scored and gated), its plan and the model."""
     started = time.perf_counter()
     setting = causal_setting(params, grid, ep, tr)
     prices = CausalPrices(**setting["prices"])
@@ -223,22 +219,20 @@ def _causal(cyc: Cycle, params: PowertrainParams, grid: OracleGrid, ep: EpisodeP
     plan = mpc_plan(p, prices, ep, margin_kmh=grid.replay_margin_kmh, targets=targets)
     summary = replay(plan, cyc, params)
     ok, why = tr.gate(summary)
-    slope = None if correction.get("coef") is None else float(correction["coef"][0])
     r = ratings(p, plan.speed_mps)
-    plan_fair = fuel_l_per_100km(fair_fuel(plan.bound_fuel_g, r, slope) / 1e3, plan.distance_m)
-    return {
+    plan_fair_g = fair_fuel(plan.bound_fuel_g, r, _slope(correction))
+    data = {
         "summary": json.loads(json.dumps(summary, default=_json)),
         "fair": fair.score(summary, correction, base),
         "valid": ok,
         "invalid": why,
         "plan_fuel_g": plan.bound_fuel_g,
-        "plan_fair_l_per_100km": plan_fair,
+        "plan_fair_l_per_100km": fuel_l_per_100km(plan_fair_g / 1e3, plan.distance_m),
         "plan_ratings": r,
         "setting": setting,
         "run_time_s": time.perf_counter() - started,
-        "plan": Candidate(NO_PRICES, plan, math.nan, fair_fuel(plan.bound_fuel_g, r, slope), ok, r),
-        "problem": p,
-    }  # fmt: skip  (plan and problem: for oracle(), which takes them out)
+    }
+    return data, Candidate(NO_PRICES, plan, math.nan, plan_fair_g, ok, r), p
 
 
 def _causal_problem(cyc: Cycle, params: PowertrainParams, grid: OracleGrid, ep: EpisodeParams) -> Problem:
@@ -259,9 +253,8 @@ def causal_setting(params: PowertrainParams, grid: OracleGrid, ep: EpisodeParams
     path = cache_dir() / f"causal-{tr.name}-{cache_key(cyc, params, grid, ep, tr)}.json"
     if path.exists():
         return dict(json.loads(path.read_text()))
-    base, members = family_drives([cyc], params)[cyc.name]
-    correction = fair.fit(base, members)
-    slope = None if correction.get("coef") is None else float(correction["coef"][0])
+    base, correction = _fitted(cyc, params)
+    slope = _slope(correction)
     p = problem(cyc, params, grid, ep)
     band = p.solve(NO_PRICES)[1]
     settings: list[dict[str, Any]] = []
@@ -284,6 +277,17 @@ def causal_setting(params: PowertrainParams, grid: OracleGrid, ep: EpisodeParams
     path.parent.mkdir(parents=True, exist_ok=True)
     write_atomic(path, json.dumps(chosen) + "\n")
     return chosen
+
+
+def _fitted(cyc: Cycle, params: PowertrainParams) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The passive drive of ``cyc`` and the fair correction fitted on its family (:mod:`hmv_gym.protocol.fair`)."""
+    base, members = family_drives([cyc], params)[cyc.name]
+    return base, fair.fit(base, members)
+
+
+def _slope(correction: dict[str, Any]) -> float | None:
+    """The fair slope of a correction (None where the family left it without one)."""
+    return None if correction.get("coef") is None else float(correction["coef"][0])
 
 
 def _bound_json(name: str, track: str, bound: Tuned, band: OracleResult, correction: dict[str, Any],

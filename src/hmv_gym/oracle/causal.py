@@ -117,10 +117,9 @@ def mpc_plan(p: Problem, prices: CausalPrices, episode: EpisodeParams | None = N
         coupled[k], w1s[k], t1s[k], fuels[k] = e1 == 0, out[e, 3], out[e, 4], out[e, 5]
         e = e1
         speeds[k + 1] = v
-        q = _quantities(speeds[k], v, float(np.interp(p.times[k + 1], cyc_t, cyc_v)), dt, car, p.me)
+        q = _quantities(speeds[k], v, st0.trace[k + 1], dt, car, p.me)  # (the trace up to now: known)
         done += (q[1], q[3])
-        trace_iw += _quantities(float(np.interp(p.times[k], cyc_t, cyc_v)), float(np.interp(p.times[k + 1], cyc_t,
-                                cyc_v)), 0.0, dt, car, p.me)[1]  # fmt: skip
+        trace_iw += _quantities(st0.trace[k], st0.trace[k + 1], 0.0, dt, car, p.me)[1]
     distance = float(np.sum(0.5 * (speeds[1:] + speeds[:-1]) * dt))
     return OracleResult(p.cycle.name, float(np.sum(fuels)) * 1e3, distance, p.times, speeds, coupled, p.grid, 0.0,
                         engine_rad_s=w1s, engine_torque_nm=t1s, fuel=fuels)  # fmt: skip
