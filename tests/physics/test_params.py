@@ -64,7 +64,7 @@ def test_unknown_keys_and_sections_are_errors_naming_them(tmp_path: Path) -> Non
         load_params({"gearbox": {}})
     cfg = tmp_path / "c.yaml"
     cfg.write_text("vehicle:\n  mass_kg: 1.5e3\n  coast_c: 0.4\n")
-    with pytest.raises(ValueError, match=r"c.yaml.vehicle: unknown key 'coast_c'"):
+    with pytest.raises(ValueError, match=r"c.yaml: vehicle: unknown key 'coast_c'"):
         load_params(cfg)
 
 

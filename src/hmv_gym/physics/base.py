@@ -125,6 +125,9 @@ class FieldView:
 def from_mapping(cls: Callable[..., Any], data: Mapping[str, Any], where: str) -> Any:
     """Build dataclass ``cls`` from a mapping; an unknown key is an error naming it.
 
+    ``where`` is the mapping's place as the user wrote it (``configs/car.yaml: vehicle``): every error
+    names the key under it (``configs/car.yaml: vehicle.mass_kg = -5.0: expected > 0``).
+
     Integers are accepted for float fields (and inside lists for list fields); strings and booleans are not.
     """
     assert dataclasses.is_dataclass(cls)
@@ -157,5 +160,8 @@ def from_mapping(cls: Callable[..., Any], data: Mapping[str, Any], where: str) -
         kwargs[key] = value
     try:
         return cls(**kwargs)
-    except ValueError as exc:  # name the file and section too
-        raise ValueError(f"{where}: {exc}") from None
+    except ValueError as exc:  # the key as the user wrote it: "vehicle.mass_kg", not "VehicleParams.mass_kg"
+        message = str(exc)
+        own = f"{getattr(cls, '__name__', '')}."
+        named = f"{where}.{message[len(own) :]}" if message.startswith(own) else f"{where}: {message}"
+        raise ValueError(named) from None

@@ -116,10 +116,12 @@ def load_params(
     if isinstance(config, PowertrainParams):
         return config
     where = "config"
+    prefix = ""  # a file's errors start with its name: "car.yaml: vehicle.mass_kg = ..."
     base_dir: Path | None = None
     if isinstance(config, (str, os.PathLike)):
         path = Path(config)
         where = str(path)
+        prefix = f"{path}: "
         data = load_yaml(path)
         base_dir = path.parent
         if data is None:
@@ -142,13 +144,13 @@ def load_params(
         if values is None:
             values = {}
         if not isinstance(values, Mapping):
-            raise ValueError(f"{where}.{section}: expected a mapping of keys, got {values!r}")
+            raise ValueError(f"{prefix}{section}: expected a mapping of keys, got {values!r}")
         values = dict(values)
         if base_dir is not None and section == "engine":
             for key in ("fuel_map_csv", "curves_csv"):
                 if isinstance(values.get(key), str) and not Path(values[key]).is_absolute():
                     values[key] = str(base_dir / values[key])
-        parts[section] = base.from_mapping(_SECTION_TYPES[section], values, f"{where}.{section}")
+        parts[section] = base.from_mapping(_SECTION_TYPES[section], values, f"{prefix}{section}")
     return PowertrainParams(**parts)
 
 
