@@ -95,7 +95,7 @@ def test_the_import_command_reports_and_writes(tmp_path: Path) -> None:
     bad = tmp_path / "bad.csv"
     r = subprocess.run([sys.executable, "-m", "hmv_gym.cli", "cycles", "import", str(log), "--out", str(bad),
                         "--smooth-s", "4"], capture_output=True, text=True, timeout=120)  # fmt: skip
-    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "smooth_s = 4" in r.stderr, r.stderr
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and "--smooth-s = 4" in r.stderr, r.stderr
     assert not bad.exists()
 
 

@@ -2,7 +2,10 @@
 
 A log (a GPS or OBD recording) is not a cycle: it has timestamps, speed in some unit, columns the env
 does not read, lost fixes while moving and hours of parking between trips. :func:`from_log` takes the
-time and speed columns (named or found by their names), resamples to 1 Hz, fills a gap of at most
+time and speed columns and a grade column if there is one (named, or found by their names: the cycle
+loader's ``time_s``/``speed_kmh``/``grade`` and FASTSim's ``cycSecs``/``cycMps``/``cycGrade`` among
+them), sorts the rows by time (reporting rows that went back in time and repeated times, of which
+it keeps the first; ``strict_time`` refuses both), resamples to 1 Hz, fills a gap of at most
 ``max_gap_s`` by linear interpolation, turns a longer gap with the car at rest on both sides (parking)
 into a stop of ``parking_stop_s``, and refuses a longer gap while moving, naming its time (or, with
 ``split``, starts a new cycle there). On request (``smooth_s``) it smooths the speed with a centred
@@ -27,10 +30,12 @@ from pathlib import Path
 
 import numpy as np
 
-from hmv_gym.traces import Cycle
+from hmv_gym.traces import MAX_GRADE, Cycle
 from hmv_gym.units import KMH_TO_M_S, MPH_TO_M_S
 
-TIME_NAMES = ("time_s", "time", "timestamp", "datetime", "date_time", "utc", "t", "seconds", "secs")
+TIME_NAMES = ("time_s", "cycsecs", "time", "timestamp", "datetime", "date_time", "utc", "t", "seconds", "secs")
+GRADE_NAMES = ("grade", "cycgrade")
+"""The grade columns found by name (rise over run, as the cycle loader reads them; ``traces.KNOWN_COLUMNS``)."""
 UNITS = {"kmh": KMH_TO_M_S, "mps": 1.0, "mph": MPH_TO_M_S}
 AT_REST_M_S = 0.5  # a car slower than this on both sides of a gap is parked
 MAX_LOG_BYTES = 200 * 1024 * 1024
@@ -45,8 +50,11 @@ class ImportReport:
     time_column: str = ""
     speed_column: str = ""
     speed_unit: str = ""
+    grade_column: str = ""  # "" when the log has none (the cycle is level)
     ignored_columns: list[str] = field(default_factory=list)
     dropped_rows: int = 0  # rows without a speed (lost fixes)
+    backward_rows: int = 0  # rows earlier than the row before them (the rows are sorted by time)
+    repeated_rows: int = 0  # rows at the time of an earlier row (the first is kept)
     gaps_filled: int = 0
     gap_time_filled_s: float = 0.0
     parkings: int = 0
@@ -62,9 +70,14 @@ class ImportReport:
         """The report as ``hmv-gym cycles import`` prints it."""
         out = [
             f"read {self.rows} rows: time from {self.time_column!r}, speed from {self.speed_column!r} "
-            f"in {self.speed_unit}",
+            f"in {self.speed_unit}, grade from {self.grade_column!r}"
+            if self.grade_column
+            else f"read {self.rows} rows: time from {self.time_column!r}, speed from {self.speed_column!r} "
+            f"in {self.speed_unit}, no grade column (level)",
             "ignored columns: " + (", ".join(self.ignored_columns) if self.ignored_columns else "none"),
             f"rows without a speed dropped: {self.dropped_rows}",
+            f"rows going back in time: {self.backward_rows}" + (" (sorted by time)" if self.backward_rows else ""),
+            f"rows repeating a time: {self.repeated_rows}" + (" (the first row kept)" if self.repeated_rows else ""),
             f"gaps filled by interpolation: {self.gaps_filled} ({self.gap_time_filled_s:.0f} s in all)",
             f"parking compressed: {self.parkings} ({self.parking_time_s:.0f} s into stops of "
             f"{self.parking_stop_s:g} s)",
@@ -119,13 +132,27 @@ def smoothed(speed: np.ndarray, window_s: int) -> np.ndarray:
     return out
 
 
+def _column(p: Path, header: list[str], name: str, what: str, flag: str) -> int:
+    """The index of the column the user named (``flag``), case-insensitively; a one-line error if absent."""
+    lower = [c.lower() for c in header]
+    if name.lower() not in lower:
+        raise ValueError(f"log {str(p)!r}: no {what} column {name!r} ({flag}); columns {header}")
+    return lower.index(name.lower())
+
+
 def read_log(
     path: str | os.PathLike[str],
     time_column: str | None = None,
     speed_column: str | None = None,
     speed_unit: str | None = None,
-) -> tuple[np.ndarray, np.ndarray, ImportReport]:
-    """Time (s, from the first row) and speed (m/s) of a log, sorted by time, rows without speed dropped."""
+    grade_column: str | None = None,
+    strict_time: bool = False,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, ImportReport]:
+    """Time (s, from the first row), speed (m/s) and grade of a log, sorted by time, rows without speed dropped.
+
+    Rows out of time order are sorted and a repeated time keeps its first row; both are counted in the
+    report, and with ``strict_time`` either is an error naming the row. The grade is 0 without a grade column.
+    """
     p = Path(path)
     if not p.is_file():
         raise ValueError(f"log {str(p)!r}: no such file")
@@ -135,44 +162,48 @@ def read_log(
         text = p.read_bytes().decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         raise ValueError(f"log {str(p)!r}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
-    rows = [r for r in csv.reader(io.StringIO(text, newline="")) if r and not r[0].lstrip().startswith("#")]
+    rows = [(n, r) for n, r in enumerate(csv.reader(io.StringIO(text, newline="")), start=1)
+            if r and not r[0].lstrip().startswith("#")]  # fmt: skip
     if len(rows) < 3:
         raise ValueError(f"log {str(p)!r}: {max(len(rows) - 1, 0)} data rows, expected a header and at least 2 rows")
-    header = [c.strip() for c in rows[0]]
+    header = [c.strip() for c in rows[0][1]]
     lower = [c.lower() for c in header]
     if time_column is not None:
-        if time_column.lower() not in lower:
-            raise ValueError(f"log {str(p)!r}: no time column {time_column!r}; columns {header}")
-        ti = lower.index(time_column.lower())
+        ti = _column(p, header, time_column, "time", "--time-column")
     else:
         found = [lower.index(n) for n in TIME_NAMES if n in lower]
         if not found:
-            raise ValueError(f"log {str(p)!r}: no time column among {header}; name it with --time-column")
+            raise ValueError(f"log {str(p)!r}: no time column among {header} (looked for {list(TIME_NAMES)}); "
+                             "name it with --time-column")  # fmt: skip
         ti = found[0]
     if speed_column is not None:
-        if speed_column.lower() not in lower:
-            raise ValueError(f"log {str(p)!r}: no speed column {speed_column!r}; columns {header}")
-        si = lower.index(speed_column.lower())
+        si = _column(p, header, speed_column, "speed", "--speed-column")
     else:
-        cands = [k for k, n in enumerate(lower) if "speed" in n or _unit_of(n) is not None]
+        cands = [k for k, n in enumerate(lower) if k != ti and ("speed" in n or _unit_of(n) is not None)]
         if len(cands) != 1:
             raise ValueError(f"log {str(p)!r}: {'no' if not cands else 'several'} speed columns among {header}; "
                              "name it with --speed-column")  # fmt: skip
         si = cands[0]
+    if grade_column is not None:
+        gi: int | None = _column(p, header, grade_column, "grade", "--grade-column")
+    else:
+        gi = next((lower.index(n) for n in GRADE_NAMES if n in lower), None)
     unit = speed_unit or _unit_of(header[si])
     if unit not in UNITS:
         raise ValueError(f"log {str(p)!r}: the unit of speed column {header[si]!r} is not in its name; "
                          f"give --speed-unit, one of {sorted(UNITS)}")  # fmt: skip
+    used = (ti, si, gi)
     report = ImportReport(rows=len(rows) - 1, time_column=header[ti], speed_column=header[si], speed_unit=unit,
-                          ignored_columns=[h for k, h in enumerate(header) if k not in (ti, si)])  # fmt: skip
-    t, v = [], []
-    for line, row in enumerate(rows[1:], start=2):
+                          grade_column=header[gi] if gi is not None else "",
+                          ignored_columns=[h for k, h in enumerate(header) if k not in used])  # fmt: skip
+    t, v, g, lines = [], [], [], []
+    for line, row in rows[1:]:
         cell_t = row[ti].strip() if ti < len(row) else ""
         cell_v = row[si].strip() if si < len(row) else ""
         try:
             tt = _time_value(cell_t)
         except ValueError:
-            raise ValueError(f"log {str(p)!r} row {line}: {header[ti]} = {cell_t!r}: expected seconds or an "
+            raise ValueError(f"log {str(p)!r} line {line}: {header[ti]} = {cell_t!r}: expected seconds or an "
                              "ISO 8601 timestamp") from None  # fmt: skip
         try:
             vv = float(cell_v)
@@ -182,16 +213,38 @@ def read_log(
             report.dropped_rows += 1
             continue
         if vv < 0.0:
-            raise ValueError(f"log {str(p)!r} row {line}: {header[si]} = {cell_v}: expected a speed >= 0")
+            raise ValueError(f"log {str(p)!r} line {line}: {header[si]} = {cell_v}: expected a speed >= 0")
+        gg = 0.0
+        if gi is not None:
+            cell_g = row[gi].strip() if gi < len(row) else ""
+            try:
+                gg = float(cell_g)
+            except ValueError:
+                gg = math.nan
+            if not (math.isfinite(gg) and abs(gg) <= MAX_GRADE):
+                raise ValueError(f"log {str(p)!r} line {line}: {header[gi]} = {cell_g!r}: expected a grade (rise "
+                                 f"over run) within +-{MAX_GRADE:g}")  # fmt: skip
         t.append(tt)
         v.append(vv * UNITS[unit])
+        g.append(gg)
+        lines.append(line)
     if len(t) < 2:
         raise ValueError(f"log {str(p)!r}: fewer than 2 rows with a speed")
-    ta, va = np.asarray(t), np.asarray(v)
+    ta, va, ga = np.asarray(t), np.asarray(v), np.asarray(g)
+    back = np.flatnonzero(np.diff(ta) < 0.0) + 1
+    report.backward_rows = int(back.size)
     order = np.argsort(ta, kind="stable")
-    ta, va = ta[order], va[order]
+    ta, va, ga, la = ta[order], va[order], ga[order], np.asarray(lines)[order]
     keep = np.concatenate([[True], np.diff(ta) > 0.0])  # a repeated time keeps its first row
-    return ta[keep] - ta[keep][0], va[keep], report
+    report.repeated_rows = int(keep.size - np.count_nonzero(keep))
+    if strict_time and (back.size or not keep.all()):
+        k = int(back[0]) if back.size else int(np.flatnonzero(~keep)[0])
+        bad = lines[k] if back.size else int(la[k])
+        what = "earlier than the row before it" if back.size else "at the same time as the row before it"
+        raise ValueError(f"log {str(p)!r} line {bad}: {header[ti]} is {what} ({report.backward_rows} rows going "
+                         f"back in time, {report.repeated_rows} repeating a time); expected times that increase "
+                         "(without --strict-time they are sorted and the first of each time kept)")  # fmt: skip
+    return ta[keep] - ta[keep][0], va[keep], ga[keep], report
 
 
 def from_log(
@@ -205,6 +258,8 @@ def from_log(
     split: bool = False,
     name: str | None = None,
     smooth_s: int = 0,
+    grade_column: str | None = None,
+    strict_time: bool = False,
 ) -> tuple[list[Cycle], ImportReport]:
     """The cycle(s) of a log at 1 Hz, and the report of what changed (see the module docstring).
 
@@ -221,13 +276,14 @@ def from_log(
     if not (math.isfinite(parking_stop_s) and 1.0 <= parking_stop_s <= 10.0):
         raise ValueError(f"from_log: parking_stop_s = {parking_stop_s!r}, expected in [1, 10] s (the cycle "
                          "loader's largest step)")  # fmt: skip
-    t, v, report = read_log(path, time_column, speed_column, speed_unit)
+    t, v, g, report = read_log(path, time_column, speed_column, speed_unit, grade_column, strict_time)
     report.parking_stop_s = parking_stop_s
     report.smooth_s = smooth_s
     stem = name or Path(path).stem
-    pieces: list[tuple[np.ndarray, np.ndarray]] = []  # (time, speed) of each cycle on the new time axis
+    pieces: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []  # (time, speed, grade) of each cycle, new time
     cur_t: list[float] = [0.0]
     cur_v: list[float] = [float(v[0])]
+    cur_g: list[float] = [float(g[0])]
     clock = 0.0
     for k in range(1, t.size):
         dt = t[k] - t[k - 1]
@@ -239,6 +295,7 @@ def from_log(
                 clock += parking_stop_s
                 cur_t.append(clock)
                 cur_v.append(float(v[k]))
+                cur_g.append(float(g[k]))
                 continue
             if not split:
                 raise ValueError(
@@ -247,9 +304,9 @@ def from_log(
                     "(--max-gap-s) or parking; --split makes separate cycles"
                 )
             report.splits += 1
-            pieces.append((np.asarray(cur_t), np.asarray(cur_v)))
+            pieces.append((np.asarray(cur_t), np.asarray(cur_v), np.asarray(cur_g)))
             clock = 0.0
-            cur_t, cur_v = [0.0], [float(v[k])]
+            cur_t, cur_v, cur_g = [0.0], [float(v[k])], [float(g[k])]
             continue
         report.distance_log_km += 0.5 * (v[k] + v[k - 1]) * dt / 1e3
         if dt > 1.5:
@@ -258,10 +315,11 @@ def from_log(
         clock += dt
         cur_t.append(clock)
         cur_v.append(float(v[k]))
-    pieces.append((np.asarray(cur_t), np.asarray(cur_v)))
+        cur_g.append(float(g[k]))
+    pieces.append((np.asarray(cur_t), np.asarray(cur_v), np.asarray(cur_g)))
     out = []
     squares, samples = 0.0, 0
-    for n, (pt, pv) in enumerate(pieces):
+    for n, (pt, pv, pg) in enumerate(pieces):
         grid = np.arange(0.0, math.floor(pt[-1]) + 1.0, 1.0)
         if grid.size < 2:
             continue
@@ -272,7 +330,7 @@ def from_log(
             samples += speed.size
             speed = smooth
         label = stem if len(pieces) == 1 else f"{stem}_{n + 1}"
-        cyc = Cycle(label, grid, speed, np.zeros_like(grid), source=f"imported from {Path(path).name}")
+        cyc = Cycle(label, grid, speed, np.interp(grid, pt, pg), source=f"imported from {Path(path).name}")
         report.distance_km += cyc.distance_m / 1e3
         out.append(cyc)
     if not out:
