@@ -202,6 +202,7 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode = {render_mode!r}: expected one of {self.metadata['render_modes']} or None")
         self.render_mode = render_mode
+        self._dashboard: Any = None  # render()'s figure, made at the first frame
         self.batch = DriveBatch(1, cycle, dt=dt, config=config, episode=episode_params, keep_info=True)
         require_variator(self.batch, "HMVariator-v0")
         self.action_space = contract.action_space()
@@ -298,12 +299,15 @@ class HMVariatorEnv(gym.Env[np.ndarray, np.ndarray]):
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' to gym.make")
             return None
-        from hmv_gym.envs.render import dashboard
+        from hmv_gym.envs.render import Dashboard, has_display, no_display_notice, show
 
-        image = dashboard(np.array(self._history), self.batch.pt.engine_map, self.batch.params, self.cycle)
+        if self.render_mode == "human" and not has_display():
+            no_display_notice()  # once; nothing is drawn or written
+            return None
+        if self._dashboard is None:
+            self._dashboard = Dashboard(self.batch.pt.engine_map, self.batch.params, self.cycle)
+        image = self._dashboard.frame(np.array(self._history))
         if self.render_mode == "human":
-            from hmv_gym.envs.render import show
-
             show(image)
             return None
         return image
