@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from hmv_gym.fileio import IN_FLIGHT
 from hmv_gym.physics.engine import EngineMap
 from hmv_gym.units import RAD_S_TO_RPM
 
@@ -19,10 +21,17 @@ def _save(fig: Any, path: str | Path) -> Path:
     fig.tight_layout()
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp.png")
-    fig.savefig(tmp, dpi=100)
-    plt.close(fig)
-    tmp.replace(out)
+    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp.png")
+    IN_FLIGHT.add(tmp)
+    try:
+        fig.savefig(tmp, dpi=100)
+        tmp.replace(out)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise OSError(f"{out}: could not write it ({exc.strerror or exc})") from None
+    finally:
+        IN_FLIGHT.discard(tmp)
+        plt.close(fig)
     return out
 
 
@@ -132,7 +141,9 @@ def oracle_figure(data: Mapping, cycle: Any, config: Any, path: str | Path) -> P
 
     traces = recorded_drives(dict(data), cycle, config)
     p = load_params(config)
-    title = (f"{data['cycle']} ({data.get('track', 'regulatory')}): bound {data['bound_fuel_l_per_100km']:.2f}, replay "
-             f"{data['replay']['fuel_l_per_100km']:.2f} L/100 km, passive against the oracle's replay")  # fmt: skip
+    fair_replay = data["replay_fair"]["fair_fuel_l_per_100km"]
+    title = (f"{data['cycle']} ({data.get('track', 'regulatory')}), fair fuel: bound "
+             f"{data['bound_fuel_l_per_100km']:.2f}, replay {fair_replay:.2f} L/100 km (raw "
+             f"{data['replay']['fuel_l_per_100km']:.2f}); passive against the oracle's replay")  # fmt: skip
     out = episode_figure(traces, load_engine_map(p.engine.fuel_map_csv, p.engine.curves_csv), title, path)
     return out

@@ -15,7 +15,7 @@ import numpy as np
 
 from hmv_gym import cycles as cycles_mod
 from hmv_gym.envs.rules import EpisodeParams
-from hmv_gym.fileio import write_atomic
+from hmv_gym.fileio import read_cache, write_atomic
 from hmv_gym.oracle.causal import CausalPrices, mpc_plan
 from hmv_gym.oracle.dp import NO_PRICES, OracleGrid, OracleResult, Prices, Problem, problem
 from hmv_gym.oracle.dual import Candidate, Tuned, fair_fuel, ratings, solve_track
@@ -47,6 +47,10 @@ def cache_dir() -> Path:
     """Where oracle results are kept: ``oracle`` in the package's cache folder."""
     return cache_base() / "oracle"
 
+
+ORACLE_KEYS = ("cycle", "track", "bound_fuel_g", "bound_fuel_l_per_100km", "grid", "causal", "optimism", "replay",
+               "replay_fair", "replay_valid", "replay_invalid", "plan", "replay_tries", "run_time_s")  # fmt: skip
+"""The entries an :func:`oracle` result must have; a cached file without one of them is damaged (recomputed)."""
 
 REPLAY_TRIES = 4
 """How many plans :func:`oracle` replays at most before it keeps the best valid one (or says none is)."""
@@ -82,10 +86,11 @@ def oracle(
         base, correction = _fitted(cyc, params)
     slope = _slope(correction)
     path = cache_dir() / f"{cyc.name}-{tr.name}-{cache_key(cyc, params, grid, ep, tr, correction)}.json"
-    if use_cache and path.exists():
+    cached = read_cache(path, ORACLE_KEYS) if use_cache else None
+    if cached is not None:
         if progress:
             progress(1.0)
-        return json.loads(path.read_text())
+        return cached
     p = problem(cyc, params, grid, ep)
     band, band_kg = p.solve(NO_PRICES)
     if progress:
@@ -133,9 +138,7 @@ def oracle(
                 run_time_s=time.perf_counter() - started)  # fmt: skip
     if progress:
         progress(1.0)
-    if use_cache:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        write_atomic(path, json.dumps(data, default=_json) + "\n")
+    write_atomic(path, json.dumps(data, default=_json) + "\n")  # without use_cache too: it replaces the entry
     return data
 
 
@@ -251,8 +254,9 @@ def causal_setting(params: PowertrainParams, grid: OracleGrid, ep: EpisodeParams
     """
     cyc = cycles_mod.load(CAUSAL_TRAIN_CYCLE)
     path = cache_dir() / f"causal-{tr.name}-{cache_key(cyc, params, grid, ep, tr)}.json"
-    if path.exists():
-        return dict(json.loads(path.read_text()))
+    cached = read_cache(path, ("rules", "prices", "targets", "tuned_on", "candidates"))
+    if cached is not None:
+        return cached
     base, correction = _fitted(cyc, params)
     slope = _slope(correction)
     p = problem(cyc, params, grid, ep)
@@ -274,7 +278,6 @@ def causal_setting(params: PowertrainParams, grid: OracleGrid, ep: EpisodeParams
             setting["train_fair_l_per_100km"] = fair.score(summary, correction, base)["fair_fuel_l_per_100km"]
         settings.sort(key=lambda x: (not x["train_valid"], x["train_fair_l_per_100km"]))
     chosen = {**settings[0], "tuned_on": cyc.name, "candidates": settings}
-    path.parent.mkdir(parents=True, exist_ok=True)
     write_atomic(path, json.dumps(chosen) + "\n")
     return chosen
 
