@@ -39,3 +39,12 @@ def load_yaml(path: str | os.PathLike[str]) -> Any:
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise ValueError(f"config file {str(p)!r}: not valid YAML{where}: {problem}") from None
+
+
+def load_yaml_text(text: str, where: str) -> Any:
+    """Parse one YAML value written on a command line (``3e-4``, ``[wltc_3b, udds]``, ``{norm_obs: true}``)."""
+    try:
+        return yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.YAMLError as exc:
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ValueError(f"{where}: {text!r} is not a YAML value: {problem}") from None

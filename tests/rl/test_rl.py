@@ -53,6 +53,27 @@ def test_smoke_training_writes_a_loadable_run(smoke_run: Path) -> None:
     assert action.shape == (2,) and env.action_space.contains(action)
 
 
+def test_a_short_run_is_told_its_rounded_steps_and_still_evaluates(
+    smoke_run: Path, tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    import yaml
+
+    from hmv_gym.rl.train import rollout_steps, train
+
+    cfg = _tiny(n_timesteps=300, eval_freq=10_000)  # one rollout is 4 x 64 = 256 steps: 300 runs as 512
+    assert rollout_steps(cfg, 300) == 512 and rollout_steps(cfg, 256) == 256 and rollout_steps(cfg, 0) == 0
+    run = train(cfg, tmp_path / "short", seed=1, argv=["test"], progress=False)
+    err = capsys.readouterr().err
+    assert "n_timesteps 300 runs as 512 steps, whole rollouts of n_envs 4 x n_steps 64 = 256 steps" in err
+    assert "eval_freq 10000 > the run's 512 steps: one evaluation, at the end" in err
+    record = yaml.safe_load((run / "run.yaml").read_text())
+    assert record["timesteps_planned"] == record["timesteps_done"] == 512
+    evaluations = np.load(run / "eval" / "evaluations.npz")
+    assert list(evaluations["timesteps"]) == [512]  # the evaluation at the end
+    assert (run / "best" / "best_model.zip").is_file()
+    assert list(np.load(smoke_run / "eval" / "evaluations.npz")["timesteps"]) == [256, 512]  # no extra one
+
+
 def test_training_resumes_from_the_last_checkpoint(smoke_run: Path, tmp_path: Path) -> None:
     import shutil
 
@@ -591,6 +612,27 @@ def test_checkpoint_selection_keeps_the_least_worst_change_and_the_final_model(s
     PPOPolicy(run)  # the selected run loads like any run
     with pytest.raises(ValueError, match="missing checkpoints/step_7.zip"):
         PPOPolicy(run, checkpoint=7)
+
+
+def test_a_selection_with_no_valid_checkpoint_warns_and_says_so(
+    smoke_run: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture
+) -> None:
+    import shutil
+
+    import yaml
+
+    from hmv_gym.rl import select
+
+    run = tmp_path / "run"
+    shutil.copytree(smoke_run, run)
+    drive = select._drive
+    monkeypatch.setattr(select, "_drive", lambda policy, cycle: {**drive(policy, cycle), "stalled": True})
+    sel = select.select_checkpoint(run, ["wltc_low_3"])
+    assert not any(c["valid"] for c in sel["candidates"]) and sel["valid"] is False
+    assert "is not a valid agent" in sel["warning"] and f"{str(run)!r}" in sel["warning"]
+    assert f"select_checkpoint: warning: {sel['warning']}" in capsys.readouterr().err
+    saved = yaml.safe_load((run / "run.yaml").read_text())["selection"]
+    assert saved["valid"] is False and saved["warning"] == sel["warning"]
 
 
 def test_selection_refuses_a_validation_cycle_the_passive_baseline_fails(smoke_run: Path, tmp_path: Path) -> None:

@@ -18,12 +18,12 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from hmv_gym import cycles
-from hmv_gym.yamlio import load_yaml
+from hmv_gym.yamlio import load_yaml, load_yaml_text
 
 ENV_ID = "HMVariator-v0"
 TRACK_NAMES = ("regulatory", "eco")
@@ -227,7 +227,27 @@ def ppo_config(data: Mapping[str, Any], where: str = "ppo config") -> PPOConfig:
             expected = " or ".join(t.__name__ for t in _FIELD_TYPES[key])
             raise ValueError(f"{where}.{key} = {value!r}: expected {expected}")
         kwargs[key] = value
-    return PPOConfig(**kwargs)
+    try:
+        return PPOConfig(**kwargs)
+    except ValueError as exc:  # the checks of PPOConfig say "ppo config: ..."; name where the values came from
+        if where == "ppo config":
+            raise
+        raise ValueError(f"{where}: {str(exc).removeprefix('ppo config: ')}") from None
+
+
+def with_overrides(cfg: PPOConfig, pairs: Sequence[str], where: str = "--hyperparams") -> PPOConfig:
+    """``cfg`` with rl-baselines3-zoo-style overrides ``key:value`` (the value in YAML), validated as the file is.
+
+    ``n_timesteps:5e5``, ``learning_rate:lin_1e-4``, ``policy_kwargs:{net_arch: [64, 64]}``; an unknown
+    key or a bad value is an error naming it, as in the YAML file.
+    """
+    data = cfg.to_dict()
+    for pair in pairs:
+        key, sep, text = pair.partition(":")
+        if not sep or not key.strip():
+            raise ValueError(f"{where} {pair!r}: expected key:value (the value in YAML), e.g. n_timesteps:5e5")
+        data[key.strip()] = load_yaml_text(text.strip(), f"{where} {key.strip()}")
+    return ppo_config(data, where=where)
 
 
 def load_ppo_config(path: str | os.PathLike[str], env_id: str = ENV_ID) -> PPOConfig:
@@ -239,4 +259,4 @@ def load_ppo_config(path: str | os.PathLike[str], env_id: str = ENV_ID) -> PPOCo
     extra = set(data) - {env_id}
     if extra:
         raise ValueError(f"ppo config file {str(path)!r}: unknown env id(s) {sorted(extra)}; expected {env_id!r}")
-    return ppo_config(data[env_id], where=f"{path}:{env_id}")
+    return ppo_config(data[env_id], where=f"{path}: {env_id}")

@@ -22,6 +22,7 @@ redone. No protocol cycle takes part in the choice.
 from __future__ import annotations
 
 import shutil
+import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -124,6 +125,11 @@ def select_checkpoint(
                      f"{'' if valid else ' (invalid)'}")  # fmt: skip
     pool = [c for c in candidates if c["valid"]] or candidates
     best = min(pool, key=lambda c: (c["worst_change"], c["mean_change"]))
+    warning = None
+    if not best["valid"]:
+        warning = (f"no checkpoint of {str(run)!r} is valid on every validation cycle ({len(candidates)} tried); "
+                   f"the least bad, {best['step']}, is the run's model, and the run is not a valid agent")  # fmt: skip
+        print(f"select_checkpoint: warning: {warning}", file=sys.stderr, flush=True)
     if best["step"] == FINAL:
         src_zip, src_stats = final_zip, final_stats
     else:
@@ -139,6 +145,8 @@ def select_checkpoint(
         "from_step": from_step,
         "passive_l_per_100km": passive,
         "chosen": best["step"],
+        "valid": best["valid"],
+        "warning": warning,
         "candidates": candidates,
     }
     record = yaml.safe_load((run / "run.yaml").read_text(encoding="utf-8"))

@@ -163,7 +163,11 @@ class AtomicCheckpoint(BaseCallback):
 
 
 class ProgressBar(BaseCallback):
-    """A tqdm bar over the run's timesteps (no bar when stderr is not a terminal)."""
+    """A tqdm bar over the run's timesteps (no bar when stderr is not a terminal).
+
+    Not SB3's ``learn(progress_bar=True)``: that one needs ``rich`` (not a dependency), draws into a log
+    file when stderr is one, and starts a resumed run from zero; this one resumes at the steps done.
+    """
 
     def __init__(self, total: int, done: int = 0) -> None:
         super().__init__()
@@ -218,6 +222,24 @@ def last_checkpoint(folder: Path) -> tuple[int, Path] | None:
         if (folder / f"step_{steps}_vecnormalize.pkl").exists() and (best is None or steps > best[0]):
             best = (steps, p)
     return best
+
+
+class EvalAtEnd(EvalCallback):
+    """SB3's EvalCallback, which also evaluates once at the end of a run if it has not at its last step.
+
+    A run shorter than ``eval_freq`` would otherwise end with ``eval/`` and ``best/`` empty.
+    """
+
+    def _on_training_end(self) -> None:
+        if not self.evaluations_timesteps or self.evaluations_timesteps[-1] != self.num_timesteps:
+            self.n_calls = self.eval_freq  # the next _on_step is an evaluation step
+            self._on_step()
+
+
+def rollout_steps(cfg: PPOConfig, remaining: int) -> int:
+    """The steps PPO takes for ``remaining`` asked: whole rollouts of ``n_envs * n_steps`` (SB3's ``learn``)."""
+    rollout = cfg.n_envs * cfg.n_steps
+    return -(-remaining // rollout) * rollout
 
 
 def _write_run(run_dir: Path, record: dict[str, Any]) -> None:
@@ -289,10 +311,19 @@ def train(
         record["env_time_s"] = env_before + raw.env_seconds
         _write_run(run, record)
 
+    remaining = max(0, cfg.n_timesteps - done)
+    planned = done + rollout_steps(cfg, remaining)
+    record["timesteps_planned"] = planned
+    if planned != cfg.n_timesteps:
+        print(f"train: n_timesteps {cfg.n_timesteps} runs as {planned} steps, whole rollouts of n_envs {cfg.n_envs} "
+              f"x n_steps {cfg.n_steps} = {cfg.n_envs * cfg.n_steps} steps", file=sys.stderr, flush=True)  # fmt: skip
+    if cfg.eval_freq > planned:
+        print(f"train: eval_freq {cfg.eval_freq} > the run's {planned} steps: one evaluation, at the end "
+              "(--eval-freq sets it)", file=sys.stderr, flush=True)  # fmt: skip
     _write_run(run, record)
     callbacks = [
         AtomicCheckpoint(cfg.checkpoint_freq, ckpt_dir, on_save),
-        EvalCallback(
+        EvalAtEnd(
             eval_env,
             eval_freq=max(1, cfg.eval_freq // cfg.n_envs),
             n_eval_episodes=1,
@@ -304,8 +335,7 @@ def train(
         ),  # fmt: skip
     ]
     if progress:
-        callbacks.append(ProgressBar(cfg.n_timesteps, done))
-    remaining = max(0, cfg.n_timesteps - done)
+        callbacks.append(ProgressBar(planned, done))
     if remaining:
         model.learn(total_timesteps=remaining, callback=CallbackList(callbacks), reset_num_timesteps=not resume,
                     tb_log_name="PPO")  # fmt: skip
