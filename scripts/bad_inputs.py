@@ -9,6 +9,9 @@ Each case must raise ``ValueError`` (or, for stepping a finished episode,
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
+import os
 import sys
 import tempfile
 from collections.abc import Callable
@@ -19,14 +22,16 @@ import numpy as np
 
 import hmv_gym  # noqa: F401
 from hmv_gym import cycles
+from hmv_gym.cli import build_parser
 from hmv_gym.docgen import replace_section
+from hmv_gym.fileio import read_cache
 from hmv_gym.logs import from_log
 from hmv_gym.oracle import oracle, problem
 from hmv_gym.oracle.causal import CausalPrices, mpc_plan
 from hmv_gym.oracle.dual import evaluate, limits
 from hmv_gym.physics import load_engine_map, load_params
 from hmv_gym.protocol.tracks import track
-from hmv_gym.rl.config import load_ppo_config
+from hmv_gym.rl.config import load_ppo_config, with_overrides
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -42,6 +47,23 @@ def main(argv: list[str] | None = None) -> int:
         p.write_bytes(text if isinstance(text, bytes) else text.encode())
         return p
 
+    def cli(*argv: str) -> object:
+        """An ``hmv-gym`` command as ``main`` runs it, but raising its error (main prints it as one line)."""
+        args = build_parser().parse_args(list(argv))
+        args.compiled = None
+        return args.func(args)
+
+    def stderr_of(call: Callable[[], object]) -> str:
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            call()
+        return err.getvalue().strip()
+
+    blocker = csv("a_file", "x")
+    folder = tmp / "a_folder"
+    folder.mkdir()
+    ppo = load_ppo_config(ROOT / "configs" / "ppo" / "hmvariator.yaml")
+    log = "time_s,speed_kmh\n0,0\n1,3\n2,4\n"
     env = gym.make("HMVariator-v0").unwrapped
     env.reset()
     short = problem("wltc_low_3")
@@ -125,6 +147,39 @@ def main(argv: list[str] | None = None) -> int:
         ("oracle: unknown track", lambda: oracle("hwfet", track="city")),
         ("oracle: a negative price", lambda: evaluate(short, limits(short, track("eco"), 0.9), short.prices(-1.0))),
         ("causal reference: horizon past the preview", lambda: mpc_plan(short, CausalPrices(), horizon_s=30.0)),
+        ("config file: negative mass", lambda: load_params(csv("m.yaml", "vehicle:\n  mass_kg: -5\n"))),
+        ("PPO config file: n_envs = 0", lambda: load_ppo_config(csv("z.yaml", "HMVariator-v0:\n  n_envs: 0\n"))),
+        ("PPO --hyperparams: unknown key", lambda: with_overrides(ppo, ["n_epoch:5"])),
+        ("PPO --hyperparams: no colon", lambda: with_overrides(ppo, ["n_epochs=5"])),
+        ("PPO --hyperparams: not YAML", lambda: with_overrides(ppo, ["policy_kwargs:{net_arch: [64"])),
+        ("CLI: --json is a folder", lambda: cli("simulate", "--json", str(folder))),
+        ("CLI: --plot inside a file", lambda: cli("oracle", "--cycle", "hwfet", "--plot", str(blocker / "o.png"))),
+        ("CLI: --out-dir is a file", lambda: cli("leaderboard", "--out-dir", str(blocker))),
+        (
+            "CLI: cycles import --smooth-s 4",
+            lambda: cli(
+                "cycles", "import", str(csv("l5.csv", log)), "--out", str(tmp / "l5_out.csv"), "--smooth-s", "4"
+            ),
+        ),  # fmt: skip
+        (
+            "log: a time going back, --strict-time",
+            lambda: from_log(csv("l6.csv", "time_s,speed_kmh\n0,0\n2,3\n1,4\n3,0\n"), strict_time=True),
+        ),  # fmt: skip
+        (
+            "log: a repeated time, --strict-time",
+            lambda: from_log(csv("l7.csv", "time_s,speed_kmh\n0,0\n1,3\n1,4\n3,0\n"), strict_time=True),
+        ),  # fmt: skip
+        ("log: a grade beyond 0.35", lambda: from_log(csv("l8.csv", "time_s,speed_kmh,grade\n0,0,0\n1,3,0.5\n"))),
+        ("log: no time column", lambda: from_log(csv("l9.csv", "clock,speed_kmh\n0,0\n1,3\n2,4\n"))),
+    ]
+    damaged = csv("oracle-entry.json", '{"bound_fuel_g": 1')
+    for name in ("DISPLAY", "WAYLAND_DISPLAY"):  # this script's own process: no display, wherever it runs
+        os.environ.pop(name, None)
+    no_display = gym.make("HMVariator-v0", cycle="wltc_low_3", render_mode="human").unwrapped
+    no_display.reset()
+    recovered: list[tuple[str, Callable[[], object]]] = [
+        ("a damaged cache entry (oracle, leaderboard)", lambda: read_cache(damaged, ("replay",))),
+        ("render_mode='human' without a display", no_display.render),
     ]
     rows = []
     failures = 0
@@ -137,6 +192,12 @@ def main(argv: list[str] | None = None) -> int:
         else:
             failures += 1
             rows.append(f"| {label} | **no error raised** |")
+    notes = []
+    for label, call in recovered:
+        msg = stderr_of(call).replace(str(tmp) + "/", "").replace("|", "\\|")
+        if not msg:
+            failures += 1
+        notes.append(f"| {label} | `{msg}` |" if msg else f"| {label} | **nothing said** |")
     text = "\n".join(
         [
             "## Bad input (generated)",
@@ -148,6 +209,12 @@ def main(argv: list[str] | None = None) -> int:
             "| bad input | what the library raises |",
             "|---|---|",
             *rows,
+            "",
+            "Input the library recovers from, and what it says on stderr as it does (the run goes on):",
+            "",
+            "| input | what the library says |",
+            "|---|---|",
+            *notes,
             "",
         ]
     )

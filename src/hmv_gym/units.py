@@ -30,6 +30,11 @@ M_S_TO_KMH = 3.6
 MPH_TO_M_S = 0.44704
 MPA_TO_PA = 1.0e6
 G_S_TO_KG_S = 1.0e-3
+US_GALLON_L = 3.785411784  # exact (231 cubic inches; NIST SP 811, appendix B)
+MILE_M = 1609.344  # the international mile, exact
+EPA_CITY_WEIGHT = 0.55
+"""The city test's weight in EPA's combined fuel economy (40 CFR 600.002: the city and highway values
+averaged harmonically, weighted 0.55 and 0.45); the city test is the FTP (FTP-75), the highway one the HFET."""
 
 
 def rpm(value: float) -> float:
@@ -54,3 +59,19 @@ def co2_g_per_km(fuel_kg: float, distance_m: float) -> float:
     if distance_m <= 0.0:
         return math.nan
     return fuel_kg * GASOLINE_CO2_KG_PER_KG * 1.0e3 / (distance_m / 1.0e3)
+
+
+def mpg_us(l_per_100km: float) -> float:
+    """Fuel economy in miles per US gallon from a consumption in L/100 km (nan for nan or 0)."""
+    if not l_per_100km > 0.0:
+        return math.nan
+    return 100.0 * US_GALLON_L / (MILE_M / 1.0e3) / l_per_100km
+
+
+def epa_combined_l_per_100km(city: float, highway: float) -> float:
+    """EPA's combined figure of a city and a highway consumption (L/100 km).
+
+    The harmonic 55/45 mean of the two fuel economies (mpg) is the arithmetic 55/45 mean of the two
+    consumptions, since consumption is fuel per distance.
+    """
+    return EPA_CITY_WEIGHT * city + (1.0 - EPA_CITY_WEIGHT) * highway

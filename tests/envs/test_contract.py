@@ -163,8 +163,8 @@ def test_summary_reads_every_number_from_the_episode_record() -> None:
     for i in range(3):
         ep = batch.episodes[i]
         s = batch.summary(i)
-        for key, field in (("duration_s", "t_s"), ("time_outside_band_s", "outside_counted_s"),
-                           ("time_outside_band_total_s", "outside_s")):  # fmt: skip
+        assert s["duration_s"] == round(float(ep["t_s"]), 6)  # the summed steps, to a microsecond
+        for key, field in (("time_outside_band_s", "outside_counted_s"), ("time_outside_band_total_s", "outside_s")):
             assert s[key] == float(ep[field])
         assert s["fuel_g"] == float(ep["fuel_kg"]) * 1.0e3
         assert s["distance_km"] == float(ep["distance_m"]) / 1.0e3

@@ -41,7 +41,7 @@ from hmv_gym.physics.model import Powertrain, check_assignment
 from hmv_gym.physics.numerics import PARALLEL_MIN_ENVS
 from hmv_gym.physics.params import PowertrainParams, load_params
 from hmv_gym.traces import Cycle
-from hmv_gym.units import ZERO_CELSIUS_K, co2_g_per_km, fuel_l_per_100km
+from hmv_gym.units import ZERO_CELSIUS_K, co2_g_per_km, fuel_l_per_100km, mpg_us
 
 CycleLike = str | Cycle
 
@@ -308,12 +308,13 @@ class DriveBatch:
         cyc = self.cycles[int(self.episodes["cycle"][i])]
         return {
             "cycle": cyc.name,
-            "duration_s": t_s,
+            "duration_s": round(t_s, 6),  # the sum of the steps, to a microsecond (not 1368.9999999998504)
             "completed": t_s >= cyc.duration_s - 1.0e-9,
             "fuel_g": fuel * 1.0e3,
             "distance_km": dist / 1.0e3,
             "target_distance_km": cyc.distance_m / 1.0e3,
             "fuel_l_per_100km": fuel_l_per_100km(fuel, dist),
+            "fuel_mpg_us": mpg_us(fuel_l_per_100km(fuel, dist)),
             "co2_g_per_km": co2_g_per_km(fuel, dist),
             "time_outside_band_s": counted,
             "time_outside_band_total_s": outside,

@@ -175,11 +175,11 @@ def reward_parts(
     oil_k: float, w1: float,
 ) -> float:  # fmt: skip
     """Write the step's reward parts (REWARD_PARTS order) into ``parts``; their sum (``p``: the car's record)."""
-    dt = k.dt
-    parts[_FUEL] = -k.fuel_weight_per_g * fuel_kg * 1.0e3
+    dt = k.dt  # "0.0 - x", not "-x": no part reads -0.0 when nothing is charged
+    parts[_FUEL] = 0.0 - k.fuel_weight_per_g * fuel_kg * 1.0e3
     parts[_BAND] = -(k.band_weight_per_kmh_s * violation * 3.6 + k.outside_weight_per_s) * dt if charged else 0.0
     parts[_STALL] = -k.stall_penalty if stall_event else 0.0
-    parts[_OIL] = -k.oil_weight_per_k_s * max(oil_k - p.thermal.max_temp_k, 0.0) * dt
+    parts[_OIL] = 0.0 - k.oil_weight_per_k_s * max(oil_k - p.thermal.max_temp_k, 0.0) * dt
     parts[_OVERSPEED] = -k.overspeed_weight_per_s * dt if w1 > p.engine.max_speed_rad_s else 0.0
     return parts[_FUEL] + parts[_BAND] + parts[_STALL] + parts[_OIL] + parts[_OVERSPEED]
 

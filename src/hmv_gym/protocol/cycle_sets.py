@@ -6,6 +6,8 @@ seeds), checkpoint selection :data:`VALIDATION_CYCLES`, the leaderboard :data:`P
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from hmv_gym.synthetic import EVAL_CYCLES
 
 STANDARD_CYCLES = ("hwfet", "ftp75", "nedc", "us06", "wltc_3a")
@@ -32,3 +34,22 @@ The doubled two are the first after ``markov_504`` on which the passive baseline
 were chosen on ``markov_505/2`` and ``markov_506/2``, where the passive car's oil passes its limit (120 C)
 and the drive ends early: the passive fuel there was of a shorter drive than the agents', and one seed's
 checkpoints, all over the limit there too, were all "invalid", so the gate screened none of them."""
+
+
+EPA_CITY_CYCLES = ("ftp75", "udds")
+"""The city test of EPA's combined figure, in the order taken: FTP-75 (the FTP as EPA tests it), else UDDS."""
+EPA_HIGHWAY_CYCLE = "hwfet"
+
+
+def epa_combined(per_cycle: Mapping[str, float]) -> tuple[str, float] | None:
+    """EPA's combined figure (L/100 km) of the city and highway cycles among ``per_cycle``, and its label.
+
+    The 55/45 harmonic mean of the two fuel economies (40 CFR 600.002; :func:`hmv_gym.units.epa_combined_l_per_100km`),
+    of :data:`EPA_CITY_CYCLES`' first present and :data:`EPA_HIGHWAY_CYCLE`; None without both.
+    """
+    from hmv_gym.units import epa_combined_l_per_100km
+
+    city = next((c for c in EPA_CITY_CYCLES if c in per_cycle), None)
+    if city is None or EPA_HIGHWAY_CYCLE not in per_cycle:
+        return None
+    return f"{city}/{EPA_HIGHWAY_CYCLE} 55/45", epa_combined_l_per_100km(per_cycle[city], per_cycle[EPA_HIGHWAY_CYCLE])

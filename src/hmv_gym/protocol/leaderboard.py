@@ -41,13 +41,20 @@ import numpy as np
 
 import hmv_gym  # noqa: F401  (registers the env)
 from hmv_gym import __version__
-from hmv_gym.fileio import json_default, write_atomic
+from hmv_gym.fileio import json_default, read_cache, write_atomic
 from hmv_gym.protocol import fair
-from hmv_gym.protocol.cycle_sets import EVAL_CYCLES, PROTOCOL_CYCLES, STANDARD_CYCLES, TRAIN_CYCLES  # noqa: F401
+from hmv_gym.protocol.cycle_sets import (  # noqa: F401
+    EVAL_CYCLES,
+    PROTOCOL_CYCLES,
+    STANDARD_CYCLES,
+    TRAIN_CYCLES,
+    epa_combined,
+)
 from hmv_gym.protocol.evaluation import policy_by_name, run_episode
 from hmv_gym.protocol.gate import FEASIBILITY_LIMIT, feasible
 from hmv_gym.protocol.tracks import TRACKS, Track, track
 from hmv_gym.protocol.versioning import git_commit, stamp
+from hmv_gym.units import mpg_us
 
 RANDOM_SEEDS = (0, 1, 2)
 REFERENCE = "passive"
@@ -216,17 +223,29 @@ class Agent:
         return pol, getattr(pol, "env_kwargs", {})
 
 
-def evaluate(agent: Agent, cycles: Sequence[str], seeds: Sequence[int] | None = None) -> list[dict[str, Any]]:
+def episode_seeds(agent: Agent, seeds: Sequence[int] | None = None) -> list[int]:
+    """The seeds :func:`evaluate` drives ``agent`` with: ``seeds``, else 0 (deterministic) or :data:`RANDOM_SEEDS`."""
+    return list(seeds) if seeds is not None else (list(RANDOM_SEEDS) if agent.stochastic else [0])
+
+
+def evaluate(
+    agent: Agent,
+    cycles: Sequence[str],
+    seeds: Sequence[int] | None = None,
+    progress: Callable[[dict[str, Any]], None] | None = None,
+) -> list[dict[str, Any]]:
     """Episode summaries of ``agent`` on each cycle and seed (deterministic agents: seed 0 only).
 
     A row over training seeds gives each of its runs' summaries in turn (``agent`` names the run).
+    ``progress`` is called with each summary as it is made.
     """
-    seeds = list(seeds) if seeds is not None else (list(RANDOM_SEEDS) if agent.stochastic else [0])
     out = []
     for cycle in cycles:
         for member in agent.members():
-            for seed in seeds:
+            for seed in episode_seeds(agent, seeds):
                 out.append(_episode(member, cycle, seed))
+                if progress is not None:
+                    progress(out[-1])
     return out
 
 
@@ -340,10 +359,9 @@ def run_leaderboard(
         cache = work / f"{member.name}__{fp}__{cycle}__{seed}.json"
         key = f"{fp}:{code}:{__version__}"
         summary = None
-        if cache.is_file():
-            cached = json.loads(cache.read_text())
-            if cached.get("key") == key:
-                summary = cached["summary"]
+        cached = read_cache(cache, ("key", "summary"))
+        if cached is not None and cached["key"] == key:
+            summary = cached["summary"]
         if summary is None:
             if progress is not None:
                 progress(f"{member.name} on {cycle}, seed {seed}")
@@ -440,6 +458,19 @@ def _track_board(t: Track, agents: Sequence[Agent], cycles: Sequence[str], drive
             cell["change_vs_passive_pct"] = 100.0 * (cell["fuel_l_per_100km"]["mean"] - ref) / ref
             cell["fair_change_vs_passive_pct"] = 100.0 * (cell["fair_fuel_l_per_100km"]["mean"] - ref) / ref
             cell["fair_change_worst_pct"] = 100.0 * (cell["fair_fuel_l_per_100km"]["worst"] - ref) / ref
+    for res in results.values():  # EPA's combined figure, where the city and highway cycles are both ranked
+        raw = epa_combined({c: cell["fuel_l_per_100km"]["mean"] for c, cell in res["cycles"].items()})
+        fair_ = epa_combined({c: cell["fair_fuel_l_per_100km"]["mean"] for c, cell in res["cycles"].items()})
+        if raw is not None and fair_ is not None:
+            res["epa_combined"] = {"cycles": raw[0], "fuel_l_per_100km": raw[1], "fuel_mpg_us": mpg_us(raw[1]),
+                                   "fair_fuel_l_per_100km": fair_[1]}  # fmt: skip
+    ref_combined = results[REFERENCE].get("epa_combined")
+    for res in results.values():
+        if ref_combined is not None and "epa_combined" in res:
+            e, ref = res["epa_combined"], ref_combined["fuel_l_per_100km"]
+            e["change_vs_passive_pct"] = 100.0 * (e["fuel_l_per_100km"] / ref - 1.0)
+            e["fair_change_vs_passive_pct"] = 100.0 * (e["fair_fuel_l_per_100km"] / ref - 1.0)
+            e["valid"] = all(res["cycles"][c]["valid"] for c in e["cycles"].split()[0].split("/"))
     board: dict[str, Any] = {"track": {**t.spec(), "description": t.description}, "results_hash": ref_hash,
                              "results": results}  # fmt: skip
     if oracle_entry is not None:
@@ -528,6 +559,8 @@ def _reference_eer(results: Mapping[str, Any]) -> str:
     eers = [c["eer_pct"]["mean"] for c in ref["cycles"].values() if c["eer_pct"]["mean"] is not None]
     if not eers:
         return ""
+    if len(eers) == 1 or min(eers) == max(eers):
+        return f" (the {REFERENCE} baseline's: {eers[0]:+.2f} %)"
     return f" (the {REFERENCE} baseline's: {min(eers):+.2f} to {max(eers):+.2f} %)"
 
 
@@ -609,6 +642,18 @@ def render_markdown(board: Mapping[str, Any]) -> str:
                     text += f", worst {c['fair_change_worst_pct']:+.2f} %"
                 row.append(text + ("" if c["valid"] else ", invalid"))
             lines.append(f"| {cycle} | " + " | ".join(row) + " |")
+        combined = results[REFERENCE].get("epa_combined")
+        if combined is not None:
+            row = [f"{combined['fuel_l_per_100km']:.2f} ({combined['fuel_mpg_us']:.1f} mpg)"]
+            for n in names:
+                if n != REFERENCE:
+                    e = results[n]["epa_combined"]
+                    row.append(f"{e['fair_change_vs_passive_pct']:+.2f} % ({e['change_vs_passive_pct']:+.2f} %)"
+                               + ("" if e["valid"] else ", invalid"))  # fmt: skip
+            lines.append(f"| EPA combined ({combined['cycles']}) | " + " | ".join(row) + " |")
+            lines += ["", "*EPA combined*: the city and highway cycles' fuel averaged as EPA combines them "
+                      "(40 CFR 600.002: the harmonic 55/45 mean of the two fuel economies), raw and fair; the "
+                      "regulations' FTP-75 is the city test, HWFET the highway one."]  # fmt: skip
         lines.append("")
         for cycle in proto["cycles"]:
             cells = [(name, res["cycles"][cycle]) for name, res in results.items()]
