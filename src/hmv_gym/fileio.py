@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -15,23 +16,31 @@ IN_FLIGHT: set[Path] = set()
 """The temporary files :func:`write_atomic` is writing now (the CLI removes them if it is interrupted)."""
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file, so no half-written file is ever left.
+@contextlib.contextmanager
+def atomic_path(path: Path, suffix: str = ".tmp") -> Iterator[Path]:
+    """The temporary file to write ``path`` through; put in its place when the block ends without error.
 
     A failed write (a folder in the way, no permission, a full disk) removes the temporary file and
-    raises an ``OSError`` naming ``path``, not the temporary file.
+    raises an ``OSError`` naming ``path``, not the temporary file; an interrupted one is removed by the
+    CLI (:data:`IN_FLIGHT`). ``suffix``: the temporary file's (``.tmp.png`` for matplotlib, which reads it).
     """
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp = path.with_name(f".{path.name}.{os.getpid()}{suffix}")
     IN_FLIGHT.add(tmp)
     try:
-        tmp.write_text(text, encoding="utf-8")
+        yield tmp
         tmp.replace(path)
     except OSError as exc:
         tmp.unlink(missing_ok=True)
         raise OSError(f"{path}: could not write it ({exc.strerror or exc})") from None
     finally:
         IN_FLIGHT.discard(tmp)
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file (:func:`atomic_path`), so none is ever half-written."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(text, encoding="utf-8")
 
 
 def _check_folder(folder: Path, what: str, given: Path) -> None:

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from hmv_gym.fileio import IN_FLIGHT
+from hmv_gym.fileio import atomic_path
 from hmv_gym.physics.engine import EngineMap
 from hmv_gym.units import RAD_S_TO_RPM
 
@@ -20,17 +19,10 @@ def _save(fig: Any, path: str | Path) -> Path:
 
     fig.tight_layout()
     out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp.png")
-    IN_FLIGHT.add(tmp)
     try:
-        fig.savefig(tmp, dpi=100)
-        tmp.replace(out)
-    except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        raise OSError(f"{out}: could not write it ({exc.strerror or exc})") from None
+        with atomic_path(out, ".tmp.png") as tmp:
+            fig.savefig(tmp, dpi=100)
     finally:
-        IN_FLIGHT.discard(tmp)
         plt.close(fig)
     return out
 
