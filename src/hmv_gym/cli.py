@@ -461,8 +461,9 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument(
         "--agent",
         required=True,
-        help="passive, random, drives_less, rule, ppo (the row over its training seeds), a PPO run folder, a folder "
-        "of seed runs, NAME=PATH or NAME=package.module:factory (the factory takes the env, returns obs -> action)",
+        help="passive, random, 'drives less', rule, ppo (the row over its training seeds), a PPO run folder, a "
+        "folder of seed runs, NAME=PATH or NAME=package.module:factory (the factory takes the env, returns "
+        "obs -> action)",
     )
     ev.add_argument(
         "--track",
@@ -472,7 +473,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     ev.add_argument("--cycle", action="append", help="a cycle (repeatable); default: the protocol's ten")
     ev.add_argument("--seeds", type=int, nargs="+", default=None, help="seeds (default: 0, or 0 1 2 if random)")
-    ev.add_argument("--json", default=None, help="write the episode summaries as JSON here")
+    ev.add_argument("--json", default=None, help="write the agent, the per-cycle means and every summary as JSON here")
     ev.add_argument("--quiet", action="store_true", help="no progress bar")
     ev.set_defaults(func=_evaluate)
     lb = add("leaderboard", "run the protocol over the agents, write LEADERBOARD.md and leaderboard.json")
