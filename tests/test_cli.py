@@ -77,7 +77,7 @@ def test_evaluate_a_users_factory_on_a_track(tmp_path: Path) -> None:
              "--cycle", "wltc_low_3", "--json", str(out))  # fmt: skip
     assert r.returncode == 0, r.stderr
     assert "track eco" in r.stdout and "fair chg" in r.stdout and "wltc_low_3" in r.stdout
-    (s,) = json.loads(out.read_text())
+    (s,) = json.loads(out.read_text())["summaries"]
     assert s["agent"] == "mine" and set(s["fair"]) == {"fair_fuel_l_per_100km", "fair_change_pct", "matched_change_pct"}
     assert set(s["drivability"]) == {"rms_jerk_m_s3", "valve_strokes_per_km"}
 
