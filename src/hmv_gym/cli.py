@@ -594,7 +594,7 @@ class CompileNotice:
 
 def compile_notice_text(cache_root: str) -> str:
     """The line :class:`CompileNotice` prints (the README's sample shows it)."""
-    return ("hmv-gym: compiling the physics kernels, once for this version of the sources (25-50 s for the "
+    return ("hmv-gym: compiling the physics kernels, once for this version of the sources (25-51 s for the "
             f"README's first command on a 2-core machine); later runs load them from {cache_root}")  # fmt: skip
 
 

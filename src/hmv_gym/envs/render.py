@@ -133,11 +133,6 @@ class Dashboard:
         return np.asarray(self.canvas.buffer_rgba())[:, :, :3].copy()
 
 
-def dashboard(history: np.ndarray, engine_map: Any, params: Any, cycle: Any) -> np.ndarray:
-    """RGB image (H, W, 3, uint8) of an episode so far, in a figure of its own (:class:`Dashboard` keeps one)."""
-    return Dashboard(engine_map, params, cycle).frame(history)
-
-
 def has_display() -> bool:
     """Whether matplotlib can open a window here (an interactive backend, or a display it can choose one for)."""
     import matplotlib

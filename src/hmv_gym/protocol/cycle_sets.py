@@ -6,7 +6,7 @@ seeds), checkpoint selection :data:`VALIDATION_CYCLES`, the leaderboard :data:`P
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 
 from hmv_gym.synthetic import EVAL_CYCLES
 
@@ -41,6 +41,13 @@ EPA_CITY_CYCLES = ("ftp75", "udds")
 EPA_HIGHWAY_CYCLE = "hwfet"
 
 
+def epa_cycles(cycles: Iterable[str]) -> tuple[str, str] | None:
+    """The city and highway cycles of EPA's combined figure among ``cycles`` (see :data:`EPA_CITY_CYCLES`), or None."""
+    have = set(cycles)
+    city = next((c for c in EPA_CITY_CYCLES if c in have), None)
+    return (city, EPA_HIGHWAY_CYCLE) if city is not None and EPA_HIGHWAY_CYCLE in have else None
+
+
 def epa_combined(per_cycle: Mapping[str, float]) -> tuple[str, float] | None:
     """EPA's combined figure (L/100 km) of the city and highway cycles among ``per_cycle``, and its label.
 
@@ -49,7 +56,8 @@ def epa_combined(per_cycle: Mapping[str, float]) -> tuple[str, float] | None:
     """
     from hmv_gym.units import epa_combined_l_per_100km
 
-    city = next((c for c in EPA_CITY_CYCLES if c in per_cycle), None)
-    if city is None or EPA_HIGHWAY_CYCLE not in per_cycle:
+    pair = epa_cycles(per_cycle)
+    if pair is None:
         return None
-    return f"{city}/{EPA_HIGHWAY_CYCLE} 55/45", epa_combined_l_per_100km(per_cycle[city], per_cycle[EPA_HIGHWAY_CYCLE])
+    city, highway = pair
+    return f"{city}/{highway} 55/45", epa_combined_l_per_100km(per_cycle[city], per_cycle[highway])

@@ -49,6 +49,7 @@ from hmv_gym.protocol.cycle_sets import (  # noqa: F401
     STANDARD_CYCLES,
     TRAIN_CYCLES,
     epa_combined,
+    epa_cycles,
 )
 from hmv_gym.protocol.evaluation import policy_by_name, run_episode
 from hmv_gym.protocol.gate import FEASIBILITY_LIMIT, feasible
@@ -470,7 +471,7 @@ def _track_board(t: Track, agents: Sequence[Agent], cycles: Sequence[str], drive
             e, ref = res["epa_combined"], ref_combined["fuel_l_per_100km"]
             e["change_vs_passive_pct"] = 100.0 * (e["fuel_l_per_100km"] / ref - 1.0)
             e["fair_change_vs_passive_pct"] = 100.0 * (e["fair_fuel_l_per_100km"] / ref - 1.0)
-            e["valid"] = all(res["cycles"][c]["valid"] for c in e["cycles"].split()[0].split("/"))
+            e["valid"] = all(res["cycles"][c]["valid"] for c in epa_cycles(res["cycles"]) or ())
     board: dict[str, Any] = {"track": {**t.spec(), "description": t.description}, "results_hash": ref_hash,
                              "results": results}  # fmt: skip
     if oracle_entry is not None:
