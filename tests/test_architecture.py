@@ -15,7 +15,7 @@ LAYERS = (
     ("physics", ("hmv_gym.physics", "hmv_gym.metrics")),
     ("envs", ("hmv_gym.envs",)),
     ("policies", ("hmv_gym.policies", "hmv_gym.rl.vecenv", "hmv_gym.rl.config", "hmv_gym.rl")),
-    ("protocol and oracle", ("hmv_gym.protocol", "hmv_gym.oracle")),
+    ("protocol and oracle", ("hmv_gym.protocol", "hmv_gym.oracle", "hmv_gym.designs")),
     ("applications", ("hmv_gym.rl.train", "hmv_gym.rl.select", "hmv_gym.cli", "hmv_gym.plots", "hmv_gym.docgen")),
 )
 MOVED = {"hmv_gym.baselines", "hmv_gym.evaluation", "hmv_gym.envs.spec"}

@@ -34,7 +34,7 @@ def test_version_and_a_help_that_names_every_command_and_every_flags_default(cap
     parser = cli.build_parser()
     text = parser.format_help()
     sub = next(a for a in parser._actions if a.dest == "command")
-    assert set(sub.choices) == {"simulate", "evaluate", "leaderboard", "rules", "oracle", "cycles", "docs"}
+    assert set(sub.choices) == {"simulate", "evaluate", "leaderboard", "rules", "oracle", "designs", "cycles", "docs"}
     for name in sub.choices:
         assert f"    {name}" in text, name
     assert "``" not in text

@@ -11,6 +11,7 @@ import json
 import os
 import sys
 import threading
+import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -421,6 +422,89 @@ def _oracle(args: argparse.Namespace) -> int:
     return 0
 
 
+def _designs(args: argparse.Namespace) -> int:
+    from hmv_gym import designs
+    from hmv_gym.plots import designs_figure
+
+    if args.list_parameters:
+        return _list_parameters(designs, args.config)
+    out = check_writable(args.out, "--out")
+    plot = None if args.plot == "none" else check_writable(args.plot or out.with_suffix(".png"), "--plot")
+    cycles = args.cycle or ["wltc_3b"]
+    if (args.grid is None) == (args.sample is None):
+        raise ValueError("hmv-gym designs: expected --grid NAME=VALUES ... or --sample N --range NAME=LOW:HIGH ...")
+    if args.sample is not None:
+        if not args.range:
+            raise ValueError("--sample: expected --range NAME=LOW:HIGH for each parameter to sample")
+        study = designs.Study.sample(args.range, args.sample, cycles, args.config, seed=args.seed)
+    else:
+        if args.range:
+            raise ValueError("--range goes with --sample N; a grid's values are --grid NAME=LOW:HIGH:N")
+        study = designs.Study.grid(args.grid, cycles, args.config)
+    print(_header("designs", designs=len(study.points), cycles=" ".join(study.cycles), config=_config_name(args.config),
+                  where=args.address or "this machine", dt=f"{study.dt:g} s"))  # fmt: skip
+    print(f"study: {study.how}; the passive driver; the automatic and the CVT on each of the "
+          f"{len(designs.cars(study))} car(s) as references")  # fmt: skip
+    bar = _bar(len(study.points), "designs", args.quiet)
+
+    def progress(done: int, total: int) -> None:
+        bar.n = done
+        bar.refresh()
+
+    started = time.perf_counter()
+    table = designs.run(study, out, address=args.address, chunk=args.chunk, restart=args.restart, progress=progress,
+                        log=lambda m: print(m, file=sys.stderr))  # fmt: skip
+    bar.close()
+    took = time.perf_counter() - started
+    records = table.records()
+    print(f"{'cycle':<10} {'automatic':>9} {'CVT':>7} {'best valid variator design (L/100 km)':>38}  "
+          f"{'vs automatic':>12}  invalid  best design")  # fmt: skip
+    for c in study.cycles:
+        rows = [r for r in records if r["cycle"] == c]
+        auto = [r["fuel_l_per_100km"] for r in rows if r["drivetrain"] == "automatic"]
+        cvt = [r["fuel_l_per_100km"] for r in rows if r["drivetrain"] == "cvt"]
+        ok = [r for r in rows if r["drivetrain"] == "variator" and r["valid"]]
+        bad = sum(1 for r in rows if r["drivetrain"] == "variator" and not r["valid"])
+        refs = f"{auto[0]:>9.2f} {cvt[0]:>7.2f}" if len(auto) == 1 else f"{'per car':>9} {'per car':>7}"
+        if not ok:
+            print(f"{c:<10} {refs} {'no valid design':>38}  {'':>12}  {bad:>7}")
+            continue
+        best = min(ok, key=lambda r: r["fuel_l_per_100km"])
+        ref = next(r for r in rows if r["drivetrain"] == "automatic" and r["car"] == best["car"])
+        gap = 100.0 * (best["fuel_l_per_100km"] / ref["fuel_l_per_100km"] - 1.0)
+        print(f"{c:<10} {refs} {best['fuel_l_per_100km']:>38.2f}  {gap:>+11.1f}%  {bad:>7}  "
+              f"{study.label(int(best['design']))}")  # fmt: skip
+    reasons: dict[str, int] = {}
+    for r in records:
+        if r["drivetrain"] == "variator" and not r["valid"]:
+            why = str(r["invalid_reason"]).split(" s outside")[0]
+            key = "out of the band" if why != r["invalid_reason"] else str(r["invalid_reason"])
+            reasons[key] = reasons.get(key, 0) + 1
+    if reasons:
+        print("invalid drives: " + ", ".join(f"{n} {why}" for why, n in sorted(reasons.items())))
+    print(f"{table.computed} of {len(study.points) + 2 * len(designs.cars(study))} designs and references driven "
+          f"in this run, in {took:.1f} s")  # fmt: skip
+    print(f"table written to {out}")
+    if plot is not None:
+        title = f"{len(study.points)} variator designs ({study.how}) on {', '.join(study.cycles)}"
+        designs_figure(records, study.names, study.cycles, title, plot)
+        print(f"figure written to {plot}")
+    return 0
+
+
+def _list_parameters(designs: Any, config: str | None) -> int:
+    base = designs.base_config(config)
+    print("derived parameters:")
+    for name, what in designs.DERIVED.items():
+        print(f"  {name:<32} {what}")
+    print("config keys (section.key, or the key alone where it is in one section), with the base car's value:")
+    for section in designs.SWEPT_SECTIONS:
+        for key, value in base[section].items():
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                print(f"  {section + '.' + key:<32} {value:g}")
+    return 0
+
+
 class _Help(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
     """Every flag's default in its help; descriptions and epilogs as written."""
 
@@ -508,6 +592,29 @@ def build_parser() -> argparse.ArgumentParser:
     orc.add_argument("--no-cache", action="store_true", help="recompute (and replace) a cached result")
     orc.add_argument("--quiet", action="store_true", help="no progress bar")
     orc.set_defaults(func=_oracle)
+    des = add("designs", "sweep passive variator designs (grid or sample) over cycles against the automatic and CVT")
+    des.add_argument("--grid", nargs="+", metavar="NAME=VALUES",
+                     help="a grid: every combination of NAME=LOW:HIGH:N (N values), NAME=A,B,C or NAME=A; "
+                          "NAME a config key (section.key, or the key alone) or a derived one "
+                          "(--list-parameters)")  # fmt: skip
+    des.add_argument("--sample", type=int, default=None, metavar="N",
+                     help="instead of a grid, N designs of a Latin hypercube over the --range values")  # fmt: skip
+    des.add_argument("--range", nargs="+", metavar="NAME=LOW:HIGH", help="the ranges --sample draws from")
+    des.add_argument("--seed", type=int, default=0, help="the --sample's seed")
+    des.add_argument("--cycle", action="append", help="a cycle (repeatable; default: wltc_3b)")
+    des.add_argument("--config", default=None, help="YAML file of the base car (default: the built-in one)")
+    des.add_argument("--out", default="designs.csv",
+                     help="the table (CSV; also .parquet where pyarrow is installed); a study interrupted here "
+                          "resumes from OUT.partial")  # fmt: skip
+    des.add_argument("--plot", default=None, help="the figure (default: OUT with .png; 'none': no figure)")
+    des.add_argument("--address", default=None,
+                     help="a Ray cluster to spread the chunks over: auto or ray://HEAD:10001 (default: this machine "
+                          "without Ray)")  # fmt: skip
+    des.add_argument("--chunk", type=int, default=100, help="designs per compiled call (and per Ray task)")
+    des.add_argument("--restart", action="store_true", help="replace a different or unfinished study at --out")
+    des.add_argument("--list-parameters", action="store_true", help="list what can be swept, and stop")
+    des.add_argument("--quiet", action="store_true", help="no progress bar")
+    des.set_defaults(func=_designs)
     cyc = add("cycles", "list the built-in drive cycles; 'cycles import LOG' makes a cycle of a log")
     cyc.set_defaults(func=_cycles)
     cyc_sub = cyc.add_subparsers(dest="cycles_command", metavar="import", help="make a cycle of a driving log")

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -139,3 +139,91 @@ def oracle_figure(data: Mapping, cycle: Any, config: Any, path: str | Path) -> P
              f"{data['replay']['fuel_l_per_100km']:.2f}); passive against the oracle's replay")  # fmt: skip
     out = episode_figure(traces, load_engine_map(p.engine.fuel_map_csv, p.engine.curves_csv), title, path)
     return out
+
+
+def pareto_front(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Indices of the points no other point beats on both ``x`` and ``y`` (both smaller is better), by ``x``."""
+    order = np.lexsort((y, x))
+    front, best = [], np.inf
+    for i in order:
+        if y[i] < best:
+            front.append(i)
+            best = y[i]
+    return np.array(front, dtype=np.int64)
+
+
+def designs_figure(records: Sequence[Mapping[str, Any]], names: Sequence[str], cycles: Sequence[str], title: str,
+                   path: str | Path) -> Path:  # fmt: skip
+    """A design study (:func:`hmv_gym.designs.run`'s rows): fuel against each swept parameter, and its Pareto front.
+
+    One panel per parameter: every design's fuel on every cycle (invalid designs as grey crosses), with the
+    automatic (dashed) and the CVT (dotted) on the same car as lines (where the study has several cars, on the
+    panels of the car's parameters only, at each car's value). The last panel: the fuel averaged over
+    the cycles (designs valid on all of them) against 0-100 km/h, with the front no design beats on both.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    colours = dict(zip(cycles, plt.rcParams["axes.prop_cycle"].by_key()["color"], strict=False))
+    variator = [r for r in records if r["drivetrain"] == "variator"]
+    refs = [r for r in records if r["drivetrain"] != "variator"]
+    panels = len(names) + 1
+    cols = min(panels, 3)
+    rows = -(-panels // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.0 * cols, 3.8 * rows), squeeze=False)
+    valid_fuel = [r["fuel_l_per_100km"] for r in records if r["valid"]]
+    top = 1.15 * max(valid_fuel) if valid_fuel else None  # an invalid drive far above (a stall) is drawn at the top
+    for ax, name in zip(axes.flat, names, strict=False):
+        for c in cycles:
+            ok = [r for r in variator if r["cycle"] == c and r["valid"]]
+            bad = [r for r in variator if r["cycle"] == c and not r["valid"]]
+            ax.plot([r[name] for r in ok], [r["fuel_l_per_100km"] for r in ok], ".", color=colours[c], ms=4,
+                    alpha=0.6, label=c)  # fmt: skip
+            if bad:
+                at_top = [min(r["fuel_l_per_100km"], top) if top else r["fuel_l_per_100km"] for r in bad]
+                ax.plot([r[name] for r in bad], at_top, "x", color="0.6", ms=4)
+            for drivetrain, style in (("automatic", "--"), ("cvt", ":")):
+                mine = [r for r in refs if r["cycle"] == c and r["drivetrain"] == drivetrain]
+                if mine and mine[0].get(name) is not None:  # a car parameter: the reference at each car's value
+                    mine = sorted(mine, key=lambda r: r[name])
+                    ax.plot([r[name] for r in mine], [r["fuel_l_per_100km"] for r in mine], style, color=colours[c])
+                elif len(mine) == 1:  # one car: its reference as a line across (with several, see the car panels)
+                    ax.axhline(mine[0]["fuel_l_per_100km"], ls=style, color=colours[c], lw=1)
+        ax.set_xlabel(name)
+        ax.set_ylabel("fuel (L/100 km)")
+        if top:
+            ax.set_ylim(0.9 * min(valid_fuel), 1.02 * top)
+        ax.grid(alpha=0.3)
+    axes.flat[0].plot([], [], "x", color="0.6", label="invalid (far above: at the top)")
+    axes.flat[0].plot([], [], "--", color="k", lw=1, label="automatic")
+    axes.flat[0].plot([], [], ":", color="k", lw=1, label="CVT")
+    axes.flat[0].legend(fontsize=7)
+    ax = axes.flat[len(names)]
+    by_design: dict[Any, list[Mapping[str, Any]]] = {}
+    for r in records:
+        by_design.setdefault(r["design"], []).append(r)
+    points: dict[Any, tuple[float, float, str]] = {
+        d: (rs[0]["t_0_100_s"], float(np.mean([r["fuel_l_per_100km"] for r in rs])), rs[0]["drivetrain"])
+        for d, rs in by_design.items() if all(r["valid"] for r in rs) and len(rs) == len(cycles)
+        and rs[0]["t_0_100_s"] is not None and np.isfinite(rs[0]["t_0_100_s"])}  # fmt: skip
+    designs = [p for p in points.values() if p[2] == "variator"]
+    if designs:
+        x = np.array([p[0] for p in designs])
+        y = np.array([p[1] for p in designs])
+        ax.plot(x, y, ".", color="0.5", ms=4, alpha=0.6, label="variator designs")
+        front = pareto_front(x, y)
+        ax.step(x[front], y[front], "-", where="post", color="C3", label="Pareto front")
+    for drivetrain, marker in (("automatic", "s"), ("cvt", "^")):
+        at = [p for p in points.values() if p[2] == drivetrain]
+        if at:
+            ax.plot([p[0] for p in at], [p[1] for p in at], marker, color="k", label=drivetrain)
+    ax.set_xlabel("0-100 km/h (s)")
+    ax.set_ylabel(f"fuel, mean of {len(cycles)} cycle(s) (L/100 km)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    for extra in list(axes.flat)[panels:]:
+        extra.set_visible(False)
+    fig.suptitle(title, fontsize=10)
+    return _save(fig, path)

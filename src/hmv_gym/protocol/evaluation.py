@@ -108,11 +108,14 @@ def passive_drives(pairs: Sequence[tuple[Any, Any]], *, dt: float = 0.1, episode
     cycles: list[Any] = []
     cycle_of: dict[Any, int] = {}  # by the name or path given, or a Cycle's identity: each loaded once
     env_design, env_cycle = [], []
+    seen: dict[int, tuple[Any, str]] = {}
     for n, pair in enumerate(items):
         if not (isinstance(pair, tuple) and len(pair) == 2):
             raise ValueError(f"passive_drives: pairs[{n}] = {pair!r}, expected a (design, cycle) pair")
-        params = load_params(pair[0])
-        key = json.dumps(params.to_dict(), sort_keys=True, default=str)
+        if id(pair[0]) not in seen:  # the same object given with several cycles is read once
+            params = load_params(pair[0])
+            seen[id(pair[0])] = (params, json.dumps(params.to_dict(), sort_keys=True, default=str))
+        params, key = seen[id(pair[0])]
         env_design.append(design_of.setdefault(key, len(designs)))
         if env_design[-1] == len(designs):
             designs.append(params)
