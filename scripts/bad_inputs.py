@@ -171,7 +171,17 @@ def main(argv: list[str] | None = None) -> int:
         ),  # fmt: skip
         ("log: a grade beyond 0.35", lambda: from_log(csv("l8.csv", "time_s,speed_kmh,grade\n0,0,0\n1,3,0.5\n"))),
         ("log: no time column", lambda: from_log(csv("l9.csv", "clock,speed_kmh\n0,0\n1,3\n2,4\n"))),
-    ]
+        ("designs: an unknown parameter", lambda: cli("designs", "--grid", "final_drive_ration=2:4:9", "--out",
+                                                      str(tmp / "d1.csv"))),
+        ("designs: a value that is not a number", lambda: cli("designs", "--grid", "k=1.5:x:4", "--out",
+                                                              str(tmp / "d1.csv"))),
+        ("designs: an impossible design", lambda: cli("designs", "--grid", "vehicle.mass_kg=1500,-5", "--out",
+                                                      str(tmp / "d1.csv"))),
+        ("designs: another study at --out", lambda: cli("designs", "--grid", "k=2", "--out", str(tmp / "d2.csv"))),
+        ("designs: an address that is not Ray's", lambda: cli("designs", "--grid", "k=2", "--address", "head:6379",
+                                                              "--out", str(tmp / "d3.csv"))),
+    ]  # fmt: skip
+    csv("d2.csv.study.json", '{"complete": false, "names": ["variator.k"], "points": [[2.4]]}')
     damaged = csv("oracle-entry.json", '{"bound_fuel_g": 1')
     for name in ("DISPLAY", "WAYLAND_DISPLAY"):  # this script's own process: no display, wherever it runs
         os.environ.pop(name, None)

@@ -54,6 +54,11 @@ DOCS: tuple[Doc, ...] = (
     Doc("readme-sample", (("scripts/make_readme_sample.py",),), "the README's sample output of the first command"),
     Doc("baselines", (("scripts/make_baseline_table.py",),), "docs/baselines.md: the passive baseline per cycle"),
     Doc("drivetrains", (("scripts/make_drivetrain_doc.py",),), "docs/drivetrains.md, its figure, the README table"),
+    Doc(
+        "designs",
+        (("scripts/make_designs_doc.py",), ("benchmarks/bench_designs.py", "--doc", "docs/designs.md")),
+        "docs/designs.md: the design study against the automatic and the CVT, its speed, resuming, Ray",
+    ),
     Doc("physics-figures", (("scripts/make_physics_plots.py",),), "docs/physics.md's figures"),
     Doc("protocol", (("scripts/make_protocol_doc.py",),), "docs/protocol.md: the tracks, the fair score and its test"),
     Doc("leaderboard", (("-m", "hmv_gym.cli", "leaderboard"),), "LEADERBOARD.md and leaderboard.json"),
