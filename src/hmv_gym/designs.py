@@ -44,8 +44,8 @@ DERIVED: dict[str, str] = {
     "variator.machine_loss_scale": "every loss of the pump and the motor times this (Coulomb torque loss, viscous "
     "friction, leakage); 0: ideal machines",
     "engine.size_scale": "the engine's displacement times this: full-load and motoring torque, fuel flow and "
-    "inertia scaled at the same speed and mean effective pressure (the same BSFC map against BMEP, as EPA ALPHA "
-    "resizes an engine map)",
+    "inertia scaled at the same speed and mean effective pressure (a first-order resize: the same BSFC against "
+    "BMEP, so no extra heat loss charged to a smaller engine)",
 }
 """Parameters that are not one config key: name -> what setting it does."""
 
