@@ -46,6 +46,26 @@ def test_the_replay_beats_passive_on_the_fair_score(result: dict) -> None:
     assert result["replay_fair"]["fair_fuel_l_per_100km"] < passive["fuel_l_per_100km"]
 
 
+def test_the_leaderboard_sets_the_oracle_beside_the_agents_and_each_row_s_share_of_its_saving(
+    result: dict, tmp_path: Path
+) -> None:
+    from hmv_gym.protocol.leaderboard import Agent, run_leaderboard
+
+    # The fixture's oracle is in the cache now (computed without it, written to it): the board reads it back.
+    board = run_leaderboard([Agent("passive", "passive")], ["hwfet"], tmp_path, commit="test",
+                            tracks=("regulatory",))  # fmt: skip
+    entry = board["tracks"]["regulatory"]["oracle"]
+    assert entry["non_causal"] and "passive" not in entry and set(entry["cycles"]) == {"hwfet"}
+    cell = entry["cycles"]["hwfet"]
+    assert cell["bound_fuel_l_per_100km"] == result["bound_fuel_l_per_100km"]
+    assert cell["fair_fuel_l_per_100km"]["mean"] == pytest.approx(result["replay_fair"]["fair_fuel_l_per_100km"])
+    passive = board["tracks"]["regulatory"]["results"]["passive"]["cycles"]["hwfet"]
+    assert passive["oracle_share"] == 0.0  # the reference's own share: none of the saving
+    assert 0.0 < cell["oracle_share"] < 1.0  # the replay lies above the bound: part of the saving
+    assert set(board["tracks"]["regulatory"]["results"]) == {"passive"}  # a reference, not a ranked row
+    assert "oracle share" in (tmp_path / "LEADERBOARD.md").read_text()
+
+
 def test_the_plan_keeps_to_the_band_and_couples_to_drive(result: dict) -> None:
     plan = result["plan"]
     speed, coupled = np.asarray(plan["speed_mps"]), np.asarray(plan["coupled"], dtype=bool)

@@ -178,9 +178,10 @@ def test_a_killed_training_run_resumes_and_leaves_no_corrupt_file(tmp_path: Path
 
 
 def test_a_killed_leaderboard_run_resumes_where_it_stopped(tmp_path: Path) -> None:
+    # Without the oracle's reference (a cold cell takes minutes; tests/test_oracle.py sets it on a board).
     cmd = [sys.executable, "-m", "hmv_gym.cli", "leaderboard", "--agent", "passive", "--agent", "random",
            "--cycle", "wltc_low_3", "--cycle", "hwfet", "--cycle", "udds", "--cycle", "nedc",
-           "--out-dir", str(tmp_path), "--quiet"]  # fmt: skip
+           "--out-dir", str(tmp_path), "--quiet", "--no-oracle"]  # fmt: skip
     work = tmp_path / ".leaderboard_work"
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     _kill_when(proc, lambda: len(list(work.glob("*.json"))) >= 1)
@@ -191,8 +192,8 @@ def test_a_killed_leaderboard_run_resumes_where_it_stopped(tmp_path: Path) -> No
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     board = json.loads((tmp_path / "leaderboard.json").read_text())
-    for t in ("regulatory", "eco"):  # the oracle: a reference beside the agents, not one of them
-        assert set(board["tracks"][t]["results"]) == {"passive", "random"} and "oracle" in board["tracks"][t]
+    for t in ("regulatory", "eco"):
+        assert set(board["tracks"][t]["results"]) == {"passive", "random"} and "oracle" not in board["tracks"][t]
     assert done_before <= {p.name for p in work.glob("*.json")}
     assert len(list(work.glob("*.json"))) == 4 * (1 + 3)  # passive x 4 cycles + random x 4 cycles x 3 seeds
     assert not list(tmp_path.rglob("*.tmp"))

@@ -356,7 +356,8 @@ def _leaderboard(args: argparse.Namespace) -> int:
         print(f"  running {message}", file=sys.stderr)
 
     board = run_leaderboard(agents, args.cycle or PROTOCOL_CYCLES, args.out_dir,
-                            progress=None if args.quiet else progress, tracks=tracks)  # fmt: skip
+                            progress=None if args.quiet else progress, tracks=tracks,
+                            with_oracle=not args.no_oracle)  # fmt: skip
     out = Path(args.out_dir)
     print((out / "LEADERBOARD.md").read_text(encoding="utf-8"))
     print(f"written {out / 'LEADERBOARD.md'} and {out / 'leaderboard.json'} (commit {board['commit']})")
@@ -572,6 +573,9 @@ def build_parser() -> argparse.ArgumentParser:
     lb.add_argument("--cycle", action="append", help="cycles (repeatable; default: the protocol's ten)")
     lb.add_argument("--out-dir", default=".", help="where the two files go")
     lb.add_argument("--quiet", action="store_true", help="no line per drive on stderr")
+    lb.add_argument("--no-oracle", action="store_true",
+                    help="leave out the oracle's reference and the shares of its saving (a cold oracle cell "
+                    "takes minutes; the ranked rows do not change)")  # fmt: skip
     lb.set_defaults(func=_leaderboard)
     rules = add("rules", "rerun the searches that tuned the rule-based agents, print the best")
     rules.add_argument("--top", type=int, default=5, help="how many settings to print")
