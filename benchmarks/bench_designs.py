@@ -8,7 +8,8 @@ Usage:  python benchmarks/bench_designs.py [--doc docs/designs.md] [--repeats 1]
 2. The same study interrupted with SIGINT (Ctrl-C) once its journal holds a few chunks, then run again:
    the second run must drive only what the first did not finish and write the same table, byte for byte.
 3. Where Ray is installed (``pip install -e '.[sweep]'``): a local two-CPU cluster (``ray start --head
-   --num-cpus 2``), the same study with ``--address auto``, the table compared byte for byte.
+   --num-cpus 2``, after ``ray get-auth-token --generate`` on Ray >= 2.52), the same study with
+   ``--address auto``, the table compared byte for byte.
 
 With ``--doc`` the results go to that file's section "Speed, resuming and a Ray cluster".
 """
@@ -76,17 +77,26 @@ def interrupted(out: Path) -> tuple[int, float, int]:
     return proc.returncode, exit_s, rows
 
 
+def _run(cmd: list[str]) -> None:
+    """Run ``cmd`` quietly; if it fails, stop with its output."""
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    if proc.returncode != 0:
+        raise SystemExit(f"{' '.join(cmd)} exited {proc.returncode}:\n{proc.stdout}{proc.stderr}")
+
+
 def ray_run(out: Path) -> tuple[float, str] | None:
     """The study on a local two-CPU Ray cluster started for it (None without Ray)."""
     ray = shutil.which("ray", path=os.path.dirname(sys.executable)) or shutil.which("ray")
     try:
-        import ray as _  # noqa: F401
+        import ray as ray_module
     except ImportError:
         return None
     if ray is None:
         return None
-    start = [ray, "start", "--head", "--num-cpus", "2", "--include-dashboard=false", "--disable-usage-stats"]
-    subprocess.run(start, check=True, capture_output=True, cwd=ROOT)
+    if tuple(int(p) for p in ray_module.__version__.split(".")[:2]) >= (2, 52):
+        # Ray 2.61 asks every cluster for a token (2.59: every local one): make one at ~/.ray/auth_token if none is.
+        _run([ray, "get-auth-token", "--generate"])
+    _run([ray, "start", "--head", "--num-cpus", "2", "--include-dashboard=false", "--disable-usage-stats"])
     try:
         return timed(designs(out, "--address", "auto"))
     finally:
@@ -141,7 +151,9 @@ def main(argv: list[str] | None = None) -> int:
         "again (`tests/test_design_sweep.py`).",
         "",
         "**On a Ray cluster** (Ray is the optional extra `pip install -e '.[sweep]'`): start one on this machine "
-        "with `ray start --head --num-cpus 2` (or join machines to a head with `ray start --address HEAD:6379`), "
+        "with `ray start --head --num-cpus 2` (or join machines to a head with `ray start --address HEAD:6379`; "
+        "Ray 2.61 and later ask every cluster for a token: `ray get-auth-token --generate` makes one at "
+        "`~/.ray/auth_token` before the first `ray start`, and every node and client needs the same one), "
         "then add `--address auto` (on the head) or `--address ray://HEAD:10001` (from elsewhere) to the same "
         "command: one task per chunk, each a compiled call on a worker, the table written in the designs' order, "
         "so it is the local table byte for byte (`tests/test_design_sweep.py` checks it on a two-worker "
