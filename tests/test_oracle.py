@@ -57,13 +57,15 @@ def test_the_leaderboard_sets_the_oracle_beside_the_agents_and_each_row_s_share_
     entry = board["tracks"]["regulatory"]["oracle"]
     assert entry["non_causal"] and "passive" not in entry and set(entry["cycles"]) == {"hwfet"}
     cell = entry["cycles"]["hwfet"]
-    assert cell["bound_fuel_l_per_100km"] == result["bound_fuel_l_per_100km"]
+    assert cell["valid"] and cell["bound_fuel_l_per_100km"] == result["bound_fuel_l_per_100km"]
+    assert cell["bound_fuel_l_per_100km"] <= cell["fuel_l_per_100km"]["mean"]
     assert cell["fair_fuel_l_per_100km"]["mean"] == pytest.approx(result["replay_fair"]["fair_fuel_l_per_100km"])
     passive = board["tracks"]["regulatory"]["results"]["passive"]["cycles"]["hwfet"]
     assert passive["oracle_share"] == 0.0  # the reference's own share: none of the saving
     assert 0.0 < cell["oracle_share"] < 1.0  # the replay lies above the bound: part of the saving
     assert set(board["tracks"]["regulatory"]["results"]) == {"passive"}  # a reference, not a ranked row
-    assert "oracle share" in (tmp_path / "LEADERBOARD.md").read_text()
+    md = (tmp_path / "LEADERBOARD.md").read_text()
+    assert "oracle share" in md and "**oracle** (non-causal): replay" in md
 
 
 def test_the_plan_keeps_to_the_band_and_couples_to_drive(result: dict) -> None:
