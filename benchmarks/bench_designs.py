@@ -45,7 +45,8 @@ def timed(command: list[str]) -> tuple[float, str]:
     done = subprocess.run(command, capture_output=True, text=True, cwd=ROOT)
     took = time.perf_counter() - started
     if done.returncode != 0:
-        raise SystemExit(f"bench_designs: {' '.join(command[2:6])} ... exited {done.returncode}: {done.stderr}")
+        shown = " ".join(command[:6]) + (" ..." if len(command) > 6 else "")
+        raise SystemExit(f"bench_designs: {shown} exited {done.returncode}: {done.stdout}{done.stderr}")
     return took, done.stdout
 
 
@@ -77,13 +78,6 @@ def interrupted(out: Path) -> tuple[int, float, int]:
     return proc.returncode, exit_s, rows
 
 
-def _run(cmd: list[str]) -> None:
-    """Run ``cmd`` quietly; if it fails, stop with its output."""
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
-    if proc.returncode != 0:
-        raise SystemExit(f"{' '.join(cmd)} exited {proc.returncode}:\n{proc.stdout}{proc.stderr}")
-
-
 def ray_run(out: Path) -> tuple[float, str] | None:
     """The study on a local two-CPU Ray cluster started for it (None without Ray)."""
     ray = shutil.which("ray", path=os.path.dirname(sys.executable)) or shutil.which("ray")
@@ -95,8 +89,8 @@ def ray_run(out: Path) -> tuple[float, str] | None:
         return None
     if tuple(int(p) for p in ray_module.__version__.split(".")[:2]) >= (2, 52):
         # Ray 2.61 asks every cluster for a token (2.59: every local one): make one at ~/.ray/auth_token if none is.
-        _run([ray, "get-auth-token", "--generate"])
-    _run([ray, "start", "--head", "--num-cpus", "2", "--include-dashboard=false", "--disable-usage-stats"])
+        timed([ray, "get-auth-token", "--generate"])
+    timed([ray, "start", "--head", "--num-cpus", "2", "--include-dashboard=false", "--disable-usage-stats"])
     try:
         return timed(designs(out, "--address", "auto"))
     finally:

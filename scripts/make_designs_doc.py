@@ -336,9 +336,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         "",
         *closed_lines,
         "",
-        "What the derived parameters set: " + "; ".join(f"`{k}`: {v}" for k, v in DERIVED.items()) + ". A "
-        "resized engine keeps its BSFC map against mean effective pressure, so it does not charge a small engine "
-        "its larger share of heat loss: the engine-size rows flatter downsizing.",
+        "What the derived parameters set: " + "; ".join(f"`{k}`: {v}" for k, v in DERIVED.items()) + ". So the "
+        "engine-size rows flatter downsizing.",
         "",
         "![one at a time](img/designs_one_at_a_time.png)",
         "",
